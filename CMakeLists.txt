@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(sphdemo VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Real-time weakly compressible SPH fluid demo")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SPHDEMO_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+option(SPHDEMO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SPHDEMO_BUILD_BENCH "Build the Google Benchmark executable sphbench" ON)
+
+# Every dependency is a Debian package (see README.md, "Dependencies"); nothing is downloaded.
+find_package(OpenMP REQUIRED)
+find_package(glm REQUIRED)            # libglm-dev: vector maths (header-only, no GL)
+find_package(tomlplusplus REQUIRED)   # libtomlplusplus-dev: scene files
+find_package(CLI11 REQUIRED)          # libcli11-dev: command line
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(SPHDEMO_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-march=native)
+endif()
+# sqrt without errno lets the neighbour loops vectorise; no other fast-math (NaN checks must work).
+add_compile_options($<$<CONFIG:Release>:-fno-math-errno>)
+
+set(SPHDEMO_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets")
+
+add_subdirectory(src/sim)
+add_subdirectory(src/app)
+
+if(SPHDEMO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

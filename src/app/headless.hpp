@@ -1,0 +1,13 @@
+#pragma once
+// Headless runs: simulate a scene frame by frame and write stats.csv (and PLY exports) to a folder.
+
+#include "app/cli.hpp"
+#include "sim/scene.hpp"
+
+namespace sph::app {
+
+/// Runs `scene` as `options` say. Returns the process exit code: 0, or 1 for a runtime failure
+/// (an unwritable folder, a failed write), after printing the reason.
+[[nodiscard]] int runHeadless(const Options& options, const Scene& scene);
+
+}  // namespace sph::app

@@ -1,0 +1,30 @@
+#pragma once
+// Wall particles for the box domain (Akinci et al. 2012, "Versatile rigid-fluid coupling for
+// incompressible SPH"). The walls are sampled as `layers` sheets of static particles just outside the
+// box, continuing the fluid's lattice, and each wall particle b carries the "mass" Psi_b = rho0 V_b with
+// the volume V_b = 1 / sum_k W(x_b - x_k) over the wall particles: densely sampled regions (edges,
+// corners, several layers) give each sample less weight, so a fluid particle sees the same wall
+// contribution wherever it is.
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "sim/solver_params.hpp"
+#include "sim/spatial_hash.hpp"
+
+namespace sph {
+
+struct BoundaryParticles {
+    std::vector<glm::vec3> position;  ///< sorted by cell of `grid`
+    std::vector<float> psi;           ///< rho0 * V_b, kg
+    SpatialHash grid;
+    Box bounds;                       ///< the box the wall particles occupy (domain grown by the layers)
+};
+
+/// Samples the six walls of `domain` at `spacing`, `layers` deep, and computes Akinci's Psi_b with the
+/// density kernel of `kernel` at smoothing length h.
+[[nodiscard]] BoundaryParticles makeBoxBoundary(const Box& domain, float spacing, int layers, KernelKind kernel,
+                                                float h, float rho0);
+
+}  // namespace sph

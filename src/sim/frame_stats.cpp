@@ -1,0 +1,40 @@
+#include "sim/frame_stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+FrameStats measure(const Solver& solver) {
+    const ParticleState& s = solver.state();
+    FrameStats f;
+    f.particles = s.size();
+    if (s.size() == 0) return f;
+    double ke = 0.0, vmax2 = 0.0, z = 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const glm::vec3 v = s.velocity[i];
+        const double v2 = static_cast<double>(v.x) * v.x + static_cast<double>(v.y) * v.y + static_cast<double>(v.z) * v.z;
+        ke += 0.5 * s.mass[i] * v2;
+        vmax2 = std::max(vmax2, v2);
+        z += s.position[i].z;
+    }
+    f.kineticEnergyJ = ke;
+    f.maxSpeedMps = std::sqrt(vmax2);
+    f.meanHeightM = z / static_cast<double>(s.size());
+    if (!s.density.empty()) {
+        const double rho0 = solver.params().rho0;
+        double sum = 0.0, mx = 0.0, nb = 0.0;
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            const double e = std::abs(s.density[i] - rho0) / rho0;
+            sum += e;
+            mx = std::max(mx, e);
+            nb += s.neighbors[i];
+        }
+        f.densityErrAvgPct = 100.0 * sum / static_cast<double>(s.size());
+        f.densityErrMaxPct = 100.0 * mx;
+        f.neighborsAvg = nb / static_cast<double>(s.size());
+    }
+    return f;
+}
+
+}  // namespace sph

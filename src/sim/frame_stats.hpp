@@ -1,0 +1,24 @@
+#pragma once
+// Per-frame measurements of the fluid: the columns of stats.csv and the panel's read-outs.
+
+#include <optional>
+
+#include "sim/solver.hpp"
+
+namespace sph {
+
+struct FrameStats {
+    std::size_t particles = 0;
+    std::optional<double> neighborsAvg;        ///< fluid + wall neighbours within the support, self excluded
+    std::optional<double> densityErrAvgPct;    ///< mean |rho - rho0| / rho0 over fluid particles, %
+    std::optional<double> densityErrMaxPct;    ///< max  |rho - rho0| / rho0, %
+    double kineticEnergyJ = 0.0;               ///< sum 1/2 m |v|^2
+    double maxSpeedMps = 0.0;
+    double meanHeightM = 0.0;                  ///< mean z of the fluid
+};
+
+/// Measures the solver's current state. Serial, in double, in a fixed order: reproducible.
+/// Density figures are absent when no stage computes density (e.g. a gravity-only scene).
+[[nodiscard]] FrameStats measure(const Solver& solver);
+
+}  // namespace sph

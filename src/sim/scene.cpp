@@ -1,0 +1,496 @@
+#include "sim/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+namespace sph {
+
+namespace {
+
+// The keys each table may hold. An unknown key is an error that lists these.
+const std::map<std::string, std::vector<std::string>, std::less<>>& allowedKeys() {
+    static const std::map<std::string, std::vector<std::string>, std::less<>> keys = {
+        {"", {"name", "description", "effects", "domain", "particles", "fluid", "solver", "boundary", "camera"}},
+        {"domain", {"min", "max"}},
+        {"particles", {"spacing", "max_count"}},
+        {"fluid", {"min", "max", "velocity"}},
+        {"solver", {"h", "B", "gamma", "rho0", "mu", "dt", "kernel", "eos", "clamp_negative_pressure", "gravity"}},
+        {"boundary", {"method", "restitution", "layers"}},
+        {"camera", {"eye", "target", "up", "fov_deg"}},
+    };
+    return keys;
+}
+
+// The lecture's symbols, accepted by --set as short names.
+const std::vector<std::pair<std::string, std::string>>& aliases() {
+    static const std::vector<std::pair<std::string, std::string>> a = {
+        {"h", "solver.h"},         {"B", "solver.B"},           {"mu", "solver.mu"},
+        {"dt", "solver.dt"},       {"gamma", "solver.gamma"},   {"rho0", "solver.rho0"},
+        {"spacing", "particles.spacing"}, {"kernel", "solver.kernel"}, {"boundary", "boundary.method"},
+    };
+    return a;
+}
+
+std::string join(const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
+}
+
+std::string fmt(double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+std::string fmt(glm::vec3 v) { return "[" + fmt(v.x) + ", " + fmt(v.y) + ", " + fmt(v.z) + "]"; }
+
+std::string_view typeName(const toml::node& n) {
+    switch (n.type()) {
+        case toml::node_type::table: return "table";
+        case toml::node_type::array: return "array";
+        case toml::node_type::string: return "string";
+        case toml::node_type::integer: return "integer";
+        case toml::node_type::floating_point: return "float";
+        case toml::node_type::boolean: return "boolean";
+        default: return "date/time";
+    }
+}
+
+/// Reads typed, range-checked values and reports problems as "<where>: <key>: <problem>; allowed: ...".
+class Reader {
+public:
+    explicit Reader(std::string label) : label_(std::move(label)) {}
+
+    [[nodiscard]] std::string where(const toml::node* n) const {
+        if (n) {
+            const auto& src = n->source();
+            if (src.path && src.path->starts_with("--set")) return *src.path;
+            if (src.begin.line > 0) return label_ + ":" + std::to_string(src.begin.line);
+        }
+        return label_;
+    }
+
+    [[noreturn]] void fail(const toml::node* n, std::string_view key, const std::string& msg) const {
+        throw SceneError(where(n) + ": " + std::string(key) + ": " + msg);
+    }
+
+    double number(const toml::table& t, std::string_view prefix, std::string_view key, double def, double lo,
+                  double hi, std::string_view unit) const {
+        const toml::node* n = t.get(key);
+        const std::string name = dotted(prefix, key);
+        if (!n) return def;
+        if (!n->is_number()) fail(n, name, "must be a number (got " + std::string(typeName(*n)) + ")");
+        const double v = n->value<double>().value_or(def);
+        if (!(v >= lo && v <= hi))
+            fail(n, name, fmt(v) + " is out of range; allowed: " + fmt(lo) + " .. " + fmt(hi) + (unit.empty() ? "" : " ") + std::string(unit));
+        return v;
+    }
+
+    std::int64_t integer(const toml::table& t, std::string_view prefix, std::string_view key, std::int64_t def,
+                         std::int64_t lo, std::int64_t hi) const {
+        const toml::node* n = t.get(key);
+        const std::string name = dotted(prefix, key);
+        if (!n) return def;
+        if (!n->is_integer()) fail(n, name, "must be an integer (got " + std::string(typeName(*n)) + ")");
+        const std::int64_t v = n->value<std::int64_t>().value_or(def);
+        if (v < lo || v > hi)
+            fail(n, name, std::to_string(v) + " is out of range; allowed: " + std::to_string(lo) + " .. " + std::to_string(hi));
+        return v;
+    }
+
+    bool boolean(const toml::table& t, std::string_view prefix, std::string_view key, bool def) const {
+        const toml::node* n = t.get(key);
+        if (!n) return def;
+        if (!n->is_boolean()) fail(n, dotted(prefix, key), "must be true or false (got " + std::string(typeName(*n)) + ")");
+        return n->value<bool>().value_or(def);
+    }
+
+    std::string string(const toml::table& t, std::string_view prefix, std::string_view key, std::string def) const {
+        const toml::node* n = t.get(key);
+        if (!n) return def;
+        if (!n->is_string()) fail(n, dotted(prefix, key), "must be a string (got " + std::string(typeName(*n)) + ")");
+        return n->value<std::string>().value_or(def);
+    }
+
+    /// A string that must be one of `choices`.
+    std::string choice(const toml::table& t, std::string_view prefix, std::string_view key, std::string def,
+                       const std::vector<std::string>& choices) const {
+        std::string v = string(t, prefix, key, def);
+        if (std::find(choices.begin(), choices.end(), v) == choices.end())
+            fail(t.get(key), dotted(prefix, key), "'" + v + "' is not known; allowed: " + join(choices));
+        return v;
+    }
+
+    glm::vec3 vec3(const toml::table& t, std::string_view prefix, std::string_view key, glm::vec3 def, float bound,
+                   bool required = false) const {
+        const toml::node* n = t.get(key);
+        const std::string name = dotted(prefix, key);
+        if (!n) {
+            if (required) fail(&t, name, "is required (three numbers, e.g. [0.0, 0.0, 0.0])");
+            return def;
+        }
+        const toml::array* a = n->as_array();
+        if (!a || a->size() != 3 || !std::all_of(a->begin(), a->end(), [](const toml::node& e) { return e.is_number(); }))
+            fail(n, name, "must be an array of three numbers, e.g. [0.0, 0.0, 0.0]");
+        glm::vec3 v;
+        for (int i = 0; i < 3; ++i) {
+            const double c = (*a)[static_cast<std::size_t>(i)].value<double>().value_or(0.0);
+            if (!(std::abs(c) <= bound))
+                fail(n, name, "component " + fmt(c) + " is out of range; allowed: -" + fmt(bound) + " .. " + fmt(bound));
+            v[i] = static_cast<float>(c);
+        }
+        return v;
+    }
+
+    /// Rejects keys of `t` that the format does not know.
+    void checkKeys(const toml::table& t, const std::string& tableKey, std::string_view prefix) const {
+        const auto& allowed = allowedKeys().at(tableKey);
+        for (auto&& [k, v] : t) {
+            if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end()) {
+                const toml::node* at = &v;
+                throw SceneError(where(at) + ": " + dotted(prefix, k.str()) + ": unknown key; allowed" +
+                                 (prefix.empty() ? "" : " in [" + std::string(prefix) + "]") + ": " + join(allowed));
+            }
+        }
+    }
+
+    const toml::table* table(const toml::table& root, std::string_view key) const {
+        const toml::node* n = root.get(key);
+        if (!n) return nullptr;
+        if (!n->is_table()) fail(n, key, "must be a table ([" + std::string(key) + "])");
+        return n->as_table();
+    }
+
+    static std::string dotted(std::string_view prefix, std::string_view key) {
+        return prefix.empty() ? std::string(key) : std::string(prefix) + "." + std::string(key);
+    }
+
+private:
+    std::string label_;
+};
+
+std::string quoteTomlString(const std::string& s) {
+    std::string q = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') q += '\\';
+        q += c;
+    }
+    return q + "\"";
+}
+
+/// Applies one --set KEY=VALUE to the parsed tree. VALUE is read as TOML (numbers, booleans, arrays,
+/// quoted strings); anything that is not valid TOML is taken as a bare string, so kernel=muller works.
+void applyOverride(toml::table& root, const std::string& arg) {
+    const std::string label = "--set " + arg;
+    const auto eq = arg.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw SceneError(label + ": expected KEY=VALUE, e.g. --set solver.dt=0.0005 or --set B=1000");
+    std::string key = arg.substr(0, eq);
+    const std::string value = arg.substr(eq + 1);
+    for (const auto& [alias, full] : aliases())
+        if (key == alias) key = full;
+
+    toml::table snippet;
+    try {
+        snippet = toml::parse("v = " + value, label);
+    } catch (const toml::parse_error&) {
+        snippet = toml::parse("v = " + quoteTomlString(value), label);
+    }
+
+    std::vector<std::string> parts;
+    for (std::size_t b = 0;;) {
+        const auto d = key.find('.', b);
+        parts.push_back(key.substr(b, d == std::string::npos ? std::string::npos : d - b));
+        if (d == std::string::npos) break;
+        b = d + 1;
+    }
+    std::string aliasList;
+    for (const auto& [a, f] : aliases()) aliasList += (aliasList.empty() ? "" : ", ") + a;
+    const auto unknown = [&](const std::string& tableKey, const std::string& part) {
+        const auto& allowed = allowedKeys().at(tableKey);
+        throw SceneError(label + ": " + key + ": unknown key '" + part + "'; allowed" +
+                         (tableKey.empty() ? "" : " in [" + tableKey + "]") + ": " + join(allowed) +
+                         (tableKey.empty() ? " (or an alias: " + aliasList + ")" : ""));
+    };
+
+    toml::table* cur = &root;
+    std::string tableKey;  // "" for the root, else the allowedKeys() entry of *cur
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const std::string& part = parts[i];
+        const auto& allowed = allowedKeys().at(tableKey);
+        if (std::find(allowed.begin(), allowed.end(), part) == allowed.end()) unknown(tableKey, part);
+        const bool last = i + 1 == parts.size();
+        if (last) {
+            cur->insert_or_assign(part, std::move(*snippet.get("v")));
+            return;
+        }
+        if (part == "fluid") {
+            toml::array* blocks = cur->get_as<toml::array>("fluid");
+            const std::size_t count = blocks ? blocks->size() : 0;
+            if (i + 2 >= parts.size())
+                throw SceneError(label + ": " + key + ": name a block and a key, e.g. fluid.0.min=[0, 0, 0]");
+            char* end = nullptr;
+            const long idx = std::strtol(parts[i + 1].c_str(), &end, 10);
+            if (*end != '\0' || idx < 0 || static_cast<std::size_t>(idx) >= count)
+                throw SceneError(label + ": " + key + ": there is no fluid block '" + parts[i + 1] + "'; the scene has " +
+                                 std::to_string(count) + (count ? " (fluid.0 .. fluid." + std::to_string(count - 1) + ")" : ""));
+            cur = (*blocks)[static_cast<std::size_t>(idx)].as_table();
+            if (!cur) throw SceneError(label + ": " + key + ": fluid." + parts[i + 1] + " is not a table");
+            tableKey = "fluid";
+            ++i;
+            continue;
+        }
+        if (!allowedKeys().contains(part)) unknown(tableKey, part);
+        toml::node* child = cur->get(part);
+        if (!child) child = cur->insert_or_assign(part, toml::table{}).first->second.as_table();
+        if (!child->is_table()) throw SceneError(label + ": " + key + ": '" + part + "' is not a table");
+        cur = child->as_table();
+        tableKey = part;
+    }
+}
+
+KernelKind kernelFromName(const std::string& s) {
+    if (s == "muller") return KernelKind::Muller;
+    if (s == "gaussian") return KernelKind::Gaussian;
+    return KernelKind::CubicSpline;
+}
+
+Scene buildScene(toml::table& root, const std::string& label, const std::string& defaultName,
+                 const std::vector<std::string>& overrides) {
+    for (const auto& o : overrides) applyOverride(root, o);
+
+    Reader r(label);
+    r.checkKeys(root, "", "");
+    Scene s;
+    s.name = r.string(root, "", "name", defaultName);
+    s.description = r.string(root, "", "description", "");
+
+    // effects
+    if (const toml::node* n = root.get("effects")) {
+        const toml::array* a = n->as_array();
+        if (!a) r.fail(n, "effects", "must be an array of names, e.g. [\"gravity\", \"pressure\", \"viscosity\"]; known: " + knownEffectNames());
+        for (const toml::node& e : *a) {
+            const auto name = e.value<std::string>();
+            if (!name) r.fail(n, "effects", "every entry must be a string; known: " + knownEffectNames());
+            const auto eff = effectFromName(*name);
+            if (!eff) r.fail(n, "effects", "unknown effect '" + *name + "'; known: " + knownEffectNames());
+            if (std::find(s.effects.begin(), s.effects.end(), *eff) != s.effects.end())
+                r.fail(n, "effects", "'" + *name + "' is listed twice");
+            s.effects.push_back(*eff);
+        }
+    } else {
+        throw SceneError(label + ": effects: is required, e.g. effects = [\"gravity\", \"pressure\", \"viscosity\"]; known: " + knownEffectNames());
+    }
+
+    // domain
+    const toml::table* domain = r.table(root, "domain");
+    if (!domain) throw SceneError(label + ": domain: is required ([domain] with min and max, metres)");
+    r.checkKeys(*domain, "domain", "domain");
+    s.domain.min = r.vec3(*domain, "domain", "min", {}, 1e3f, true);
+    s.domain.max = r.vec3(*domain, "domain", "max", {}, 1e3f, true);
+    for (int a = 0; a < 3; ++a)
+        if (!(s.domain.max[a] > s.domain.min[a]))
+            r.fail(domain->get("max"), "domain.max", "must exceed domain.min on every axis (min " + fmt(s.domain.min) + ", max " + fmt(s.domain.max) + ")");
+
+    // particles
+    SolverParams& p = s.params;
+    if (const toml::table* t = r.table(root, "particles")) {
+        r.checkKeys(*t, "particles", "particles");
+        p.spacing = static_cast<float>(r.number(*t, "particles", "spacing", p.spacing, 1e-4, 1.0, "m"));
+        s.maxParticles = static_cast<std::size_t>(r.integer(*t, "particles", "max_count", static_cast<std::int64_t>(s.maxParticles), 1, kParticleLimit));
+    }
+
+    // solver
+    if (const toml::table* t = r.table(root, "solver")) {
+        r.checkKeys(*t, "solver", "solver");
+        p.h = static_cast<float>(r.number(*t, "solver", "h", p.h, 1e-4, 1.0, "m"));
+        p.B = static_cast<float>(r.number(*t, "solver", "B", p.B, 1e-3, 1e9, "Pa"));
+        p.gamma = static_cast<float>(r.number(*t, "solver", "gamma", p.gamma, 1.0, 10.0, ""));
+        p.rho0 = static_cast<float>(r.number(*t, "solver", "rho0", p.rho0, 1.0, 1e5, "kg/m^3"));
+        p.mu = static_cast<float>(r.number(*t, "solver", "mu", p.mu, 0.0, 1e4, "Pa s"));
+        p.dt = static_cast<float>(r.number(*t, "solver", "dt", p.dt, 1e-7, 0.05, "s"));
+        p.kernel = kernelFromName(r.choice(*t, "solver", "kernel", "cubic_spline", {"cubic_spline", "muller", "gaussian"}));
+        p.eos = r.choice(*t, "solver", "eos", "tait", {"tait", "ideal_gas"}) == "tait" ? Eos::Tait : Eos::IdealGas;
+        p.clampNegativePressure = r.boolean(*t, "solver", "clamp_negative_pressure", p.clampNegativePressure);
+        p.gravity = r.vec3(*t, "solver", "gravity", p.gravity, 1e3f);
+        const float ratio = kernelSupport(p.kernel, p.h) / p.spacing;
+        if (!(ratio >= 1.2f && ratio <= 12.0f))
+            r.fail(t->get("h") ? t->get("h") : t, "solver.h",
+                   "kernel support " + fmt(kernelSupport(p.kernel, p.h)) + " m (" + std::string(kernelName(p.kernel)) +
+                       ", h = " + fmt(p.h) + ") is " + fmt(ratio) +
+                       " particle spacings; allowed: 1.2 .. 12 spacings (spacing = " + fmt(p.spacing) + " m)");
+    }
+
+    // boundary
+    if (const toml::table* t = r.table(root, "boundary")) {
+        r.checkKeys(*t, "boundary", "boundary");
+        p.boundary = r.choice(*t, "boundary", "method", "clamp", {"clamp", "particles"}) == "clamp" ? BoundaryMethod::Clamp : BoundaryMethod::Particles;
+        p.restitution = static_cast<float>(r.number(*t, "boundary", "restitution", p.restitution, 0.0, 1.0, ""));
+        p.boundaryLayers = static_cast<int>(r.integer(*t, "boundary", "layers", p.boundaryLayers, 1, 6));
+    }
+
+    // camera
+    if (const toml::table* t = r.table(root, "camera")) {
+        r.checkKeys(*t, "camera", "camera");
+        s.camera.eye = r.vec3(*t, "camera", "eye", s.camera.eye, 1e4f);
+        s.camera.target = r.vec3(*t, "camera", "target", s.camera.target, 1e4f);
+        s.camera.up = r.vec3(*t, "camera", "up", s.camera.up, 1e4f);
+        s.camera.fovDeg = static_cast<float>(r.number(*t, "camera", "fov_deg", s.camera.fovDeg, 10.0, 120.0, "degrees"));
+    }
+
+    // fluid blocks
+    if (const toml::node* n = root.get("fluid")) {
+        const toml::array* blocks = n->as_array();
+        if (!blocks || !blocks->is_array_of_tables()) r.fail(n, "fluid", "must be a list of [[fluid]] tables");
+        for (std::size_t i = 0; i < blocks->size(); ++i) {
+            const toml::table& bt = *(*blocks)[i].as_table();
+            const std::string prefix = "fluid." + std::to_string(i);
+            r.checkKeys(bt, "fluid", prefix);
+            FluidBlock b;
+            b.min = r.vec3(bt, prefix, "min", {}, 1e3f, true);
+            b.max = r.vec3(bt, prefix, "max", {}, 1e3f, true);
+            b.velocity = r.vec3(bt, prefix, "velocity", {}, 1e3f);
+            const glm::vec3 tol = 1e-5f * (s.domain.max - s.domain.min);
+            for (int a = 0; a < 3; ++a) {
+                if (!(b.max[a] > b.min[a]))
+                    r.fail(bt.get("max"), prefix + ".max", "must exceed " + prefix + ".min on every axis (min " + fmt(b.min) + ", max " + fmt(b.max) + ")");
+                if (b.min[a] < s.domain.min[a] - tol[a] || b.max[a] > s.domain.max[a] + tol[a])
+                    r.fail(&bt, prefix, "block " + fmt(b.min) + " .. " + fmt(b.max) + " lies outside the domain; allowed: inside " +
+                                            fmt(s.domain.min) + " .. " + fmt(s.domain.max));
+            }
+            for (std::size_t k = 0; k < s.blocks.size(); ++k) {
+                const FluidBlock& o = s.blocks[k];
+                bool overlap = true;
+                for (int a = 0; a < 3; ++a) overlap = overlap && b.min[a] < o.max[a] - tol[a] && o.min[a] < b.max[a] - tol[a];
+                if (overlap) r.fail(&bt, prefix, "overlaps fluid." + std::to_string(k) + " (blocks would put particles on top of each other)");
+            }
+            s.blocks.push_back(b);
+        }
+    }
+
+    // limits that follow from several keys
+    const std::size_t count = s.particleCount();
+    if (count > s.maxParticles)
+        throw SceneError(label + ": particles.max_count: the fluid blocks make " + std::to_string(count) +
+                         " particles at spacing " + fmt(p.spacing) + " m, more than the limit of " + std::to_string(s.maxParticles) +
+                         "; allowed: raise particles.max_count (at most " + std::to_string(kParticleLimit) + ") or the spacing");
+    const std::size_t cells = gridCellCount(s.domain.min, s.domain.max, kernelSupport(p.kernel, p.h));
+    if (cells > kMaxGridCells)
+        throw SceneError(label + ": solver.h: the neighbour grid would need " + std::to_string(cells) + " cells (domain " +
+                         fmt(s.domain.min) + " .. " + fmt(s.domain.max) + ", cell " + fmt(kernelSupport(p.kernel, p.h)) +
+                         " m); allowed: at most " + std::to_string(kMaxGridCells) + ": use a larger h or a smaller domain");
+    return s;
+}
+
+}  // namespace
+
+glm::ivec3 FluidBlock::counts(float spacing) const {
+    glm::ivec3 n;
+    // The small allowance keeps 0.72 / 0.018 at 40 despite float rounding.
+    for (int a = 0; a < 3; ++a) n[a] = std::max(0, static_cast<int>(std::floor((max[a] - min[a]) / spacing + 1e-3f)));
+    return n;
+}
+
+std::size_t Scene::particleCount() const {
+    std::size_t total = 0;
+    for (const FluidBlock& b : blocks) {
+        const glm::ivec3 n = b.counts(params.spacing);
+        total += static_cast<std::size_t>(n.x) * static_cast<std::size_t>(n.y) * static_cast<std::size_t>(n.z);
+    }
+    return total;
+}
+
+SolverSetup Scene::setup() const {
+    SolverSetup su;
+    su.params = params;
+    su.domain = domain;
+    su.effects = effects;
+    const float s = params.spacing;
+    su.positions.reserve(particleCount());
+    for (const FluidBlock& b : blocks) {
+        const glm::ivec3 n = b.counts(s);
+        for (int k = 0; k < n.z; ++k)
+            for (int j = 0; j < n.y; ++j)
+                for (int i = 0; i < n.x; ++i) {
+                    su.positions.push_back(b.min + s * (glm::vec3(static_cast<float>(i), static_cast<float>(j), static_cast<float>(k)) + 0.5f));
+                    su.velocities.push_back(b.velocity);
+                }
+    }
+    return su;
+}
+
+std::string Scene::describe() const {
+    const SolverParams& p = params;
+    const float support = kernelSupport(p.kernel, p.h);
+    const double mass = p.rho0 / latticeKernelSum(p.kernel, p.h, p.spacing);
+    const double neighbours = 4.0 / 3.0 * std::numbers::pi * std::pow(support / p.spacing, 3.0) - 1.0;
+    const float c = soundSpeed(p);
+    std::ostringstream o;
+    o << "scene       " << name << "  (" << file.string() << ")\n";
+    if (!description.empty()) o << "            " << description << "\n";
+    o << "domain      " << fmt(domain.min) << " .. " << fmt(domain.max) << " m\n";
+    o << "particles   " << particleCount() << " fluid in " << blocks.size() << " block(s), spacing " << fmt(p.spacing)
+      << " m, mass " << fmt(mass) << " kg each (limit " << maxParticles << ")\n";
+    o << "kernel      " << kernelName(p.kernel) << ", h = " << fmt(p.h) << " m, support " << fmt(support)
+      << " m, about " << std::lround(neighbours) << " neighbours in the lattice\n";
+    o << "eos         " << eosName(p.eos) << ", B = " << fmt(p.B) << " Pa, gamma = " << fmt(p.gamma) << ", rho0 = " << fmt(p.rho0)
+      << " kg/m^3, sound speed " << fmt(c) << " m/s, negative pressure " << (p.clampNegativePressure ? "clamped to 0" : "kept") << "\n";
+    o << "viscosity   mu = " << fmt(p.mu) << " Pa s (nu = " << fmt(p.mu / p.rho0) << " m^2/s)\n";
+    o << "gravity     " << fmt(p.gravity) << " m/s^2\n";
+    o << "time step   dt <= " << fmt(p.dt) << " s; CFL hint 0.25 h / c = " << fmt(0.25 * p.h / c) << " s\n";
+    o << "boundary    " << boundaryName(p.boundary);
+    if (p.boundary == BoundaryMethod::Particles) o << ", " << p.boundaryLayers << " layer(s) of wall particles";
+    o << ", restitution " << fmt(p.restitution) << "\n";
+    o << "camera      eye " << fmt(camera.eye) << ", target " << fmt(camera.target) << ", up " << fmt(camera.up)
+      << ", fov " << fmt(camera.fovDeg) << " deg\n";
+    std::string eff;
+    for (Effect e : effects) eff += (eff.empty() ? "" : ", ") + std::string(effectName(e));
+    o << "effects     " << (eff.empty() ? "(none)" : eff) << "\n";
+    std::string st;
+    for (Stage x : stagesFor(effects)) st += (st.empty() ? "" : " -> ") + std::string(stageName(x));
+    o << "stages      " << st << "\n";
+    return o.str();
+}
+
+Scene parseScene(std::string_view text, const std::string& label, const std::vector<std::string>& overrides) {
+    toml::table root;
+    try {
+        root = toml::parse(text, label);
+    } catch (const toml::parse_error& e) {
+        throw SceneError(label + ":" + std::to_string(e.source().begin.line) + ":" + std::to_string(e.source().begin.column) +
+                         ": TOML syntax error: " + std::string(e.description()));
+    }
+    std::string stem = std::filesystem::path(label).stem().string();
+    Scene s = buildScene(root, label, stem, overrides);
+    s.file = label;
+    return s;
+}
+
+Scene loadScene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+    const std::string label = file.string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+        throw SceneError(label + ": scene file not found");
+    std::FILE* f = std::fopen(label.c_str(), "rb");
+    if (!f) throw SceneError(label + ": cannot read the scene file");
+    std::string text;
+    char buf[4096];
+    for (std::size_t got; (got = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, got);
+    std::fclose(f);
+    return parseScene(text, label, overrides);
+}
+
+std::string aliasHelp() {
+    std::string s;
+    for (const auto& [a, f] : aliases()) s += (s.empty() ? "" : ", ") + a + " = " + f;
+    return s;
+}
+
+}  // namespace sph

@@ -1,0 +1,76 @@
+#pragma once
+// Scene files (TOML): the domain, the fluid blocks, the solver parameters, the camera and the list of
+// effects to simulate. The format is documented in README.md ("Scene files") and every shipped scene in
+// assets/scenes/ is commented for students.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "sim/effects.hpp"
+#include "sim/solver.hpp"
+#include "sim/solver_params.hpp"
+
+namespace sph {
+
+/// Bad scene input. The message names the file (or the --set option), the line or key and the
+/// allowed values; the CLI prints it and exits with code 2.
+class SceneError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// A box of fluid filled with a cubic lattice at the scene's spacing, starting half a spacing in from
+/// `min`, as many whole spacings as fit before `max`.
+struct FluidBlock {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+    glm::vec3 velocity{0.0f};  ///< initial velocity, m/s
+    [[nodiscard]] glm::ivec3 counts(float spacing) const;
+};
+
+/// Where the viewer starts (plain data; the renderer turns it into matrices).
+struct Camera {
+    glm::vec3 eye{1.0f, 2.0f, 1.5f};
+    glm::vec3 target{0.0f, 0.0f, 0.25f};
+    glm::vec3 up{0.0f, 0.0f, 1.0f};
+    float fovDeg = 45.0f;
+};
+
+struct Scene {
+    std::string name;
+    std::string description;
+    std::filesystem::path file;
+    Box domain;
+    std::vector<FluidBlock> blocks;
+    std::size_t maxParticles = 1'000'000;
+    SolverParams params;
+    Camera camera;
+    std::vector<Effect> effects;
+
+    [[nodiscard]] std::size_t particleCount() const;
+    /// The solver's initial state: every block's lattice, in block order.
+    [[nodiscard]] SolverSetup setup() const;
+    /// Human-readable resolved parameters and stages (what `sphdemo --check` prints).
+    [[nodiscard]] std::string describe() const;
+};
+
+/// Hard ceiling for particles.max_count.
+inline constexpr std::int64_t kParticleLimit = 5'000'000;
+
+/// Loads and validates a scene file, then applies `overrides` ("KEY=VALUE", KEY a dotted scene key or
+/// one of the lecture's aliases h, B, mu, dt, gamma, rho0, spacing, kernel, boundary), and validates
+/// the result. Throws SceneError on any bad input.
+[[nodiscard]] Scene loadScene(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+/// The same from TOML text (tests); `label` stands for the file name in messages.
+[[nodiscard]] Scene parseScene(std::string_view text, const std::string& label,
+                               const std::vector<std::string>& overrides = {});
+
+/// "h -> solver.h, B -> solver.B, ..." for help texts.
+[[nodiscard]] std::string aliasHelp();
+
+}  // namespace sph

@@ -1,0 +1,452 @@
+#include "sim/solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+namespace sph {
+
+std::string_view eosName(Eos e) { return e == Eos::Tait ? "tait" : "ideal_gas"; }
+std::string_view boundaryName(BoundaryMethod b) { return b == BoundaryMethod::Clamp ? "clamp" : "particles"; }
+
+float soundSpeed(const SolverParams& p) {
+    const float k = p.eos == Eos::Tait ? p.gamma : 1.0f;
+    return std::sqrt(k * p.B / p.rho0);
+}
+
+namespace {
+
+/// Calls f with the kernel set object of `kind`: the hot loops are compiled once per kernel family.
+template <class F>
+void withKernel(KernelKind kind, float h, F&& f) {
+    switch (kind) {
+        case KernelKind::CubicSpline: f(CubicSplineSet(h)); break;
+        case KernelKind::Muller: f(MullerSet(h)); break;
+        case KernelKind::Gaussian: f(GaussianSet(h)); break;
+    }
+}
+
+class ScopedTimer {
+public:
+    explicit ScopedTimer(double& accumulator) : acc_(accumulator), t0_(std::chrono::steady_clock::now()) {}
+    ~ScopedTimer() { acc_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count(); }
+    ScopedTimer(const ScopedTimer&) = delete;
+    ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+private:
+    double& acc_;
+    std::chrono::steady_clock::time_point t0_;
+};
+
+template <class T>
+void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
+    scratch.resize(v.size());
+    const std::size_t n = v.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) scratch[k] = v[order[k]];
+    v.swap(scratch);
+}
+
+/// Below this distance (a fraction of h) two particles count as coincident: the direction x_ij / r is
+/// then meaningless, and the pressure pass uses a fixed axis with a sign set by the particles' ids, so
+/// F_ij = -F_ji still holds and the pair is pushed apart with a finite force.
+constexpr float kCoincident = 1e-5f;
+
+// The inner loops over one contiguous candidate range, as free functions taking everything by value:
+// inside an OpenMP-outlined body GCC reloads shared pointers from memory in every iteration and gives
+// up vectorising; here all inputs are locals, so the `omp simd` reductions become vector code.
+struct DensitySum {
+    float rho;
+    int count;
+};
+
+template <class K>
+DensitySum densityRange(const K k, const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                        const float* __restrict m, std::size_t jb, std::size_t je, float xi, float yi, float zi, float s2) {
+    float rho = 0.0f;
+    int count = 0;
+#pragma omp simd reduction(+ : rho, count)
+    for (std::size_t j = jb; j < je; ++j) {
+        const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const bool in = r2 < s2;
+        rho += in ? m[j] * k.density(r2) : 0.0f;
+        count += in ? 1 : 0;
+    }
+    return {rho, count};
+}
+
+struct Vec3Sum {
+    float x, y, z;
+    int flagged;
+};
+
+/// sum_j -m_j (q_i + q_j) dW/dr x_ij / r over j with eps2 < r^2 < s2; `flagged` counts coincident j != i.
+template <class K>
+Vec3Sum pressureRange(const K k, const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                      const float* __restrict m, const float* __restrict q, std::size_t jb, std::size_t je, std::size_t i,
+                      float xi, float yi, float zi, float qi, float s2, float eps2) {
+    float ax = 0.0f, ay = 0.0f, az = 0.0f;
+    int coincident = 0;
+#pragma omp simd reduction(+ : ax, ay, az, coincident)
+    for (std::size_t j = jb; j < je; ++j) {
+        const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const bool in = r2 < s2 && r2 > eps2;
+        const float r = std::sqrt(r2);
+        const float f = in ? -m[j] * (qi + q[j]) * k.gradient(r) / r : 0.0f;
+        ax += f * dx;
+        ay += f * dy;
+        az += f * dz;
+        coincident += (r2 <= eps2 && j != i) ? 1 : 0;
+    }
+    return {ax, ay, az, coincident};
+}
+
+/// sum_j V_j L(r_ij) (v_j - v_i) over j with r^2 < s2 (the self term is zero).
+template <class K>
+Vec3Sum viscosityRange(const K k, const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                       const float* __restrict vx, const float* __restrict vy, const float* __restrict vz,
+                       const float* __restrict vol, std::size_t jb, std::size_t je, float xi, float yi, float zi,
+                       float ui, float vi, float wi, float s2) {
+    float lx = 0.0f, ly = 0.0f, lz = 0.0f;
+#pragma omp simd reduction(+ : lx, ly, lz)
+    for (std::size_t j = jb; j < je; ++j) {
+        const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const float w = r2 < s2 ? vol[j] * k.viscLap(std::sqrt(r2)) : 0.0f;
+        lx += w * (vx[j] - ui);
+        ly += w * (vy[j] - vi);
+        lz += w * (vz[j] - wi);
+    }
+    return {lx, ly, lz, 0};
+}
+
+}  // namespace
+
+double latticeKernelSum(KernelKind kernel, float h, float spacing) {
+    double sum = 0.0;
+    withKernel(kernel, h, [&](const auto& k) {
+        const float support = k.support();
+        const int n = static_cast<int>(std::ceil(support / spacing)) + 1;
+        for (int z = -n; z <= n; ++z)
+            for (int y = -n; y <= n; ++y)
+                for (int x = -n; x <= n; ++x) {
+                    const double r = spacing * std::sqrt(static_cast<double>(x * x + y * y + z * z));
+                    if (r < support) sum += k.density(static_cast<float>(r * r));
+                }
+    });
+    return sum;
+}
+
+Solver::Solver(SolverSetup setup)
+    : params_(setup.params), domain_(setup.domain), effects_(std::move(setup.effects)) {
+    stages_ = stagesFor(effects_);
+    for (Stage s : stages_) runs_[static_cast<std::size_t>(s)] = true;
+
+    const std::size_t n = setup.positions.size();
+    state_.position = std::move(setup.positions);
+    state_.velocity = std::move(setup.velocities);
+    state_.velocity.resize(n, glm::vec3(0.0f));
+    state_.acceleration.assign(n, glm::vec3(0.0f));
+    state_.id.resize(n);
+    std::iota(state_.id.begin(), state_.id.end(), 0u);
+    // Allocate only what the stages that run need.
+    if (runs(Stage::Density)) {
+        state_.density.assign(n, params_.rho0);
+        state_.neighbors.assign(n, 0);
+    }
+    if (runs(Stage::Pressure)) {
+        state_.pressure.assign(n, 0.0f);
+        pOverRho2_.assign(n, 0.0f);
+    }
+    if (runs(Stage::Viscosity)) volume_.assign(n, 0.0f);
+    configureGeometry();
+}
+
+bool Solver::has(Effect e) const { return std::find(effects_.begin(), effects_.end(), e) != effects_.end(); }
+
+void Solver::configureGeometry() {
+    support_ = kernelSupport(params_.kernel, params_.h);
+    particleMass_ = static_cast<float>(params_.rho0 / latticeKernelSum(params_.kernel, params_.h, params_.spacing));
+    state_.mass.assign(state_.size(), particleMass_);
+    if (runs(Stage::Neighbors)) {
+        grid_ = SpatialHash(domain_.min, domain_.max, support_);
+        if (params_.boundary == BoundaryMethod::Particles)
+            boundary_ = std::make_unique<BoundaryParticles>(makeBoxBoundary(
+                domain_, params_.spacing, params_.boundaryLayers, params_.kernel, params_.h, params_.rho0));
+        else
+            boundary_.reset();
+    }
+}
+
+void Solver::setParams(const SolverParams& p) {
+    const bool geometry = p.h != params_.h || p.kernel != params_.kernel || p.boundary != params_.boundary ||
+                          p.boundaryLayers != params_.boundaryLayers || p.rho0 != params_.rho0;
+    const float spacing = params_.spacing;
+    params_ = p;
+    params_.spacing = spacing;
+    if (geometry) configureGeometry();
+}
+
+double Solver::stepMs() const { return std::accumulate(stageMs_.begin(), stageMs_.end(), 0.0); }
+
+void Solver::resetTimers() {
+    stageMs_.fill(0.0);
+    timedSteps_ = 0;
+}
+
+int Solver::advance(double seconds) {
+    if (seconds <= 0.0) return 0;
+    // 1e-9 keeps a frame that is an exact multiple of dt from taking an extra step to rounding.
+    const int steps = std::max(1, static_cast<int>(std::ceil(seconds / params_.dt - 1e-9)));
+    const float dt = static_cast<float>(seconds / steps);
+    for (int k = 0; k < steps; ++k) runStages(dt);
+    time_ += seconds;  // exactly: frame k ends at k / fps, whatever rounding the float steps had
+    return steps;
+}
+
+void Solver::step(float dt) {
+    runStages(dt);
+    time_ += dt;
+}
+
+void Solver::runStages(float dt) {
+    std::fill(state_.acceleration.begin(), state_.acceleration.end(), glm::vec3(0.0f));
+    for (Stage s : stages_) {
+        ScopedTimer timer(stageMs_[static_cast<std::size_t>(s)]);
+        switch (s) {
+            case Stage::Neighbors: sortByCell(); break;
+            case Stage::Density: withKernel(params_.kernel, params_.h, [&](const auto& k) { densityPass(k); }); break;
+            case Stage::Pressure: withKernel(params_.kernel, params_.h, [&](const auto& k) { pressurePass(k); }); break;
+            case Stage::Viscosity: withKernel(params_.kernel, params_.h, [&](const auto& k) { viscosityPass(k); }); break;
+            case Stage::Gravity: {
+                const glm::vec3 g = params_.gravity;
+                for (glm::vec3& a : state_.acceleration) a += g;
+                break;
+            }
+            case Stage::Integrate: integrate(dt); break;
+            case Stage::Boundary: clampToDomain(); break;
+        }
+    }
+    ++steps_;
+    ++timedSteps_;
+}
+
+void Solver::prime() {
+    if (!runs(Stage::Density)) return;
+    sortByCell();
+    withKernel(params_.kernel, params_.h, [&](const auto& k) { densityPass(k); });
+}
+
+void Solver::sortByCell() {
+    grid_.build(state_.position);
+    const auto& order = grid_.order();
+    permute(state_.position, order, scratchV_);
+    permute(state_.velocity, order, scratchV_);
+    permute(state_.mass, order, scratchF_);
+    permute(state_.id, order, scratchU32_);
+
+    // density, pressure and accelerations are recomputed after the sort within this step
+}
+
+// The neighbour loops below run over the nine contiguous candidate ranges of a particle's 3x3x3 cell
+// block, on SoA copies of the sorted positions (and velocities), as `omp simd` reductions: masked and
+// branch-free, so they vectorise without -ffast-math. A particle's sums still have one fixed order for
+// a given build, whatever the thread count.
+
+template <class K>
+void Solver::densityPass(const K& k) {
+    const std::size_t n = state_.size();
+    const float s2 = support_ * support_;
+    const float* px = grid_.sortedX().data();
+    const float* py = grid_.sortedY().data();
+    const float* pz = grid_.sortedZ().data();
+    const float* m = state_.mass.data();
+    const BoundaryParticles* wall = boundary_.get();
+    const bool eos = runs(Stage::Pressure);
+    const bool visc = runs(Stage::Viscosity);
+    const SolverParams p = params_;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        const float xi = px[i], yi = py[i], zi = pz[i];
+        float rho = 0.0f;
+        int count = 0;
+        std::uint32_t rb[9], re[9];
+        const int nr = grid_.candidateRanges(grid_.cellOfSorted(i), {xi, yi, zi}, support_, rb, re);
+        for (int r = 0; r < nr; ++r) {
+            const DensitySum d = densityRange(k, px, py, pz, m, rb[r], re[r], xi, yi, zi, s2);
+            rho += d.rho;
+            count += d.count;
+        }
+        if (wall) {
+            const glm::vec3* xb = wall->position.data();
+            const float* psi = wall->psi.data();
+            wall->grid.forEachCandidateRange(wall->grid.cellOf({xi, yi, zi}), {xi, yi, zi}, support_, [&](std::uint32_t b, std::uint32_t e) {
+                for (std::uint32_t j = b; j < e; ++j) {
+                    const float dx = xi - xb[j].x, dy = yi - xb[j].y, dz = zi - xb[j].z;
+                    const float r2 = dx * dx + dy * dy + dz * dz;
+                    if (r2 < s2) {
+                        rho += psi[j] * k.density(r2);
+                        ++count;
+                    }
+                }
+            });
+        }
+        state_.density[i] = rho;
+        state_.neighbors[i] = static_cast<std::uint16_t>(std::clamp(count - 1, 0, 65535));
+        if (eos) {
+            const float ratio = rho / p.rho0;
+            float pr = p.eos == Eos::Tait ? p.B * (std::pow(ratio, p.gamma) - 1.0f) : p.B * (ratio - 1.0f);
+            if (p.clampNegativePressure) pr = std::max(pr, 0.0f);
+            state_.pressure[i] = pr;
+            pOverRho2_[i] = pr / (rho * rho);
+        }
+        if (visc) volume_[i] = m[i] / rho;
+    }
+}
+
+template <class K>
+void Solver::pressurePass(const K& k) {
+    const std::size_t n = state_.size();
+    const float s2 = support_ * support_;
+    const float eps2 = (kCoincident * params_.h) * (kCoincident * params_.h);
+    const float* px = grid_.sortedX().data();
+    const float* py = grid_.sortedY().data();
+    const float* pz = grid_.sortedZ().data();
+    const float* m = state_.mass.data();
+    const float* q = pOverRho2_.data();
+    const std::uint32_t* id = state_.id.data();
+    const BoundaryParticles* wall = boundary_.get();
+    const float rho0 = params_.rho0;
+    const glm::vec3 axis(0.57735027f);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        const float xi = px[i], yi = py[i], zi = pz[i];
+        const float qi = q[i];
+        float ax = 0.0f, ay = 0.0f, az = 0.0f;
+        int coincident = 0;
+        std::uint32_t rb[9], re[9];
+        const int nr = grid_.candidateRanges(grid_.cellOfSorted(i), {xi, yi, zi}, support_, rb, re);
+        for (int r = 0; r < nr; ++r) {
+            const Vec3Sum d = pressureRange(k, px, py, pz, m, q, rb[r], re[r], i, xi, yi, zi, qi, s2, eps2);
+            ax += d.x;
+            ay += d.y;
+            az += d.z;
+            coincident += d.flagged;
+        }
+        if (coincident > 0) {
+            // Rare: the direction x_ij / r is meaningless, so push along a fixed axis with a sign set by
+            // the ids. F_ij = -F_ji still holds and the force is finite.
+            grid_.forEachCandidateRange(grid_.cellOfSorted(i), {xi, yi, zi}, support_, [&](std::uint32_t b, std::uint32_t e) {
+                for (std::uint32_t j = b; j < e; ++j) {
+                    const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+                    if (dx * dx + dy * dy + dz * dz > eps2 || j == i) continue;
+                    const float f = -m[j] * (qi + q[j]) * k.gradient(0.0f) * (id[i] < id[j] ? 1.0f : -1.0f);
+                    ax += f * axis.x;
+                    ay += f * axis.y;
+                    az += f * axis.z;
+                }
+            });
+        }
+        if (wall) {
+            // Pressure mirroring (Akinci et al. 2012; Band et al. 2018, "Pressure boundaries for implicit
+            // incremental SPH"): the wall sample takes the fluid particle's own pressure; only the push
+            // is kept, so negative pressure can never pull fluid into a wall.
+            const float pi = state_.pressure[i];
+            const float rhoi = state_.density[i];
+            const float qw = std::max(pi, 0.0f) * (1.0f / (rhoi * rhoi) + 1.0f / (rho0 * rho0));
+            const glm::vec3* xb = wall->position.data();
+            const float* psi = wall->psi.data();
+            wall->grid.forEachCandidateRange(wall->grid.cellOf({xi, yi, zi}), {xi, yi, zi}, support_, [&](std::uint32_t b, std::uint32_t e) {
+                for (std::uint32_t j = b; j < e; ++j) {
+                    const float dx = xi - xb[j].x, dy = yi - xb[j].y, dz = zi - xb[j].z;
+                    const float r2 = dx * dx + dy * dy + dz * dz;
+                    if (r2 >= s2 || r2 <= eps2) continue;
+                    const float r = std::sqrt(r2);
+                    const float f = -psi[j] * qw * k.gradient(r) / r;
+                    ax += f * dx;
+                    ay += f * dy;
+                    az += f * dz;
+                }
+            });
+        }
+        state_.acceleration[i] += glm::vec3(ax, ay, az);
+    }
+}
+
+template <class K>
+void Solver::viscosityPass(const K& k) {
+    const std::size_t n = state_.size();
+    const float s2 = support_ * support_;
+    const float* px = grid_.sortedX().data();
+    const float* py = grid_.sortedY().data();
+    const float* pz = grid_.sortedZ().data();
+    svx_.resize(n);
+    svy_.resize(n);
+    svz_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        svx_[i] = state_.velocity[i].x;
+        svy_[i] = state_.velocity[i].y;
+        svz_[i] = state_.velocity[i].z;
+    }
+    const float* vx = svx_.data();
+    const float* vy = svy_.data();
+    const float* vz = svz_.data();
+    const float* vol = volume_.data();
+    const float mu = params_.mu;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        const float xi = px[i], yi = py[i], zi = pz[i];
+        const float ui = vx[i], vi = vy[i], wi = vz[i];
+        float lx = 0.0f, ly = 0.0f, lz = 0.0f;
+        std::uint32_t rb[9], re[9];
+        const int nr = grid_.candidateRanges(grid_.cellOfSorted(i), {xi, yi, zi}, support_, rb, re);
+        for (int r = 0; r < nr; ++r) {
+            const Vec3Sum d = viscosityRange(k, px, py, pz, vx, vy, vz, vol, rb[r], re[r], xi, yi, zi, ui, vi, wi, s2);
+            lx += d.x;
+            ly += d.y;
+            lz += d.z;
+        }
+        // a_i = mu / rho_i * lap v: m_i a_i = mu V_i V_j (v_j - v_i) L is antisymmetric in i, j.
+        state_.acceleration[i] += (mu / state_.density[i]) * glm::vec3(lx, ly, lz);
+    }
+}
+
+void Solver::integrate(float dt) {
+    const std::size_t n = state_.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        state_.velocity[i] += state_.acceleration[i] * dt;
+        state_.position[i] += state_.velocity[i] * dt;
+    }
+}
+
+void Solver::clampToDomain() {
+    const std::size_t n = state_.size();
+    const float e = params_.restitution;
+    const glm::vec3 lo = domain_.min;
+    const glm::vec3 hi = domain_.max;
+    std::uint64_t clamps = 0;
+#pragma omp parallel for schedule(static) reduction(+ : clamps)
+    for (std::size_t i = 0; i < n; ++i) {
+        glm::vec3& x = state_.position[i];
+        glm::vec3& v = state_.velocity[i];
+        for (int a = 0; a < 3; ++a) {
+            if (!(x[a] >= lo[a])) {  // also catches NaN, which is put on the wall at rest
+                x[a] = lo[a];
+                v[a] = v[a] < 0.0f ? -e * v[a] : (std::isfinite(v[a]) ? v[a] : 0.0f);
+                ++clamps;
+            } else if (x[a] > hi[a]) {
+                x[a] = hi[a];
+                if (v[a] > 0.0f) v[a] = -e * v[a];
+                ++clamps;
+            }
+        }
+    }
+    clamps_ += clamps;
+}
+
+}  // namespace sph

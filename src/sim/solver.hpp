@@ -1,0 +1,136 @@
+#pragma once
+// The weakly compressible SPH solver (WCSPH: Monaghan 1994, "Simulating free surface flows with SPH";
+// Becker & Teschner 2007, "Weakly compressible SPH for free surface flows").
+//
+// Design. A step runs the scene's resolved stage list and nothing else, in this order:
+//   neighbors  rebuild the cell grid (counting sort) and reorder the particle arrays by cell,
+//   density    rho_i = sum_j m_j W_ij (+ wall particles' Psi_b W_ib), then the EOS,
+//   pressure   a_i -= sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W_ij  (symmetric: momentum-conserving),
+//   viscosity  a_i += mu/rho_i sum_j V_j (v_j - v_i) L(r_ij)            (symmetric in i, j),
+//   gravity    a_i += g,
+//   integrate  symplectic Euler: v += a dt, then x += v dt,
+//   boundary   clamp into the domain box (the lecture's), the last line of defence with wall particles.
+// A stage's arrays are allocated only when the stage is in the list. Each particle's sums are taken by
+// one thread over a fixed neighbour order, so results are bit-identical for any thread count.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "sim/boundary_particles.hpp"
+#include "sim/effects.hpp"
+#include "sim/solver_params.hpp"
+#include "sim/spatial_hash.hpp"
+
+namespace sph {
+
+/// Fluid particle state, structure of arrays. The arrays are reordered by cell every step; `id` is
+/// each particle's index in the initial order (exports use it to keep a stable order).
+struct ParticleState {
+    std::vector<std::uint32_t> id;
+    std::vector<float> mass;              ///< kg
+    std::vector<glm::vec3> position;      ///< m
+    std::vector<glm::vec3> velocity;      ///< m/s
+    std::vector<glm::vec3> acceleration;  ///< m/s^2, of the last step
+    std::vector<float> density;           ///< kg/m^3; empty unless the density stage runs
+    std::vector<float> pressure;          ///< Pa; empty unless the pressure stage runs
+    std::vector<std::uint16_t> neighbors; ///< neighbours within the support, self excluded; with density
+    [[nodiscard]] std::size_t size() const { return position.size(); }
+};
+
+/// What the solver is built from. `positions` and `velocities` are the fluid particles' initial state.
+struct SolverSetup {
+    SolverParams params;
+    Box domain;
+    std::vector<Effect> effects;
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> velocities;
+};
+
+class Solver {
+public:
+    explicit Solver(SolverSetup setup);
+
+    /// Advances exactly `seconds` of simulated time in the fewest equal steps no longer than params().dt.
+    /// Returns the number of steps taken.
+    int advance(double seconds);
+    /// One step of length dt (seconds).
+    void step(float dt);
+    /// Computes density and pressure of the current positions without moving anything (for the
+    /// stats and exports of frame 0). Not counted in the stage timers.
+    void prime();
+
+    [[nodiscard]] const ParticleState& state() const { return state_; }
+    [[nodiscard]] const SolverParams& params() const { return params_; }
+    [[nodiscard]] const Box& domain() const { return domain_; }
+    [[nodiscard]] const std::vector<Stage>& stages() const { return stages_; }
+    [[nodiscard]] const std::vector<Effect>& effects() const { return effects_; }
+    [[nodiscard]] bool runs(Stage s) const { return runs_[static_cast<std::size_t>(s)]; }
+    [[nodiscard]] bool has(Effect e) const;
+    /// Wall particles, or nullptr with the clamp boundary.
+    [[nodiscard]] const BoundaryParticles* boundary() const { return boundary_.get(); }
+    [[nodiscard]] float support() const { return support_; }
+    /// Mass given to each fluid particle: rho0 over the kernel sum of an infinite lattice at the
+    /// spacing, so that the initial lattice is exactly at rest density (no start-up pressure jolt).
+    [[nodiscard]] float particleMass() const { return particleMass_; }
+
+    /// Simulated time, s.
+    [[nodiscard]] double time() const { return time_; }
+    [[nodiscard]] std::uint64_t stepCount() const { return steps_; }
+    /// Particle-wall clamp events since the start (each clamped coordinate counts once).
+    [[nodiscard]] std::uint64_t clampCount() const { return clamps_; }
+
+    /// Wall-clock time per stage, ms, summed since the last resetTimers(), and the steps in that window.
+    [[nodiscard]] double stageMs(Stage s) const { return stageMs_[static_cast<std::size_t>(s)]; }
+    [[nodiscard]] double stepMs() const;
+    [[nodiscard]] int timedSteps() const { return timedSteps_; }
+    void resetTimers();
+
+    /// Changes parameters between steps. h, kernel or the boundary settings rebuild the grid, the wall
+    /// particles and the particle mass; B, gamma, rho0, mu, dt, gravity and restitution take effect at the
+    /// next step. Spacing is fixed by the particle set (a new spacing needs a new Solver).
+    void setParams(const SolverParams& p);
+
+private:
+    void runStages(float dt);
+    void configureGeometry();
+    void sortByCell();
+    template <class K> void densityPass(const K& k);
+    template <class K> void pressurePass(const K& k);
+    template <class K> void viscosityPass(const K& k);
+    void integrate(float dt);
+    void clampToDomain();
+
+    SolverParams params_;
+    Box domain_;
+    std::vector<Effect> effects_;
+    std::vector<Stage> stages_;
+    std::array<bool, kStageCount> runs_{};
+    ParticleState state_;
+    std::vector<float> pOverRho2_;  // p_i / rho_i^2, with the pressure stage
+    std::vector<float> volume_;     // m_i / rho_i, with the viscosity stage
+    SpatialHash grid_;
+    std::unique_ptr<BoundaryParticles> boundary_;
+    float support_ = 0.0f;
+    float particleMass_ = 0.0f;
+    double time_ = 0.0;
+    std::uint64_t steps_ = 0;
+    std::uint64_t clamps_ = 0;
+    std::array<double, kStageCount> stageMs_{};
+    int timedSteps_ = 0;
+    // SoA copy of the sorted velocities for the vectorised viscosity loop (positions: grid_.sorted*)
+    std::vector<float> svx_, svy_, svz_;
+    // scratch for reordering by cell
+    std::vector<std::uint32_t> scratchU32_;
+    std::vector<float> scratchF_;
+    std::vector<glm::vec3> scratchV_;
+};
+
+/// Kernel sum sum_j W(|x_j|) over an infinite cubic lattice of the given spacing (1/m^3).
+[[nodiscard]] double latticeKernelSum(KernelKind kernel, float h, float spacing);
+
+}  // namespace sph

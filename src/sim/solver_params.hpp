@@ -1,0 +1,56 @@
+#pragma once
+// The physical and numerical parameters of a simulation, in SI units, with the lecture's defaults.
+
+#include <string_view>
+
+#include <glm/vec3.hpp>
+
+#include "sim/kernels.hpp"
+
+namespace sph {
+
+/// Equation of state.
+enum class Eos {
+    Tait,      ///< Cole/Tait: p = B ((rho/rho0)^gamma - 1)  (Monaghan 1994, "Simulating free surface flows with SPH")
+    IdealGas,  ///< p = k (rho - rho0) with k = B / rho0, the lecture's "ideal gas" form
+};
+
+/// How the domain walls act on the fluid.
+enum class BoundaryMethod {
+    Clamp,      ///< the lecture's: positions clamped into the box, normal velocity reflected with restitution
+    Particles,  ///< Akinci et al. 2012, "Versatile rigid-fluid coupling for incompressible SPH": wall samples
+};
+
+[[nodiscard]] std::string_view eosName(Eos e);
+[[nodiscard]] std::string_view boundaryName(BoundaryMethod b);
+
+/// An axis-aligned box, metres.
+struct Box {
+    glm::vec3 min{-0.5f, -0.5f, 0.0f};
+    glm::vec3 max{0.5f, 0.5f, 1.0f};
+    [[nodiscard]] bool contains(glm::vec3 p) const {
+        return p.x >= min.x && p.y >= min.y && p.z >= min.z && p.x <= max.x && p.y <= max.y && p.z <= max.z;
+    }
+};
+
+struct SolverParams {
+    float h = 0.055f;        ///< smoothing length, m
+    float B = 3.0f;          ///< EOS stiffness, Pa
+    float gamma = 7.0f;      ///< Tait exponent (dimensionless)
+    float rho0 = 1000.0f;    ///< rest density, kg/m^3
+    float mu = 3.5f;         ///< dynamic viscosity, Pa s
+    float dt = 0.001f;       ///< largest time step, s (a frame is split into equal steps no larger)
+    KernelKind kernel = KernelKind::CubicSpline;
+    Eos eos = Eos::Tait;
+    bool clampNegativePressure = true;  ///< p = max(p, 0): the usual remedy for tensile clumping
+    glm::vec3 gravity{0.0f, 0.0f, -9.81f};  ///< m/s^2
+    BoundaryMethod boundary = BoundaryMethod::Clamp;
+    float restitution = 0.0f;  ///< fraction of normal speed kept when a particle is clamped at a wall
+    int boundaryLayers = 1;    ///< layers of wall particles (boundary = particles)
+    float spacing = 0.018f;    ///< initial particle spacing, m (sets the mass and the wall sampling)
+};
+
+/// Speed of sound of the EOS, m/s: c = sqrt(dp/drho at rho0) = sqrt(gamma B / rho0) for Tait.
+[[nodiscard]] float soundSpeed(const SolverParams& p);
+
+}  // namespace sph

@@ -1,0 +1,98 @@
+#include "sim/spatial_hash.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+namespace {
+int cellsAlong(float extent, float cellSize) {
+    return std::max(1, static_cast<int>(std::ceil(extent / cellSize)));
+}
+}  // namespace
+
+std::size_t gridCellCount(glm::vec3 domainMin, glm::vec3 domainMax, float cellSize) {
+    const glm::vec3 ext = domainMax - domainMin;
+    return static_cast<std::size_t>(cellsAlong(ext.x, cellSize)) * static_cast<std::size_t>(cellsAlong(ext.y, cellSize)) *
+           static_cast<std::size_t>(cellsAlong(ext.z, cellSize));
+}
+
+SpatialHash::SpatialHash(glm::vec3 domainMin, glm::vec3 domainMax, float cellSize)
+    : min_(domainMin), cellSize_(cellSize), invCell_(1.0f / cellSize) {
+    const glm::vec3 ext = domainMax - domainMin;
+    nx_ = cellsAlong(ext.x, cellSize);
+    ny_ = cellsAlong(ext.y, cellSize);
+    nz_ = cellsAlong(ext.z, cellSize);
+    cellStart_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) * static_cast<std::size_t>(nz_) + 1, 0);
+}
+
+std::uint32_t SpatialHash::cellOf(glm::vec3 p) const {
+    const glm::vec3 c = (p - min_) * invCell_;
+    // NaN compares false everywhere and ends up in cell 0: a broken particle cannot index out of range.
+    const auto clampAxis = [](float v, int n) {
+        const int i = v > 0.0f ? static_cast<int>(std::min(v, static_cast<float>(n - 1))) : 0;
+        return std::min(i, n - 1);
+    };
+    const int ix = clampAxis(c.x, nx_);
+    const int iy = clampAxis(c.y, ny_);
+    const int iz = clampAxis(c.z, nz_);
+    return static_cast<std::uint32_t>(ix + nx_ * (iy + ny_ * iz));
+}
+
+void SpatialHash::build(std::span<const glm::vec3> positions) {
+    const std::size_t n = positions.size();
+    const std::size_t cells = cellCount();
+    unsortedCell_.resize(n);
+    sortedCell_.resize(n);
+    order_.resize(n);
+
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) unsortedCell_[i] = cellOf(positions[i]);
+
+    // Counting sort: histogram, exclusive prefix sum, stable scatter. Serial and therefore
+    // deterministic; it is a small share of a step (measured in sphbench).
+    std::fill(cellStart_.begin(), cellStart_.end(), 0u);
+    for (std::size_t i = 0; i < n; ++i) ++cellStart_[unsortedCell_[i] + 1];
+    for (std::size_t c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
+    // Scatter using a running cursor per cell (cellStart_ shifted by one), then restore.
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t c = unsortedCell_[i];
+        const std::uint32_t k = cellStart_[c]++;
+        order_[k] = static_cast<std::uint32_t>(i);
+        sortedCell_[k] = c;
+    }
+    for (std::size_t c = cells; c > 0; --c) cellStart_[c] = cellStart_[c - 1];
+    cellStart_[0] = 0;
+
+    // Order each cell by x (ties by index: a total order, so deterministic). Insertion sort, because
+    // the stable counting sort keeps last step's order, which was x-sorted: nearly sorted input.
+#pragma omp parallel for schedule(static)
+    for (std::size_t c = 0; c < cells; ++c) {
+        const std::uint32_t b = cellStart_[c], e = cellStart_[c + 1];
+        for (std::uint32_t k = b + 1; k < e; ++k) {
+            const std::uint32_t idx = order_[k];
+            const float x = positions[idx].x;
+            std::uint32_t m = k;
+            while (m > b) {
+                const std::uint32_t prev = order_[m - 1];
+                const float px = positions[prev].x;
+                if (px < x || (px == x && prev < idx) || !(px == px)) break;
+                order_[m] = prev;
+                --m;
+            }
+            order_[m] = idx;
+        }
+    }
+    sx_.resize(n);
+    sy_.resize(n);
+    sz_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+        const glm::vec3 p = positions[order_[k]];
+        sx_[k] = p.x;
+        sy_[k] = p.y;
+        sz_[k] = p.z;
+    }
+}
+
+}  // namespace sph
