@@ -22,6 +22,9 @@ find_package(CLI11 REQUIRED)          # libcli11-dev: command line
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SPHDEMO_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-march=native)
+  # 256-bit vectors: the neighbour loops run over rows of ~20-300 candidates, where AVX-512's wider
+  # masked tails cost more than they gain (measured: hydrostatic 8.3 -> 5.7 ms/step, lecture 155 -> 192).
+  add_compile_options(-mprefer-vector-width=256)
 endif()
 # sqrt without errno lets the neighbour loops vectorise; no other fast-math (NaN checks must work).
 add_compile_options($<$<CONFIG:Release>:-fno-math-errno>)

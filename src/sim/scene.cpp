@@ -1,5 +1,7 @@
 #include "sim/scene.hpp"
 
+#include "sim/boundary_particles.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -320,9 +322,13 @@ Scene buildScene(toml::table& root, const std::string& label, const std::string&
         p.eos = r.choice(*t, "solver", "eos", "tait", {"tait", "ideal_gas"}) == "tait" ? Eos::Tait : Eos::IdealGas;
         p.clampNegativePressure = r.boolean(*t, "solver", "clamp_negative_pressure", p.clampNegativePressure);
         p.gravity = r.vec3(*t, "solver", "gravity", p.gravity, 1e3f);
+    }
+    {
+        const toml::table* t = root.get_as<toml::table>("solver");
+        const toml::node* at = t && t->get("h") ? t->get("h") : static_cast<const toml::node*>(t);
         const float ratio = kernelSupport(p.kernel, p.h) / p.spacing;
         if (!(ratio >= 1.2f && ratio <= 12.0f))
-            r.fail(t->get("h") ? t->get("h") : t, "solver.h",
+            r.fail(at, "solver.h",
                    "kernel support " + fmt(kernelSupport(p.kernel, p.h)) + " m (" + std::string(kernelName(p.kernel)) +
                        ", h = " + fmt(p.h) + ") is " + fmt(ratio) +
                        " particle spacings; allowed: 1.2 .. 12 spacings (spacing = " + fmt(p.spacing) + " m)");
@@ -333,7 +339,7 @@ Scene buildScene(toml::table& root, const std::string& label, const std::string&
         r.checkKeys(*t, "boundary", "boundary");
         p.boundary = r.choice(*t, "boundary", "method", "clamp", {"clamp", "particles"}) == "clamp" ? BoundaryMethod::Clamp : BoundaryMethod::Particles;
         p.restitution = static_cast<float>(r.number(*t, "boundary", "restitution", p.restitution, 0.0, 1.0, ""));
-        p.boundaryLayers = static_cast<int>(r.integer(*t, "boundary", "layers", p.boundaryLayers, 1, 6));
+        p.boundaryLayers = static_cast<int>(r.integer(*t, "boundary", "layers", p.boundaryLayers, 0, 8));
     }
 
     // camera
@@ -446,7 +452,9 @@ std::string Scene::describe() const {
     o << "gravity     " << fmt(p.gravity) << " m/s^2\n";
     o << "time step   dt <= " << fmt(p.dt) << " s; CFL hint 0.25 h / c = " << fmt(0.25 * p.h / c) << " s\n";
     o << "boundary    " << boundaryName(p.boundary);
-    if (p.boundary == BoundaryMethod::Particles) o << ", " << p.boundaryLayers << " layer(s) of wall particles";
+    if (p.boundary == BoundaryMethod::Particles)
+        o << ", " << (p.boundaryLayers > 0 ? p.boundaryLayers : defaultWallLayers(p.kernel, p.h, p.spacing)) << " sheet(s) of wall particles"
+          << (p.boundaryLayers > 0 ? "" : " (auto: covers the support)");
     o << ", restitution " << fmt(p.restitution) << "\n";
     o << "camera      eye " << fmt(camera.eye) << ", target " << fmt(camera.target) << ", up " << fmt(camera.up)
       << ", fov " << fmt(camera.fovDeg) << " deg\n";

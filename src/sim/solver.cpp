@@ -104,6 +104,26 @@ Vec3Sum pressureRange(const K k, const float* __restrict px, const float* __rest
     return {ax, ay, az, coincident};
 }
 
+/// Wall push: sum_b -Psi_b (q_i + q_b) dW/dr x_ib / r over wall samples b with eps2 < r^2 < s2.
+template <class K>
+Vec3Sum wallPressureRange(const K k, const float* __restrict wx, const float* __restrict wy, const float* __restrict wz,
+                          const float* __restrict psi, const float* __restrict qb, std::size_t jb, std::size_t je,
+                          float xi, float yi, float zi, float qi, float s2, float eps2) {
+    float ax = 0.0f, ay = 0.0f, az = 0.0f;
+#pragma omp simd reduction(+ : ax, ay, az)
+    for (std::size_t j = jb; j < je; ++j) {
+        const float dx = xi - wx[j], dy = yi - wy[j], dz = zi - wz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const bool in = r2 < s2 && r2 > eps2;
+        const float r = std::sqrt(r2);
+        const float f = in ? -psi[j] * (qi + qb[j]) * k.gradient(r) / r : 0.0f;
+        ax += f * dx;
+        ay += f * dy;
+        az += f * dz;
+    }
+    return {ax, ay, az, 0};
+}
+
 /// sum_j V_j L(r_ij) (v_j - v_i) over j with r^2 < s2 (the self term is zero).
 template <class K>
 Vec3Sum viscosityRange(const K k, const float* __restrict px, const float* __restrict py, const float* __restrict pz,
@@ -175,7 +195,8 @@ void Solver::configureGeometry() {
         grid_ = SpatialHash(domain_.min, domain_.max, support_);
         if (params_.boundary == BoundaryMethod::Particles)
             boundary_ = std::make_unique<BoundaryParticles>(makeBoxBoundary(
-                domain_, params_.spacing, params_.boundaryLayers, params_.kernel, params_.h, params_.rho0));
+                domain_, params_.spacing,
+                params_.boundaryLayers > 0 ? params_.boundaryLayers : defaultWallLayers(params_.kernel, params_.h, params_.spacing), params_.kernel, params_.h, params_.rho0));
         else
             boundary_.reset();
     }
@@ -247,6 +268,14 @@ void Solver::sortByCell() {
     permute(state_.velocity, order, scratchV_);
     permute(state_.mass, order, scratchF_);
     permute(state_.id, order, scratchU32_);
+    fluidRanges_.buildSelf(grid_, support_);
+    if (boundary_) {
+        wallRanges_.buildCross(boundary_->grid, grid_.sortedX().data(), grid_.sortedY().data(), grid_.sortedZ().data(),
+                               state_.size(), support_);
+        if (runs(Stage::Pressure))
+            wallFluidRanges_.buildCross(grid_, boundary_->grid.sortedX().data(), boundary_->grid.sortedY().data(),
+                                        boundary_->grid.sortedZ().data(), boundary_->position.size(), support_);
+    }
 
     // density, pressure and accelerations are recomputed after the sort within this step
 }
@@ -265,6 +294,10 @@ void Solver::densityPass(const K& k) {
     const float* pz = grid_.sortedZ().data();
     const float* m = state_.mass.data();
     const BoundaryParticles* wall = boundary_.get();
+    const float* wx = wall ? wall->grid.sortedX().data() : nullptr;
+    const float* wy = wall ? wall->grid.sortedY().data() : nullptr;
+    const float* wz = wall ? wall->grid.sortedZ().data() : nullptr;
+    const float* psi = wall ? wall->psi.data() : nullptr;
     const bool eos = runs(Stage::Pressure);
     const bool visc = runs(Stage::Viscosity);
     const SolverParams p = params_;
@@ -273,26 +306,18 @@ void Solver::densityPass(const K& k) {
         const float xi = px[i], yi = py[i], zi = pz[i];
         float rho = 0.0f;
         int count = 0;
-        std::uint32_t rb[9], re[9];
-        const int nr = grid_.candidateRanges(grid_.cellOfSorted(i), {xi, yi, zi}, support_, rb, re);
-        for (int r = 0; r < nr; ++r) {
-            const DensitySum d = densityRange(k, px, py, pz, m, rb[r], re[r], xi, yi, zi, s2);
+        for (int r = 0; r < fluidRanges_.count(i); ++r) {
+            const DensitySum d = densityRange(k, px, py, pz, m, fluidRanges_.begin(i)[r], fluidRanges_.end(i)[r], xi, yi, zi, s2);
             rho += d.rho;
             count += d.count;
         }
         if (wall) {
-            const glm::vec3* xb = wall->position.data();
-            const float* psi = wall->psi.data();
-            wall->grid.forEachCandidateRange(wall->grid.cellOf({xi, yi, zi}), {xi, yi, zi}, support_, [&](std::uint32_t b, std::uint32_t e) {
-                for (std::uint32_t j = b; j < e; ++j) {
-                    const float dx = xi - xb[j].x, dy = yi - xb[j].y, dz = zi - xb[j].z;
-                    const float r2 = dx * dx + dy * dy + dz * dz;
-                    if (r2 < s2) {
-                        rho += psi[j] * k.density(r2);
-                        ++count;
-                    }
-                }
-            });
+            // Akinci et al. 2012: the wall samples add their rest mass Psi_b to the density sum.
+            for (int r = 0; r < wallRanges_.count(i); ++r) {
+                const DensitySum d = densityRange(k, wx, wy, wz, psi, wallRanges_.begin(i)[r], wallRanges_.end(i)[r], xi, yi, zi, s2);
+                rho += d.rho;
+                count += d.count;
+            }
         }
         state_.density[i] = rho;
         state_.neighbors[i] = static_cast<std::uint16_t>(std::clamp(count - 1, 0, 65535));
@@ -308,7 +333,51 @@ void Solver::densityPass(const K& k) {
 }
 
 template <class K>
+void Solver::wallPressure(const K& k) {
+    // Adami, Hu & Adams 2012, "A generalized wall boundary condition for smoothed particle
+    // hydrodynamics": each wall sample takes the kernel average of the fluid pressure around it plus
+    // the hydrostatic head between them, p_b = (sum_f p_f W_bf + g . sum_f rho_f (x_b - x_f) W_bf) /
+    // sum_f W_bf, and the density the EOS gives for it. A wall so pushes exactly as hard as the fluid
+    // column above it needs, which keeps a tank at rest from sloshing against its own walls.
+    const BoundaryParticles& wall = *boundary_;
+    const std::size_t nb = wall.position.size();
+    const float s2 = support_ * support_;
+    const float* px = grid_.sortedX().data();
+    const float* py = grid_.sortedY().data();
+    const float* pz = grid_.sortedZ().data();
+    const float* wx = wall.grid.sortedX().data();
+    const float* wy = wall.grid.sortedY().data();
+    const float* wz = wall.grid.sortedZ().data();
+    const float* pf = state_.pressure.data();
+    const float* rf = state_.density.data();
+    const glm::vec3 g = has(Effect::Gravity) ? params_.gravity : glm::vec3(0.0f);
+    const SolverParams p = params_;
+    wallP_.resize(nb);
+    wallQ_.resize(nb);
+#pragma omp parallel for schedule(static)
+    for (std::size_t b = 0; b < nb; ++b) {
+        float sw = 0.0f, sp = 0.0f, sh = 0.0f;
+        const float xb = wx[b], yb = wy[b], zb = wz[b];
+        for (int r = 0; r < wallFluidRanges_.count(b); ++r)
+            for (std::size_t j = wallFluidRanges_.begin(b)[r]; j < wallFluidRanges_.end(b)[r]; ++j) {
+                const float dx = xb - px[j], dy = yb - py[j], dz = zb - pz[j];
+                const float r2 = dx * dx + dy * dy + dz * dz;
+                if (r2 >= s2) continue;
+                const float w = k.density(r2);
+                sw += w;
+                sp += pf[j] * w;
+                sh += rf[j] * (g.x * dx + g.y * dy + g.z * dz) * w;
+            }
+        const float pb = sw > 0.0f ? std::max((sp + sh) / sw, 0.0f) : 0.0f;
+        const float rhob = p.eos == Eos::Tait ? p.rho0 * std::pow(pb / p.B + 1.0f, 1.0f / p.gamma) : p.rho0 * (1.0f + pb / p.B);
+        wallP_[b] = pb;
+        wallQ_[b] = pb / (rhob * rhob);
+    }
+}
+
+template <class K>
 void Solver::pressurePass(const K& k) {
+    if (boundary_) wallPressure(k);
     const std::size_t n = state_.size();
     const float s2 = support_ * support_;
     const float eps2 = (kCoincident * params_.h) * (kCoincident * params_.h);
@@ -319,18 +388,19 @@ void Solver::pressurePass(const K& k) {
     const float* q = pOverRho2_.data();
     const std::uint32_t* id = state_.id.data();
     const BoundaryParticles* wall = boundary_.get();
-    const float rho0 = params_.rho0;
-    const glm::vec3 axis(0.57735027f);
+    const float* wx = wall ? wall->grid.sortedX().data() : nullptr;
+    const float* wy = wall ? wall->grid.sortedY().data() : nullptr;
+    const float* wz = wall ? wall->grid.sortedZ().data() : nullptr;
+    const float* psi = wall ? wall->psi.data() : nullptr;
+    const float axis = 0.57735027f;  // (1, 1, 1) / sqrt(3)
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         const float xi = px[i], yi = py[i], zi = pz[i];
         const float qi = q[i];
         float ax = 0.0f, ay = 0.0f, az = 0.0f;
         int coincident = 0;
-        std::uint32_t rb[9], re[9];
-        const int nr = grid_.candidateRanges(grid_.cellOfSorted(i), {xi, yi, zi}, support_, rb, re);
-        for (int r = 0; r < nr; ++r) {
-            const Vec3Sum d = pressureRange(k, px, py, pz, m, q, rb[r], re[r], i, xi, yi, zi, qi, s2, eps2);
+        for (int r = 0; r < fluidRanges_.count(i); ++r) {
+            const Vec3Sum d = pressureRange(k, px, py, pz, m, q, fluidRanges_.begin(i)[r], fluidRanges_.end(i)[r], i, xi, yi, zi, qi, s2, eps2);
             ax += d.x;
             ay += d.y;
             az += d.z;
@@ -339,38 +409,26 @@ void Solver::pressurePass(const K& k) {
         if (coincident > 0) {
             // Rare: the direction x_ij / r is meaningless, so push along a fixed axis with a sign set by
             // the ids. F_ij = -F_ji still holds and the force is finite.
-            grid_.forEachCandidateRange(grid_.cellOfSorted(i), {xi, yi, zi}, support_, [&](std::uint32_t b, std::uint32_t e) {
-                for (std::uint32_t j = b; j < e; ++j) {
+            for (int r = 0; r < fluidRanges_.count(i); ++r)
+                for (std::size_t j = fluidRanges_.begin(i)[r]; j < fluidRanges_.end(i)[r]; ++j) {
                     const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
                     if (dx * dx + dy * dy + dz * dz > eps2 || j == i) continue;
-                    const float f = -m[j] * (qi + q[j]) * k.gradient(0.0f) * (id[i] < id[j] ? 1.0f : -1.0f);
-                    ax += f * axis.x;
-                    ay += f * axis.y;
-                    az += f * axis.z;
+                    const float f = -m[j] * (qi + q[j]) * k.gradient(0.0f) * (id[i] < id[j] ? axis : -axis);
+                    ax += f;
+                    ay += f;
+                    az += f;
                 }
-            });
         }
         if (wall) {
-            // Pressure mirroring (Akinci et al. 2012; Band et al. 2018, "Pressure boundaries for implicit
-            // incremental SPH"): the wall sample takes the fluid particle's own pressure; only the push
-            // is kept, so negative pressure can never pull fluid into a wall.
-            const float pi = state_.pressure[i];
-            const float rhoi = state_.density[i];
-            const float qw = std::max(pi, 0.0f) * (1.0f / (rhoi * rhoi) + 1.0f / (rho0 * rho0));
-            const glm::vec3* xb = wall->position.data();
-            const float* psi = wall->psi.data();
-            wall->grid.forEachCandidateRange(wall->grid.cellOf({xi, yi, zi}), {xi, yi, zi}, support_, [&](std::uint32_t b, std::uint32_t e) {
-                for (std::uint32_t j = b; j < e; ++j) {
-                    const float dx = xi - xb[j].x, dy = yi - xb[j].y, dz = zi - xb[j].z;
-                    const float r2 = dx * dx + dy * dy + dz * dz;
-                    if (r2 >= s2 || r2 <= eps2) continue;
-                    const float r = std::sqrt(r2);
-                    const float f = -psi[j] * qw * k.gradient(r) / r;
-                    ax += f * dx;
-                    ay += f * dy;
-                    az += f * dz;
-                }
-            });
+            // Wall samples are neighbours with Akinci's mass Psi_b and Adami's pressure (wallPressure);
+            // only a push: the fluid's own share is clamped at 0 here, so it never pulls into a wall.
+            const float qpos = std::max(qi, 0.0f);
+            for (int r = 0; r < wallRanges_.count(i); ++r) {
+                const Vec3Sum d = wallPressureRange(k, wx, wy, wz, psi, wallQ_.data(), wallRanges_.begin(i)[r], wallRanges_.end(i)[r], xi, yi, zi, qpos, s2, eps2);
+                ax += d.x;
+                ay += d.y;
+                az += d.z;
+            }
         }
         state_.acceleration[i] += glm::vec3(ax, ay, az);
     }
@@ -402,15 +460,14 @@ void Solver::viscosityPass(const K& k) {
         const float xi = px[i], yi = py[i], zi = pz[i];
         const float ui = vx[i], vi = vy[i], wi = vz[i];
         float lx = 0.0f, ly = 0.0f, lz = 0.0f;
-        std::uint32_t rb[9], re[9];
-        const int nr = grid_.candidateRanges(grid_.cellOfSorted(i), {xi, yi, zi}, support_, rb, re);
-        for (int r = 0; r < nr; ++r) {
-            const Vec3Sum d = viscosityRange(k, px, py, pz, vx, vy, vz, vol, rb[r], re[r], xi, yi, zi, ui, vi, wi, s2);
+        for (int r = 0; r < fluidRanges_.count(i); ++r) {
+            const Vec3Sum d = viscosityRange(k, px, py, pz, vx, vy, vz, vol, fluidRanges_.begin(i)[r], fluidRanges_.end(i)[r], xi, yi, zi, ui, vi, wi, s2);
             lx += d.x;
             ly += d.y;
             lz += d.z;
         }
         // a_i = mu / rho_i * lap v: m_i a_i = mu V_i V_j (v_j - v_i) L is antisymmetric in i, j.
+        // The walls are free-slip: no viscous stress from wall particles.
         state_.acceleration[i] += (mu / state_.density[i]) * glm::vec3(lx, ly, lz);
     }
 }

@@ -101,6 +101,7 @@ private:
     void sortByCell();
     template <class K> void densityPass(const K& k);
     template <class K> void pressurePass(const K& k);
+    template <class K> void wallPressure(const K& k);
     template <class K> void viscosityPass(const K& k);
     void integrate(float dt);
     void clampToDomain();
@@ -114,6 +115,10 @@ private:
     std::vector<float> pOverRho2_;  // p_i / rho_i^2, with the pressure stage
     std::vector<float> volume_;     // m_i / rho_i, with the viscosity stage
     SpatialHash grid_;
+    NeighborRanges fluidRanges_;  // candidate ranges of each fluid particle among the fluid
+    NeighborRanges wallRanges_;   // ... and among the wall particles
+    NeighborRanges wallFluidRanges_;  // candidate ranges of each wall particle among the fluid
+    std::vector<float> wallP_, wallQ_;  // wall pressure (Adami) and p_b / rho_b^2
     std::unique_ptr<BoundaryParticles> boundary_;
     float support_ = 0.0f;
     float particleMass_ = 0.0f;

@@ -46,7 +46,7 @@ struct SolverParams {
     glm::vec3 gravity{0.0f, 0.0f, -9.81f};  ///< m/s^2
     BoundaryMethod boundary = BoundaryMethod::Clamp;
     float restitution = 0.0f;  ///< fraction of normal speed kept when a particle is clamped at a wall
-    int boundaryLayers = 1;    ///< layers of wall particles (boundary = particles)
+    int boundaryLayers = 0;    ///< sheets of wall particles (boundary = particles); 0 = enough to cover the support
     float spacing = 0.018f;    ///< initial particle spacing, m (sets the mass and the wall sampling)
 };
 

@@ -66,9 +66,11 @@ public:
                 std::uint32_t b = cellStart_[row + static_cast<std::size_t>(x0)];
                 std::uint32_t e = cellStart_[row + static_cast<std::size_t>(x1) + 1];
                 if (b >= e) continue;
-                const float half = std::sqrt(rem);
-                b = lowerBound(b, e, p.x - half);
-                e = upperBound(b, e, p.x + half);
+                if (e - b > kClipMin) {  // short rows: two binary searches cost more than they save
+                    const float half = std::sqrt(rem);
+                    b = lowerBound(b, e, p.x - half);
+                    e = upperBound(b, e, p.x + half);
+                }
                 if (b < e) {
                     begin[count] = b;
                     end[count] = e;
@@ -108,6 +110,7 @@ public:
     }
 
 private:
+    static constexpr std::uint32_t kClipMin = 24;
     /// Distance from coordinate v to the slab of cell index c along an axis (0 inside). Border cells
     /// reach to infinity, as clamped positions live there.
     [[nodiscard]] float axisGap(float v, float lo, int c, int n) const {
@@ -141,6 +144,24 @@ private:
     std::vector<std::uint32_t> order_;       // sorted position -> old index
     std::vector<std::uint32_t> unsortedCell_;
     std::vector<float> sx_, sy_, sz_;
+};
+
+/// The candidate ranges of many query points, computed once per step by the neighbour stage and
+/// read by every later pass (density, pressure, viscosity): nine (begin, end) slots per point.
+class NeighborRanges {
+public:
+    /// Query points are the grid's own sorted particles.
+    void buildSelf(const SpatialHash& grid, float radius);
+    /// Query points are `x, y, z` (any positions) against `grid`.
+    void buildCross(const SpatialHash& grid, const float* x, const float* y, const float* z, std::size_t n, float radius);
+    [[nodiscard]] int count(std::size_t i) const { return count_[i]; }
+    [[nodiscard]] const std::uint32_t* begin(std::size_t i) const { return &begin_[i * 9]; }
+    [[nodiscard]] const std::uint32_t* end(std::size_t i) const { return &end_[i * 9]; }
+    [[nodiscard]] std::size_t size() const { return count_.size(); }
+
+private:
+    std::vector<std::uint32_t> begin_, end_;
+    std::vector<std::uint8_t> count_;
 };
 
 /// Upper bound on the grid's cell count, checked when a scene loads (so memory stays bounded).
