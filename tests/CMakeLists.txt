@@ -1,2 +1,29 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Physics and unit tests of the simulation room.
+add_executable(sim_tests
+  sim/kernels_test.cpp
+  sim/spatial_hash_test.cpp
+  sim/scene_test.cpp
+  sim/conservation_test.cpp
+  sim/free_fall_test.cpp
+  sim/hydrostatic_test.cpp
+  sim/dam_break_test.cpp
+)
+target_link_libraries(sim_tests PRIVATE sphsim GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE
+  SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}"
+  SPHDEMO_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference")
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Command-line tests: run the real sphdemo binary.
+add_executable(app_tests app/cli_test.cpp)
+target_link_libraries(app_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(app_tests PRIVATE SPHDEMO_BIN="$<TARGET_FILE:sphdemo>" SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
+add_dependencies(app_tests sphdemo)
+gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+if(SPHDEMO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

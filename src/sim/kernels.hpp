@@ -148,6 +148,8 @@ struct CubicSplineSet {
         return sigmaH * (q < 1.0f ? q * (1.5f * q - 2.0f) : -0.5f * t * t);
     }
     [[nodiscard]] float viscLap(float r) const { return -2.0f * gradient(r) * r / (r * r + eta2); }
+    /// Where |dW/dr| peaks (q = 2/3); closer than this the spline's push weakens.
+    [[nodiscard]] float gradientPeak() const { return 2.0f * h / 3.0f; }
 };
 
 struct MullerSet {
@@ -157,7 +159,7 @@ struct MullerSet {
           visc(45.0f / (std::numbers::pi_v<float> * std::pow(h_, 6.0f))) {}
     [[nodiscard]] float support() const { return h; }
     [[nodiscard]] float density(float r2) const {
-        const float u = std::max(h2 - r2, 0.0f);
+        const float u = r2 < h2 ? h2 - r2 : 0.0f;
         return poly6 * u * u * u;
     }
     [[nodiscard]] float gradient(float r) const {
@@ -165,6 +167,7 @@ struct MullerSet {
         return -spiky3 * t * t;
     }
     [[nodiscard]] float viscLap(float r) const { return visc * std::max(h - r, 0.0f); }
+    [[nodiscard]] float gradientPeak() const { return 0.0f; }  // the spiky gradient grows all the way in
 };
 
 struct GaussianSet {
@@ -175,6 +178,7 @@ struct GaussianSet {
     [[nodiscard]] float density(float r2) const { return r2 < cut2 ? sigma * std::exp(-r2 * invH2) : 0.0f; }
     [[nodiscard]] float gradient(float r) const { return r * r < cut2 ? -2.0f * r * invH2 * sigma * std::exp(-r * r * invH2) : 0.0f; }
     [[nodiscard]] float viscLap(float r) const { return -2.0f * gradient(r) * r / (r * r + eta2); }
+    [[nodiscard]] float gradientPeak() const { return h * 0.70710678f; }
 };
 
 }  // namespace sph

@@ -109,6 +109,7 @@ template <class K>
 Vec3Sum wallPressureRange(const K k, const float* __restrict wx, const float* __restrict wy, const float* __restrict wz,
                           const float* __restrict psi, const float* __restrict qb, std::size_t jb, std::size_t je,
                           float xi, float yi, float zi, float qi, float s2, float eps2) {
+    const float rPeak = k.gradientPeak();
     float ax = 0.0f, ay = 0.0f, az = 0.0f;
 #pragma omp simd reduction(+ : ax, ay, az)
     for (std::size_t j = jb; j < je; ++j) {
@@ -116,7 +117,9 @@ Vec3Sum wallPressureRange(const K k, const float* __restrict wx, const float* __
         const float r2 = dx * dx + dy * dy + dz * dz;
         const bool in = r2 < s2 && r2 > eps2;
         const float r = std::sqrt(r2);
-        const float f = in ? -psi[j] * (qi + qb[j]) * k.gradient(r) / r : 0.0f;
+        // Closer than the gradient's peak a wall pushes as hard as at the peak, not less: the push
+        // grows monotonically as fluid approaches (at rest no fluid particle is that close).
+        const float f = in ? -psi[j] * (qi + qb[j]) * k.gradient(std::max(r, rPeak)) / r : 0.0f;
         ax += f * dx;
         ay += f * dy;
         az += f * dz;

@@ -1,0 +1,106 @@
+// Momentum: the symmetric pressure force and the symmetric viscosity conserve total momentum, so with
+// no gravity and no wall contact it may change only by float rounding.
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "sim/frame_stats.hpp"
+#include "sim/scene.hpp"
+
+using namespace sph;
+
+namespace {
+
+glm::dvec3 momentum(const Solver& s, double* scale = nullptr) {
+    glm::dvec3 p(0.0);
+    double sc = 0.0;
+    const ParticleState& st = s.state();
+    for (std::size_t i = 0; i < st.size(); ++i) {
+        p += static_cast<double>(st.mass[i]) * glm::dvec3(st.velocity[i]);
+        sc += static_cast<double>(st.mass[i]) * std::sqrt(glm::dot(glm::dvec3(st.velocity[i]), glm::dvec3(st.velocity[i])));
+    }
+    if (scale) *scale = sc;
+    return p;
+}
+
+// Two blobs that collide head-on (with a net drift, so the total is not trivially zero) in a box far
+// larger than their motion: pressure (with negative pressure kept: both signs of force) and viscosity.
+const char* kCollision = R"(
+effects = ["pressure", "viscosity"]
+[domain]
+min = [-1.0, -1.0, -1.0]
+max = [1.0, 1.0, 1.0]
+[particles]
+spacing = 0.02
+[[fluid]]
+min = [-0.22, -0.1, -0.1]
+max = [-0.02, 0.1, 0.1]
+velocity = [0.6, 0.0, 0.02]
+[[fluid]]
+min = [0.02, -0.05, -0.08]
+max = [0.22, 0.15, 0.12]
+velocity = [-0.3, 0.1, 0.0]
+[solver]
+h = 0.026
+B = 2000.0
+mu = 0.5
+dt = 0.001
+clamp_negative_pressure = false
+gravity = [0.0, 0.0, 0.0]
+)";
+
+void expectMomentumConserved(const std::vector<std::string>& overrides) {
+    Solver s(parseScene(kCollision, "collision.toml", overrides).setup());
+    double scale = 0.0;
+    const glm::dvec3 p0 = momentum(s, &scale);
+    for (int k = 0; k < 1000; ++k) s.step(0.001f);
+    const glm::dvec3 p1 = momentum(s);
+    // Tolerance 1e-6 of the momentum scale sum m|v|: each pair force is exactly antisymmetric, and
+    // what remains is float rounding in the sums and in v += a dt (about 1e-8 here).
+    EXPECT_LT(glm::length(p1 - p0), 1e-6 * scale) << "drift " << glm::length(p1 - p0) << " of scale " << scale;
+    EXPECT_EQ(s.clampCount(), 0u) << "the blobs must not touch the walls, or the walls exchange momentum";
+    EXPECT_GT(measure(s).neighborsAvg.value_or(0.0), 20.0);  // they did interact
+}
+
+}  // namespace
+
+TEST(Conservation, PressureAndViscosityConserveMomentumOver1000StepsCubicSpline) { expectMomentumConserved({}); }
+TEST(Conservation, PressureAndViscosityConserveMomentumOver1000StepsMuller) { expectMomentumConserved({"kernel=muller", "h=0.05"}); }
+
+TEST(Conservation, CoincidentParticlesGetFiniteOppositeForces) {
+    // A compressed 3x3x3 cluster (positive pressure) with a second particle exactly on its centre:
+    // that pair's direction is undefined; all forces must still be finite and sum to zero.
+    SolverSetup su;
+    su.params.gravity = glm::vec3(0.0f);
+    su.params.kernel = KernelKind::Muller;  // the spiky gradient does not vanish at r = 0
+    su.params.h = 0.05f;
+    su.params.spacing = 0.02f;
+    su.params.B = 1000.0f;
+    su.domain = Box{{-1, -1, -1}, {1, 1, 1}};
+    su.effects = {Effect::Pressure};
+    for (int z = -1; z <= 1; ++z)
+        for (int y = -1; y <= 1; ++y)
+            for (int x = -1; x <= 1; ++x) su.positions.push_back({0.01f * x, 0.01f * y, 0.01f * z});
+    su.positions.push_back({0, 0, 0});
+    Solver s(su);
+    s.step(1e-4f);
+    const std::size_t n = s.state().size();
+    glm::dvec3 total(0.0);
+    double scale = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        ASSERT_TRUE(std::isfinite(s.state().acceleration[i].x) && std::isfinite(s.state().acceleration[i].y) &&
+                    std::isfinite(s.state().acceleration[i].z));
+        total += static_cast<double>(s.state().mass[i]) * glm::dvec3(s.state().acceleration[i]);
+        scale += static_cast<double>(s.state().mass[i]) * glm::length(glm::dvec3(s.state().acceleration[i]));
+    }
+    EXPECT_GT(scale, 0.0);
+    EXPECT_LT(glm::length(total), 1e-5 * scale);  // float sums of ~30 terms: ~1e-7 each
+    // the coincident pair (ids 13 and 27) is pushed apart
+    glm::vec3 a, b;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (s.state().id[i] == 13) a = s.state().position[i];
+        if (s.state().id[i] == 27) b = s.state().position[i];
+    }
+    EXPECT_GT(glm::length(a - b), 0.0f);
+}

@@ -1,0 +1,161 @@
+// Scene files: every shipped scene loads, overrides and aliases work, and each kind of bad input gives
+// one message naming the place (file:line or the --set option), the key and the allowed values.
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "sim/scene.hpp"
+#include "test_support.hpp"
+
+using namespace sph;
+using ::testing::HasSubstr;
+
+namespace {
+
+const char* kMinimal = R"(
+effects = ["gravity", "pressure", "viscosity"]
+[domain]
+min = [0.0, 0.0, 0.0]
+max = [1.0, 1.0, 1.0]
+[particles]
+spacing = 0.05
+[[fluid]]
+min = [0.0, 0.0, 0.0]
+max = [0.5, 0.5, 0.5]
+[solver]
+h = 0.06
+)";
+
+std::string errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
+    try {
+        (void)parseScene(text, "bad.toml", overrides);
+    } catch (const SceneError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+}  // namespace
+
+TEST(Scenes, EveryShippedSceneLoadsAndMakesParticles) {
+    int count = 0;
+    for (const auto& e : std::filesystem::directory_iterator(std::string(SPHDEMO_ASSET_DIR) + "/scenes")) {
+        if (e.path().extension() != ".toml") continue;
+        const Scene s = loadScene(e.path());
+        EXPECT_EQ(s.name, e.path().stem().string()) << "name must match the file";
+        EXPECT_GT(s.particleCount(), 0u) << e.path();
+        EXPECT_FALSE(s.describe().empty());
+        ++count;
+    }
+    EXPECT_GE(count, 6);  // lecture, dam_break, hydrostatic, free_fall, droplet, the default
+}
+
+TEST(Scenes, LecturePresetIsTheSlideExactly) {
+    const Scene s = test::shippedScene("lecture");
+    EXPECT_EQ(s.particleCount(), 64000u);
+    EXPECT_EQ(s.blocks.at(0).counts(s.params.spacing), glm::ivec3(40, 40, 40));
+    EXPECT_FLOAT_EQ(s.params.spacing, 0.018f);
+    EXPECT_FLOAT_EQ(s.params.h, 0.055f);
+    EXPECT_FLOAT_EQ(s.params.B, 3.0f);
+    EXPECT_FLOAT_EQ(s.params.mu, 3.5f);
+    EXPECT_FLOAT_EQ(s.params.dt, 0.001f);
+    EXPECT_FLOAT_EQ(s.params.rho0, 1000.0f);
+    EXPECT_EQ(s.params.gravity, glm::vec3(0.0f, 0.0f, -9.81f));
+    EXPECT_EQ(s.domain.min, glm::vec3(-0.5f, -0.5f, 0.0f));
+    EXPECT_EQ(s.domain.max, glm::vec3(0.5f, 0.5f, 1.0f));
+    EXPECT_EQ(s.camera.eye, glm::vec3(1.0f, 2.0f, 1.5f));
+    EXPECT_EQ(s.camera.target, glm::vec3(0.0f, 0.0f, 0.25f));
+    // The lattice fills 0.72 m from the corner.
+    const SolverSetup su = s.setup();
+    EXPECT_NEAR(su.positions.front().x, -0.5f + 0.009f, 1e-6f);
+    EXPECT_NEAR(su.positions.back().z, 0.72f - 0.009f, 1e-5f);
+}
+
+TEST(Scenes, DottedOverridesAndLectureAliasesBothWork) {
+    const Scene s = parseScene(kMinimal, "ok.toml",
+                               {"solver.dt=0.0005", "B=1000", "mu=0.25", "kernel=muller", "boundary=particles",
+                                "gamma=7", "rho0=998", "spacing=0.04", "h=0.08", "fluid.0.velocity=[1, 0, 0]"});
+    EXPECT_FLOAT_EQ(s.params.dt, 0.0005f);
+    EXPECT_FLOAT_EQ(s.params.B, 1000.0f);
+    EXPECT_FLOAT_EQ(s.params.mu, 0.25f);
+    EXPECT_EQ(s.params.kernel, KernelKind::Muller);
+    EXPECT_EQ(s.params.boundary, BoundaryMethod::Particles);
+    EXPECT_FLOAT_EQ(s.params.rho0, 998.0f);
+    EXPECT_FLOAT_EQ(s.params.spacing, 0.04f);
+    EXPECT_FLOAT_EQ(s.params.h, 0.08f);
+    EXPECT_EQ(s.blocks[0].velocity, glm::vec3(1, 0, 0));
+}
+
+TEST(Scenes, TomlSyntaxErrorNamesFileLineAndColumn) {
+    EXPECT_THAT(errorOf("effects = [\"gravity\"\n[domain]\n"), HasSubstr("bad.toml:"));
+    EXPECT_THAT(errorOf("effects = [\"gravity\"\n[domain]\n"), HasSubstr("TOML syntax error"));
+}
+
+TEST(Scenes, UnknownKeyListsTheAllowedOnes) {
+    const std::string e = errorOf(std::string(kMinimal) + "viscosityy = 3\n");
+    EXPECT_THAT(e, HasSubstr("bad.toml:13: solver.viscosityy: unknown key"));
+    EXPECT_THAT(e, HasSubstr("allowed in [solver]: h, B, gamma, rho0, mu, dt"));
+}
+
+TEST(Scenes, WrongTypeSaysWhatWasExpected) {
+    EXPECT_THAT(errorOf(std::string(kMinimal) + "mu = \"thick\"\n"), HasSubstr("solver.mu: must be a number (got string)"));
+}
+
+TEST(Scenes, OutOfRangeValueGivesTheAllowedRangeAndUnit) {
+    const std::string e = errorOf(std::string(kMinimal) + "dt = 0.5\n");
+    EXPECT_THAT(e, HasSubstr("bad.toml:13: solver.dt: 0.5 is out of range; allowed: 1e-07 .. 0.05 s"));
+}
+
+TEST(Scenes, UnknownEffectListsTheKnownEffects) {
+    const std::string e = errorOf(R"(effects = ["gravity", "surface_tension"])" "\n[domain]\nmin=[0,0,0]\nmax=[1,1,1]\n");
+    EXPECT_THAT(e, HasSubstr("unknown effect 'surface_tension'; known: gravity, pressure, viscosity"));
+}
+
+TEST(Scenes, UnknownKernelListsTheKernels) {
+    EXPECT_THAT(errorOf(kMinimal, {"kernel=wendland"}),
+                HasSubstr("--set kernel=wendland: solver.kernel: 'wendland' is not known; allowed: cubic_spline, muller, gaussian"));
+}
+
+TEST(Scenes, BlockOutsideTheDomainIsRejected) {
+    const std::string e = errorOf(kMinimal, {"fluid.0.max=[1.5, 0.5, 0.5]"});
+    EXPECT_THAT(e, HasSubstr("fluid.0: block"));
+    EXPECT_THAT(e, HasSubstr("lies outside the domain; allowed: inside [0, 0, 0] .. [1, 1, 1]"));
+}
+
+TEST(Scenes, MoreParticlesThanTheLimitIsRejected) {
+    const std::string e = errorOf(kMinimal, {"particles.max_count=100"});
+    EXPECT_THAT(e, HasSubstr("the fluid blocks make 1000 particles"));
+    EXPECT_THAT(e, HasSubstr("more than the limit of 100"));
+}
+
+TEST(Scenes, UnknownOverrideKeyIsBadInput) {
+    EXPECT_THAT(errorOf(kMinimal, {"solver.stiffness=3"}), HasSubstr("--set solver.stiffness=3: solver.stiffness: unknown key 'stiffness'"));
+    EXPECT_THAT(errorOf(kMinimal, {"nonsense=3"}), HasSubstr("(or an alias: h, B, mu, dt, gamma, rho0, spacing, kernel, boundary)"));
+    EXPECT_THAT(errorOf(kMinimal, {"fluid.3.min=[0,0,0]"}), HasSubstr("there is no fluid block '3'; the scene has 1"));
+    EXPECT_THAT(errorOf(kMinimal, {"B"}), HasSubstr("expected KEY=VALUE"));
+}
+
+TEST(Scenes, OverrideValuesAreRangeCheckedLikeFileValues) {
+    EXPECT_THAT(errorOf(kMinimal, {"B=-5"}), HasSubstr("--set B=-5: solver.B: -5 is out of range; allowed: 0.001 .. 1e+09 Pa"));
+}
+
+TEST(Scenes, SmoothingLengthMustSpanSeveralSpacings) {
+    EXPECT_THAT(errorOf(kMinimal, {"h=0.01"}), HasSubstr("particle spacings; allowed: 1.2 .. 12 spacings"));
+}
+
+TEST(Scenes, MissingFileIsNamed) {
+    try {
+        (void)loadScene("/nonexistent/scene.toml");
+        FAIL();
+    } catch (const SceneError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("/nonexistent/scene.toml: scene file not found"));
+    }
+}
+
+TEST(Scenes, EffectsResolveToOnlyTheStagesThatAreNeeded) {
+    EXPECT_EQ(stagesFor({Effect::Gravity}), (std::vector<Stage>{Stage::Gravity, Stage::Integrate, Stage::Boundary}));
+    EXPECT_EQ(stagesFor({Effect::Viscosity}),
+              (std::vector<Stage>{Stage::Neighbors, Stage::Density, Stage::Viscosity, Stage::Integrate, Stage::Boundary}));
+    EXPECT_EQ(stagesFor({Effect::Gravity, Effect::Pressure, Effect::Viscosity}).size(), 7u);
+}
