@@ -1,0 +1,187 @@
+// The command line as users and scripts see it: exit codes, messages, output files, determinism.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+namespace {
+
+struct Result {
+    int code;
+    std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+    const std::string cmd = std::string(SPHDEMO_BIN) + " " + args + " 2>&1";
+    std::FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf{};
+    for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
+    const int status = pclose(p);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path tempDir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("sphdemo_cli_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+std::string scene(const std::string& name) { return std::string(SPHDEMO_ASSET_DIR) + "/scenes/" + name + ".toml"; }
+
+}  // namespace
+
+TEST(Cli, HelpAndVersionExitZero) {
+    const Result h = run("--help");
+    EXPECT_EQ(h.code, 0);
+    EXPECT_THAT(h.output, HasSubstr("--headless"));
+    EXPECT_THAT(h.output, HasSubstr("--export-every"));
+    const Result v = run("--version");
+    EXPECT_EQ(v.code, 0);
+    EXPECT_THAT(v.output, HasSubstr("sphdemo 0."));
+}
+
+TEST(Cli, CheckPrintsResolvedParametersAndStages) {
+    const Result r = run("--check lecture --set B=1000");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_THAT(r.output, HasSubstr("64000 fluid"));
+    EXPECT_THAT(r.output, HasSubstr("B = 1000 Pa"));
+    EXPECT_THAT(r.output, HasSubstr("neighbors -> density -> pressure -> viscosity -> gravity -> integrate -> boundary"));
+    const Result f = run("--check free_fall");
+    EXPECT_THAT(f.output, HasSubstr("stages      gravity -> integrate -> boundary"));
+}
+
+TEST(Cli, HeadlessWritesOneStatsRowPerFrameWithOnlyTheStagesThatRan) {
+    const fs::path out = tempDir("stats");
+    const Result r = run("--headless free_fall --frames 12 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::istringstream csv(slurp(out / "stats.csv"));
+    std::string header, line;
+    std::getline(csv, header);
+    for (const char* col : {"frame", "time_s", "steps", "dt_s", "particles", "neighbors_avg", "density_err_avg_pct",
+                            "density_err_max_pct", "kinetic_energy_J", "max_speed_mps", "ms_step", "ms_gravity",
+                            "ms_integrate", "ms_boundary"})
+        EXPECT_THAT(header, HasSubstr(col));
+    EXPECT_THAT(header, Not(HasSubstr("ms_neighbors")));
+    EXPECT_THAT(header, Not(HasSubstr("ms_density")));
+    EXPECT_THAT(header, Not(HasSubstr("ms_pressure")));
+    int rows = 0;
+    std::string last;
+    while (std::getline(csv, line)) {
+        ++rows;
+        last = line;
+    }
+    EXPECT_EQ(rows, 13);  // frame 0 (the initial state) to frame 12
+    // Each frame is exactly 1/60 s in ceil((1/60) / 0.0005) = 34 equal steps.
+    EXPECT_THAT(last, ::testing::StartsWith("12,0.200000,34,"));
+    fs::remove_all(out);
+}
+
+TEST(Cli, PlyExportIsBinaryLittleEndianWithTheAgreedProperties) {
+    const fs::path out = tempDir("ply");
+    const Result r = run("--headless droplet --frames 4 --export-every 2 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    for (const char* f : {"particles_00000.ply", "particles_00002.ply", "particles_00004.ply"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+    EXPECT_FALSE(fs::exists(out / "particles_00001.ply"));
+    const std::string ply = slurp(out / "particles_00004.ply");
+    const std::string head = ply.substr(0, ply.find("end_header\n") + 11);
+    EXPECT_THAT(head, ::testing::StartsWith("ply\nformat binary_little_endian 1.0\n"));
+    EXPECT_THAT(head, HasSubstr("comment time_s 0.0666666"));
+    EXPECT_THAT(head, HasSubstr("element vertex 2000\n"));
+    EXPECT_THAT(head, HasSubstr("property float x\nproperty float y\nproperty float z\nproperty float vx\nproperty float vy\n"
+                                "property float vz\nproperty float density\nproperty float pressure\nend_header\n"));
+    EXPECT_EQ(ply.size(), head.size() + 2000u * 8u * 4u);
+    fs::remove_all(out);
+}
+
+TEST(Cli, OneAndTwoThreadsGiveIdenticalPlyBytes) {
+    // Walls, pressure, viscosity and gravity all run in the hydrostatic scene.
+    const fs::path a = tempDir("det1"), b = tempDir("det2");
+    ASSERT_EQ(run("--headless hydrostatic --frames 6 --export-every 6 --threads 1 --out " + a.string()).code, 0);
+    ASSERT_EQ(run("--headless hydrostatic --frames 6 --export-every 6 --threads 2 --out " + b.string()).code, 0);
+    const std::string pa = slurp(a / "particles_00006.ply"), pb = slurp(b / "particles_00006.ply");
+    EXPECT_GT(pa.size(), 1000u);
+    EXPECT_TRUE(pa == pb) << "PLY bytes differ between 1 and 2 threads";
+    fs::remove_all(a);
+    fs::remove_all(b);
+}
+
+TEST(Cli, BadSceneExitsTwoWithTheMessageAndWritesNothing) {
+    const fs::path dir = tempDir("bad");
+    fs::create_directories(dir);
+    const fs::path bad = dir / "broken.toml";
+    std::ofstream(bad) << "effects = [\"gravity\"]\n[domain]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\n[solver]\nh = \"big\"\n";
+    const fs::path out = dir / "out";
+    const Result r = run("--headless " + bad.string() + " --out " + out.string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.output, HasSubstr(bad.string() + ":6: solver.h: must be a number (got string)"));
+    EXPECT_FALSE(fs::exists(out)) << "nothing may be written for bad input";
+
+    std::ofstream(bad) << "effects = [\"gravity\"\n";
+    EXPECT_EQ(run("--headless " + bad.string() + " --out " + out.string()).code, 2);
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove_all(dir);
+}
+
+TEST(Cli, EachKindOfBadInputExitsTwo) {
+    const Result missing = run("--headless no_such_scene");
+    EXPECT_EQ(missing.code, 2);
+    EXPECT_THAT(missing.output, HasSubstr("scene file not found"));
+    EXPECT_THAT(missing.output, HasSubstr("shipped scenes: "));
+    EXPECT_THAT(missing.output, HasSubstr("lecture"));
+    const Result range = run("--headless lecture --set dt=5");
+    EXPECT_EQ(range.code, 2);
+    EXPECT_THAT(range.output, HasSubstr("--set dt=5: solver.dt: 5 is out of range; allowed: 1e-07 .. 0.05 s"));
+    const Result key = run("--headless lecture --set solver.visc=1");
+    EXPECT_EQ(key.code, 2);
+    EXPECT_THAT(key.output, HasSubstr("unknown key"));
+    const Result outside = run("--check lecture --set fluid.0.max=[0.6,0.2,0.7]");
+    EXPECT_EQ(outside.code, 2);
+    EXPECT_THAT(outside.output, HasSubstr("lies outside the domain"));
+    const Result limit = run("--check lecture --set particles.max_count=1000");
+    EXPECT_EQ(limit.code, 2);
+    EXPECT_THAT(limit.output, HasSubstr("more than the limit of 1000"));
+    const Result flag = run("--headless lecture --frames -3");
+    EXPECT_EQ(flag.code, 2);
+    const Result render = run("--headless lecture --render fancy");
+    EXPECT_EQ(render.code, 2);
+}
+
+TEST(Cli, UnwritableOutputFolderExitsOneWithAMessage) {
+    // A folder below a regular file cannot be created, even by root.
+    const fs::path dir = tempDir("unwritable");
+    fs::create_directories(dir);
+    const fs::path file = dir / "a_file";
+    std::ofstream(file) << "x";
+    const Result r = run("--headless free_fall --frames 2 --out " + (file / "sub").string());
+    EXPECT_EQ(r.code, 1);
+    EXPECT_THAT(r.output, HasSubstr("cannot create the output folder"));
+    fs::remove_all(dir);
+}
+
+TEST(Cli, PipedRunsStayQuietButForTheSummary) {
+    const fs::path out = tempDir("quiet");
+    const Result r = run("--headless free_fall --frames 30 --out " + out.string());
+    EXPECT_EQ(r.code, 0);
+    EXPECT_THAT(r.output, Not(HasSubstr("\r")));
+    EXPECT_THAT(r.output, HasSubstr("stats.csv"));
+    fs::remove_all(out);
+}

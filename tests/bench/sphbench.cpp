@@ -1,0 +1,169 @@
+// sphbench: neighbour search structures and full solver steps on the lecture's particle set.
+//
+//   NeighborSearch/<method>/<set>/r:<radius>/threads:<T>   build the structure for the set, then visit
+//       every pair within the radius once from each particle's side (the work one solver pass needs).
+//       Sets: the lecture lattice (40^3 at 0.018 m) and a copy jittered by +-0.3 spacing.
+//   Step/Lecture, Step/LectureMuller   one full solver step of the lecture preset (cubic spline,
+//       ~800 neighbours in 2h; Mueller kernels, ~110 in h), with per-stage times as counters.
+// Run: build/sphbench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <omp.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <nanoflann.hpp>
+
+#include "sim/scene.hpp"
+#include "sim/spatial_hash.hpp"
+
+using namespace sph;
+
+namespace {
+
+constexpr float kSpacing = 0.018f;
+const glm::vec3 kLo(-0.5f, -0.5f, 0.0f), kHi(0.5f, 0.5f, 1.0f);
+
+std::vector<glm::vec3> lectureSet(bool jitter, int n = 40) {
+    std::vector<glm::vec3> pts;
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<float> u(-0.3f * kSpacing, 0.3f * kSpacing);
+    for (int z = 0; z < n; ++z)
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                glm::vec3 p = kLo + kSpacing * (glm::vec3(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)) + 0.5f);
+                if (jitter) p += glm::vec3(u(rng), u(rng), u(rng));
+                pts.push_back(p);
+            }
+    return pts;
+}
+
+void spatialHash(benchmark::State& state, bool jitter, float radius, int threads) {
+    omp_set_num_threads(threads);
+    const std::vector<glm::vec3> pts = lectureSet(jitter);
+    double pairs = 0.0;
+    for (auto _ : state) {
+        SpatialHash grid(kLo, kHi, radius);
+        grid.build(pts);
+        NeighborRanges ranges;
+        ranges.buildSelf(grid, radius);
+        const float* x = grid.sortedX().data();
+        const float* y = grid.sortedY().data();
+        const float* z = grid.sortedZ().data();
+        const float r2max = radius * radius;
+        long count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            for (int r = 0; r < ranges.count(i); ++r) {
+                const std::size_t b = ranges.begin(i)[r], e = ranges.end(i)[r];
+                int c = 0;
+#pragma omp simd reduction(+ : c)
+                for (std::size_t j = b; j < e; ++j) {
+                    const float dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+                    c += (dx * dx + dy * dy + dz * dz < r2max) ? 1 : 0;
+                }
+                count += c;
+            }
+        }
+        benchmark::DoNotOptimize(count);
+        pairs = static_cast<double>(count);
+    }
+    state.counters["pairs"] = pairs;
+}
+
+struct Cloud {
+    const std::vector<glm::vec3>* pts;
+    [[nodiscard]] std::size_t kdtree_get_point_count() const { return pts->size(); }
+    [[nodiscard]] float kdtree_get_pt(std::size_t i, std::size_t d) const { return (*pts)[i][static_cast<int>(d)]; }
+    template <class B> bool kdtree_get_bbox(B&) const { return false; }
+};
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Cloud>, Cloud, 3>;
+
+void kdTree(benchmark::State& state, bool jitter, float radius, int threads) {
+    omp_set_num_threads(threads);
+    const std::vector<glm::vec3> pts = lectureSet(jitter);
+    double pairs = 0.0;
+    for (auto _ : state) {
+        Cloud cloud{&pts};
+        KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));  // leaf size 10, as in the lecture
+        tree.buildIndex();
+        long count = 0;
+#pragma omp parallel reduction(+ : count)
+        {
+            std::vector<std::pair<unsigned int, float>> matches;
+            nanoflann::SearchParams params;
+            params.sorted = false;
+#pragma omp for schedule(static)
+            for (std::size_t i = 0; i < pts.size(); ++i) {
+                const float q[3] = {pts[i].x, pts[i].y, pts[i].z};
+                tree.radiusSearch(q, radius * radius, matches, params);
+                for (const auto& m : matches) count += m.second < radius * radius ? 1 : 0;  // visit each pair
+            }
+        }
+        benchmark::DoNotOptimize(count);
+        pairs = static_cast<double>(count);
+    }
+    state.counters["pairs"] = pairs;
+}
+
+void bruteForce(benchmark::State& state, bool jitter, float radius, int threads) {
+    omp_set_num_threads(threads);
+    const std::vector<glm::vec3> pts = lectureSet(jitter, 16);  // 4096 particles: O(N^2)
+    double pairs = 0.0;
+    for (auto _ : state) {
+        long count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+        for (std::size_t i = 0; i < pts.size(); ++i)
+            for (std::size_t j = 0; j < pts.size(); ++j) {
+                const glm::vec3 d = pts[i] - pts[j];
+                count += (d.x * d.x + d.y * d.y + d.z * d.z < radius * radius) ? 1 : 0;
+            }
+        benchmark::DoNotOptimize(count);
+        pairs = static_cast<double>(count);
+    }
+    state.counters["pairs"] = pairs;
+}
+
+void step(benchmark::State& state, const std::vector<std::string>& overrides, int threads) {
+    omp_set_num_threads(threads);
+    const Scene scene = loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/lecture.toml", overrides);
+    Solver solver(scene.setup());
+    const float dt = scene.params.dt;
+    for (int k = 0; k < 3; ++k) solver.step(dt);  // warm up: first sort, page faults
+    solver.resetTimers();
+    for (auto _ : state) solver.step(dt);
+    const double n = std::max(1, solver.timedSteps());
+    for (Stage s : solver.stages()) state.counters["ms_" + std::string(stageName(s))] = solver.stageMs(s) / n;
+    state.counters["particles"] = static_cast<double>(solver.state().size());
+}
+
+void registerAll() {
+    const float h = 0.055f;
+    for (int threads : {1, 2}) {
+        const std::string t = "/threads:" + std::to_string(threads);
+        for (bool jitter : {false, true}) {
+            const std::string set = jitter ? "/jittered" : "/lattice";
+            for (float r : {h, 2 * h}) {
+                const std::string rs = r == h ? "/r:0.055" : "/r:0.110";
+                benchmark::RegisterBenchmark(("NeighborSearch/SpatialHash" + set + rs + t).c_str(), spatialHash, jitter, r, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+                benchmark::RegisterBenchmark(("NeighborSearch/KdTree" + set + rs + t).c_str(), kdTree, jitter, r, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+                benchmark::RegisterBenchmark(("NeighborSearch/BruteForce" + set + rs + t + "/n:4096").c_str(), bruteForce, jitter, r, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+            }
+        }
+        benchmark::RegisterBenchmark(("Step/Lecture" + t).c_str(), step, std::vector<std::string>{}, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+        benchmark::RegisterBenchmark(("Step/LectureMuller" + t).c_str(), step, std::vector<std::string>{"kernel=muller"}, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    registerAll();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
