@@ -82,10 +82,11 @@ struct Vec3Sum {
     int flagged;
 };
 
-/// sum_j -m_j (q_i + q_j) dW/dr x_ij / r over j with eps2 < r^2 < s2; `flagged` counts coincident j != i.
+/// sum_j -m_j (q_i + q_j) dW/dr x_ij / r over j with eps2 < r^2 < s2; `flagged` counts j within eps
+/// (the particle itself included).
 template <class K>
 Vec3Sum pressureRange(const K k, const float* __restrict px, const float* __restrict py, const float* __restrict pz,
-                      const float* __restrict m, const float* __restrict q, std::size_t jb, std::size_t je, std::size_t i,
+                      const float* __restrict m, const float* __restrict q, std::size_t jb, std::size_t je,
                       float xi, float yi, float zi, float qi, float s2, float eps2) {
     float ax = 0.0f, ay = 0.0f, az = 0.0f;
     int coincident = 0;
@@ -99,7 +100,7 @@ Vec3Sum pressureRange(const K k, const float* __restrict px, const float* __rest
         ax += f * dx;
         ay += f * dy;
         az += f * dz;
-        coincident += (r2 <= eps2 && j != i) ? 1 : 0;
+        coincident += r2 <= eps2 ? 1 : 0;  // counts i itself too
     }
     return {ax, ay, az, coincident};
 }
@@ -403,13 +404,13 @@ void Solver::pressurePass(const K& k) {
         float ax = 0.0f, ay = 0.0f, az = 0.0f;
         int coincident = 0;
         for (int r = 0; r < fluidRanges_.count(i); ++r) {
-            const Vec3Sum d = pressureRange(k, px, py, pz, m, q, fluidRanges_.begin(i)[r], fluidRanges_.end(i)[r], i, xi, yi, zi, qi, s2, eps2);
+            const Vec3Sum d = pressureRange(k, px, py, pz, m, q, fluidRanges_.begin(i)[r], fluidRanges_.end(i)[r], xi, yi, zi, qi, s2, eps2);
             ax += d.x;
             ay += d.y;
             az += d.z;
             coincident += d.flagged;
         }
-        if (coincident > 0) {
+        if (coincident > 1) {
             // Rare: the direction x_ij / r is meaningless, so push along a fixed axis with a sign set by
             // the ids. F_ij = -F_ji still holds and the force is finite.
             for (int r = 0; r < fluidRanges_.count(i); ++r)

@@ -13,14 +13,14 @@ int cellsAlong(float extent, float cellSize) {
 
 std::size_t gridCellCount(glm::vec3 domainMin, glm::vec3 domainMax, float cellSize) {
     const glm::vec3 ext = domainMax - domainMin;
-    return static_cast<std::size_t>(cellsAlong(ext.x, cellSize)) * static_cast<std::size_t>(cellsAlong(ext.y, cellSize)) *
+    return static_cast<std::size_t>(cellsAlong(ext.x, cellSize / SpatialHash::kSlices)) * static_cast<std::size_t>(cellsAlong(ext.y, cellSize)) *
            static_cast<std::size_t>(cellsAlong(ext.z, cellSize));
 }
 
 SpatialHash::SpatialHash(glm::vec3 domainMin, glm::vec3 domainMax, float cellSize)
-    : min_(domainMin), cellSize_(cellSize), invCell_(1.0f / cellSize) {
+    : min_(domainMin), cellSize_(cellSize), invCell_(1.0f / cellSize), invSlice_(kSlices / cellSize) {
     const glm::vec3 ext = domainMax - domainMin;
-    nx_ = cellsAlong(ext.x, cellSize);
+    nx_ = cellsAlong(ext.x, cellSize / kSlices);
     ny_ = cellsAlong(ext.y, cellSize);
     nz_ = cellsAlong(ext.z, cellSize);
     cellStart_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) * static_cast<std::size_t>(nz_) + 1, 0);
@@ -33,7 +33,7 @@ std::uint32_t SpatialHash::cellOf(glm::vec3 p) const {
         const int i = v > 0.0f ? static_cast<int>(std::min(v, static_cast<float>(n - 1))) : 0;
         return std::min(i, n - 1);
     };
-    const int ix = clampAxis(c.x, nx_);
+    const int ix = slice(p.x);
     const int iy = clampAxis(c.y, ny_);
     const int iz = clampAxis(c.z, nz_);
     return static_cast<std::uint32_t>(ix + nx_ * (iy + ny_ * iz));
@@ -64,25 +64,6 @@ void SpatialHash::build(std::span<const glm::vec3> positions) {
     for (std::size_t c = cells; c > 0; --c) cellStart_[c] = cellStart_[c - 1];
     cellStart_[0] = 0;
 
-    // Order each cell by x (ties by index: a total order, so deterministic). Insertion sort, because
-    // the stable counting sort keeps last step's order, which was x-sorted: nearly sorted input.
-#pragma omp parallel for schedule(static)
-    for (std::size_t c = 0; c < cells; ++c) {
-        const std::uint32_t b = cellStart_[c], e = cellStart_[c + 1];
-        for (std::uint32_t k = b + 1; k < e; ++k) {
-            const std::uint32_t idx = order_[k];
-            const float x = positions[idx].x;
-            std::uint32_t m = k;
-            while (m > b) {
-                const std::uint32_t prev = order_[m - 1];
-                const float px = positions[prev].x;
-                if (px < x || (px == x && prev < idx) || !(px == px)) break;
-                order_[m] = prev;
-                --m;
-            }
-            order_[m] = idx;
-        }
-    }
     sx_.resize(n);
     sy_.resize(n);
     sz_.resize(n);

@@ -3,18 +3,18 @@
 //
 // Design. The domain is a bounded box, so cells are indexed densely, c = ix + nx (iy + ny iz): a
 // perfect hash with no collisions and no hash table to probe. The cell edge equals the kernel support,
-// so every neighbour of a particle lies in the 3 x 3 x 3 block of cells around it. build() counting-
-// sorts the particles by cell (stable, so deterministic) and returns the permutation; the owner
-// reorders its particle arrays with it, after which each cell's particles are contiguous and, because
-// x is the fastest index, the three cells of one x-row are contiguous too: a neighbour query is nine
-// contiguous index ranges, which keeps the inner loops streaming through memory.
-// Within a cell the particles are ordered by x, so a whole x-row of three cells is sorted by x, and a
-// query clips each row to the chord of its support sphere (two binary searches): with the row's
-// distance in y and z, only x within sqrt(R^2 - dy^2 - dz^2) of the query can be a neighbour. That
-// cuts the candidates from 27 cells (6.4x the sphere's volume) to about 3x, without smaller cells.
+// so every neighbour of a particle lies in the 3 x 3 x 3 block of cells around it. Each cell is further
+// cut into kSlices slices along x (the fastest index), which costs nothing in the sort but lets a query
+// read only part of a row: build() counting-sorts the particles by slice (stable, so deterministic) and
+// returns the permutation; the owner reorders its particle arrays with it, after which each x-row of
+// three cells is one contiguous index range. A query visits the nine rows around the particle and, in
+// each, only the slices that the chord of its support sphere reaches: with the row's distance dy, dz,
+// only x within sqrt(R^2 - dy^2 - dz^2) can hold a neighbour. That cuts the candidates from 27 cells
+// (6.4x the sphere's volume) to about 3.5x, with two multiplications instead of a search.
 // Positions outside the box are clamped into the border cells; clamping is monotone and moves cell
 // coordinates by at most what the positions moved, so no pair within the support is ever missed.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -26,6 +26,8 @@ namespace sph {
 
 class SpatialHash {
 public:
+    /// Slices per cell along x.
+    static constexpr int kSlices = 8;
     SpatialHash() = default;
     /// Sets the grid over [domainMin, domainMax] with cells of edge cellSize (metres, = kernel support).
     SpatialHash(glm::vec3 domainMin, glm::vec3 domainMax, float cellSize);
@@ -36,9 +38,10 @@ public:
 
     [[nodiscard]] const std::vector<std::uint32_t>& order() const { return order_; }
     [[nodiscard]] float cellSize() const { return cellSize_; }
+    /// Grid size: slices along x, cells along y and z.
     [[nodiscard]] glm::ivec3 dims() const { return {nx_, ny_, nz_}; }
     [[nodiscard]] std::size_t cellCount() const { return cellStart_.empty() ? 0 : cellStart_.size() - 1; }
-    /// Cell of sorted particle k.
+    /// Cell (slice) of sorted particle k.
     [[nodiscard]] std::uint32_t cellOfSorted(std::size_t k) const { return sortedCell_[k]; }
     [[nodiscard]] std::uint32_t cellOf(glm::vec3 p) const;
 
@@ -47,35 +50,34 @@ public:
     /// are. Candidates still need the test r < radius. (Plain arrays rather than a callback: the
     /// solver's loops over these ranges must vectorise.)
     int candidateRanges(std::uint32_t cell, glm::vec3 p, float radius, std::uint32_t (&begin)[9], std::uint32_t (&end)[9]) const {
-        const int ix = static_cast<int>(cell % static_cast<std::uint32_t>(nx_));
         const int iy = static_cast<int>((cell / static_cast<std::uint32_t>(nx_)) % static_cast<std::uint32_t>(ny_));
         const int iz = static_cast<int>(cell / static_cast<std::uint32_t>(nx_ * ny_));
-        const int x0 = ix > 0 ? ix - 1 : 0;
-        const int x1 = ix + 1 < nx_ ? ix + 1 : nx_ - 1;
         const float r2 = radius * radius;
+        const int y0 = iy > 0 ? iy - 1 : 0, y1 = iy + 1 < ny_ ? iy + 1 : ny_ - 1;
+        const int z0 = iz > 0 ? iz - 1 : 0, z1 = iz + 1 < nz_ ? iz + 1 : nz_ - 1;
+        float gy2[3];
+        for (int y = y0; y <= y1; ++y) {
+            const float g = axisGap(p.y, min_.y, y, ny_);
+            gy2[y - y0] = g * g;
+        }
+        const float xlo = (p.x - min_.x) * invSlice_;
+        const float xmax = static_cast<float>(nx_ - 1);
         int count = 0;
-        for (int z = iz - 1; z <= iz + 1; ++z) {
-            if (z < 0 || z >= nz_) continue;
-            const float dz = axisGap(p.z, min_.z, z, nz_);
-            for (int y = iy - 1; y <= iy + 1; ++y) {
-                if (y < 0 || y >= ny_) continue;
-                const float dy = axisGap(p.y, min_.y, y, ny_);
-                const float rem = r2 - dy * dy - dz * dz;
+        for (int z = z0; z <= z1; ++z) {
+            const float gz = axisGap(p.z, min_.z, z, nz_);
+            const float remz = r2 - gz * gz;
+            for (int y = y0; y <= y1; ++y) {
+                const float rem = remz - gy2[y - y0];
                 if (rem < 0.0f) continue;
+                const float half = std::sqrt(rem) * invSlice_;
+                // slice indices of x - half and x + half, clamped into the row (NaN lands in 0)
+                const float a = std::clamp(xlo - half, 0.0f, xmax), b = std::clamp(xlo + half, 0.0f, xmax);
                 const std::size_t row = static_cast<std::size_t>(nx_) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(ny_) * static_cast<std::size_t>(z));
-                std::uint32_t b = cellStart_[row + static_cast<std::size_t>(x0)];
-                std::uint32_t e = cellStart_[row + static_cast<std::size_t>(x1) + 1];
-                if (b >= e) continue;
-                if (e - b > kClipMin) {  // short rows: two binary searches cost more than they save
-                    const float half = std::sqrt(rem);
-                    b = lowerBound(b, e, p.x - half);
-                    e = upperBound(b, e, p.x + half);
-                }
-                if (b < e) {
-                    begin[count] = b;
-                    end[count] = e;
-                    ++count;
-                }
+                const std::uint32_t rb = cellStart_[row + static_cast<std::size_t>(a)];
+                const std::uint32_t re = cellStart_[row + static_cast<std::size_t>(b) + 1];
+                begin[count] = rb;
+                end[count] = re;
+                count += rb < re ? 1 : 0;
             }
         }
         return count;
@@ -110,7 +112,6 @@ public:
     }
 
 private:
-    static constexpr std::uint32_t kClipMin = 24;
     /// Distance from coordinate v to the slab of cell index c along an axis (0 inside). Border cells
     /// reach to infinity, as clamped positions live there.
     [[nodiscard]] float axisGap(float v, float lo, int c, int n) const {
@@ -120,25 +121,18 @@ private:
         if (c < n - 1 && v > b) return v - b;
         return 0.0f;
     }
-    [[nodiscard]] std::uint32_t lowerBound(std::uint32_t b, std::uint32_t e, float x) const {
-        while (b < e) {
-            const std::uint32_t mid = b + (e - b) / 2;
-            if (sx_[mid] < x) b = mid + 1; else e = mid;
-        }
-        return b;
-    }
-    [[nodiscard]] std::uint32_t upperBound(std::uint32_t b, std::uint32_t e, float x) const {
-        while (b < e) {
-            const std::uint32_t mid = b + (e - b) / 2;
-            if (!(x < sx_[mid])) b = mid + 1; else e = mid;
-        }
-        return b;
+    /// Slice index along x, clamped into the grid (NaN lands in 0).
+    [[nodiscard]] int slice(float x) const {
+        const float v = (x - min_.x) * invSlice_;
+        const int i = v > 0.0f ? static_cast<int>(std::min(v, static_cast<float>(nx_ - 1))) : 0;
+        return std::min(i, nx_ - 1);
     }
 
     glm::vec3 min_{0.0f};
     float cellSize_ = 1.0f;
     float invCell_ = 1.0f;
-    int nx_ = 1, ny_ = 1, nz_ = 1;
+    float invSlice_ = 1.0f;
+    int nx_ = 1, ny_ = 1, nz_ = 1;  // nx_ counts slices, ny_ and nz_ cells
     std::vector<std::uint32_t> cellStart_;   // size cells + 1: sorted range of cell c is [cellStart_[c], cellStart_[c+1])
     std::vector<std::uint32_t> sortedCell_;  // cell of each sorted particle
     std::vector<std::uint32_t> order_;       // sorted position -> old index

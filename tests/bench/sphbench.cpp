@@ -40,6 +40,33 @@ std::vector<glm::vec3> lectureSet(bool jitter, int n = 40) {
     return pts;
 }
 
+/// Visits every pair within `radius` from each particle's side, as a solver pass does; returns the count.
+long visitPairs(const SpatialHash& grid, const NeighborRanges& ranges, float radius) {
+    const float* x = grid.sortedX().data();
+    const float* y = grid.sortedY().data();
+    const float* z = grid.sortedZ().data();
+    const float r2max = radius * radius;
+    const std::size_t n = grid.sortedX().size();
+    long total = 0;
+#pragma omp parallel for schedule(static) reduction(+ : total)
+    for (std::size_t i = 0; i < n; ++i) {
+        const float xi = x[i], yi = y[i], zi = z[i];
+        long c = 0;
+        for (int r = 0; r < ranges.count(i); ++r) {
+            const std::size_t b = ranges.begin(i)[r], e = ranges.end(i)[r];
+            int cr = 0;
+#pragma omp simd reduction(+ : cr)
+            for (std::size_t j = b; j < e; ++j) {
+                const float dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+                cr += (dx * dx + dy * dy + dz * dz < r2max) ? 1 : 0;
+            }
+            c += cr;
+        }
+        total += c;
+    }
+    return total;
+}
+
 void spatialHash(benchmark::State& state, bool jitter, float radius, int threads) {
     omp_set_num_threads(threads);
     const std::vector<glm::vec3> pts = lectureSet(jitter);
@@ -49,24 +76,7 @@ void spatialHash(benchmark::State& state, bool jitter, float radius, int threads
         grid.build(pts);
         NeighborRanges ranges;
         ranges.buildSelf(grid, radius);
-        const float* x = grid.sortedX().data();
-        const float* y = grid.sortedY().data();
-        const float* z = grid.sortedZ().data();
-        const float r2max = radius * radius;
-        long count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : count)
-        for (std::size_t i = 0; i < pts.size(); ++i) {
-            for (int r = 0; r < ranges.count(i); ++r) {
-                const std::size_t b = ranges.begin(i)[r], e = ranges.end(i)[r];
-                int c = 0;
-#pragma omp simd reduction(+ : c)
-                for (std::size_t j = b; j < e; ++j) {
-                    const float dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-                    c += (dx * dx + dy * dy + dz * dz < r2max) ? 1 : 0;
-                }
-                count += c;
-            }
-        }
+        const long count = visitPairs(grid, ranges, radius);
         benchmark::DoNotOptimize(count);
         pairs = static_cast<double>(count);
     }
@@ -81,6 +91,25 @@ struct Cloud {
 };
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Cloud>, Cloud, 3>;
 
+long kdVisit(const KdTree& tree, const std::vector<glm::vec3>& pts, float radius) {
+    long total = 0;
+#pragma omp parallel reduction(+ : total)
+    {
+        std::vector<std::pair<unsigned int, float>> matches;
+        nanoflann::SearchParams params;
+        params.sorted = false;
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            const float q[3] = {pts[i].x, pts[i].y, pts[i].z};
+            tree.radiusSearch(q, radius * radius, matches, params);
+            long c = 0;
+            for (const auto& m : matches) c += m.second < radius * radius ? 1 : 0;  // visit each pair
+            total += c;
+        }
+    }
+    return total;
+}
+
 void kdTree(benchmark::State& state, bool jitter, float radius, int threads) {
     omp_set_num_threads(threads);
     const std::vector<glm::vec3> pts = lectureSet(jitter);
@@ -89,23 +118,25 @@ void kdTree(benchmark::State& state, bool jitter, float radius, int threads) {
         Cloud cloud{&pts};
         KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));  // leaf size 10, as in the lecture
         tree.buildIndex();
-        long count = 0;
-#pragma omp parallel reduction(+ : count)
-        {
-            std::vector<std::pair<unsigned int, float>> matches;
-            nanoflann::SearchParams params;
-            params.sorted = false;
-#pragma omp for schedule(static)
-            for (std::size_t i = 0; i < pts.size(); ++i) {
-                const float q[3] = {pts[i].x, pts[i].y, pts[i].z};
-                tree.radiusSearch(q, radius * radius, matches, params);
-                for (const auto& m : matches) count += m.second < radius * radius ? 1 : 0;  // visit each pair
-            }
-        }
+        const long count = kdVisit(tree, pts, radius);
         benchmark::DoNotOptimize(count);
         pairs = static_cast<double>(count);
     }
     state.counters["pairs"] = pairs;
+}
+
+long bruteVisit(const std::vector<glm::vec3>& pts, float radius) {
+    long total = 0;
+#pragma omp parallel for schedule(static) reduction(+ : total)
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        long c = 0;
+        for (std::size_t j = 0; j < pts.size(); ++j) {
+            const glm::vec3 d = pts[i] - pts[j];
+            c += (d.x * d.x + d.y * d.y + d.z * d.z < radius * radius) ? 1 : 0;
+        }
+        total += c;
+    }
+    return total;
 }
 
 void bruteForce(benchmark::State& state, bool jitter, float radius, int threads) {
@@ -113,13 +144,7 @@ void bruteForce(benchmark::State& state, bool jitter, float radius, int threads)
     const std::vector<glm::vec3> pts = lectureSet(jitter, 16);  // 4096 particles: O(N^2)
     double pairs = 0.0;
     for (auto _ : state) {
-        long count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : count)
-        for (std::size_t i = 0; i < pts.size(); ++i)
-            for (std::size_t j = 0; j < pts.size(); ++j) {
-                const glm::vec3 d = pts[i] - pts[j];
-                count += (d.x * d.x + d.y * d.y + d.z * d.z < radius * radius) ? 1 : 0;
-            }
+        const long count = bruteVisit(pts, radius);
         benchmark::DoNotOptimize(count);
         pairs = static_cast<double>(count);
     }

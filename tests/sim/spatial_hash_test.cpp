@@ -105,7 +105,7 @@ TEST(SpatialHash, PointsOutsideTheBoxLandInBorderCellsAndAreStillFound) {
     EXPECT_EQ(gridPairs(pts, {0, 0, 0}, {1, 1, 1}, 0.12f), brutePairs(pts, 0.12f));
 }
 
-TEST(SpatialHash, BuildSortsByCellAndByXWithinACell) {
+TEST(SpatialHash, BuildSortsByCellSliceSoEveryRowIsContiguousAndOrderedInX) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     std::vector<glm::vec3> pts(2000);
@@ -115,8 +115,12 @@ TEST(SpatialHash, BuildSortsByCellAndByXWithinACell) {
     std::vector<std::uint32_t> order = grid.order();
     std::sort(order.begin(), order.end());
     for (std::uint32_t k = 0; k < order.size(); ++k) ASSERT_EQ(order[k], k);  // a permutation
-    for (std::size_t k = 1; k < pts.size(); ++k) {
-        ASSERT_LE(grid.cellOfSorted(k - 1), grid.cellOfSorted(k));
-        if (grid.cellOfSorted(k - 1) == grid.cellOfSorted(k)) ASSERT_LE(grid.sortedX()[k - 1], grid.sortedX()[k]);
+    const float slice = 0.1f / SpatialHash::kSlices;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+        if (k > 0) ASSERT_LE(grid.cellOfSorted(k - 1), grid.cellOfSorted(k));
+        // the slice index is the x position in slice units: rows are ordered in x slice by slice
+        const auto ix = static_cast<int>(grid.cellOfSorted(k) % static_cast<std::uint32_t>(grid.dims().x));
+        ASSERT_EQ(ix, static_cast<int>(grid.sortedX()[k] / slice));
+        ASSERT_EQ(grid.sortedX()[k], pts[grid.order()[k]].x);
     }
 }
