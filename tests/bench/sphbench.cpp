@@ -71,10 +71,11 @@ void spatialHash(benchmark::State& state, bool jitter, float radius, int threads
     omp_set_num_threads(threads);
     const std::vector<glm::vec3> pts = lectureSet(jitter);
     double pairs = 0.0;
+    // Built every iteration into the same objects, as the solver rebuilds them every step.
+    SpatialHash grid(kLo, kHi, radius);
+    NeighborRanges ranges;
     for (auto _ : state) {
-        SpatialHash grid(kLo, kHi, radius);
         grid.build(pts);
-        NeighborRanges ranges;
         ranges.buildSelf(grid, radius);
         const long count = visitPairs(grid, ranges, radius);
         benchmark::DoNotOptimize(count);
@@ -114,10 +115,10 @@ void kdTree(benchmark::State& state, bool jitter, float radius, int threads) {
     omp_set_num_threads(threads);
     const std::vector<glm::vec3> pts = lectureSet(jitter);
     double pairs = 0.0;
+    Cloud cloud{&pts};
+    KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));  // leaf size 10, as in the lecture
     for (auto _ : state) {
-        Cloud cloud{&pts};
-        KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));  // leaf size 10, as in the lecture
-        tree.buildIndex();
+        tree.buildIndex();  // rebuilt every iteration, as a moving particle set needs
         const long count = kdVisit(tree, pts, radius);
         benchmark::DoNotOptimize(count);
         pairs = static_cast<double>(count);
