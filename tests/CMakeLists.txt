@@ -14,7 +14,7 @@ add_executable(sim_tests
 target_link_libraries(sim_tests PRIVATE sphsim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE
   SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}"
-  SPHDEMO_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference")
+  SPHDEMO_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/tests/reference")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Command-line tests: run the real sphdemo binary.

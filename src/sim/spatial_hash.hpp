@@ -10,7 +10,8 @@
 // three cells is one contiguous index range. A query visits the nine rows around the particle and, in
 // each, only the slices that the chord of its support sphere reaches: with the row's distance dy, dz,
 // only x within sqrt(R^2 - dy^2 - dz^2) can hold a neighbour. That cuts the candidates from 27 cells
-// (6.4x the sphere's volume) to about 3.5x, with two multiplications instead of a search.
+// (6.4x the sphere's volume) to about 3x (measured on the lecture set: 2.96 candidates per neighbour
+// at 2h, 3.1 at h), with a square root and two multiplications per row instead of a search.
 // Positions outside the box are clamped into the border cells; clamping is monotone and moves cell
 // coordinates by at most what the positions moved, so no pair within the support is ever missed.
 
@@ -81,14 +82,6 @@ public:
             }
         }
         return count;
-    }
-
-    /// Calls f(begin, end) for each candidate range (see candidateRanges).
-    template <class F>
-    void forEachCandidateRange(std::uint32_t cell, glm::vec3 p, float radius, F&& f) const {
-        std::uint32_t b[9], e[9];
-        const int n = candidateRanges(cell, p, radius, b, e);
-        for (int k = 0; k < n; ++k) f(b[k], e[k]);
     }
 
     /// Sorted SoA coordinates (derived from the positions given to build()).

@@ -1,5 +1,5 @@
 // Dam break against Martin & Moyce (1952): the surge front of a collapsing column of width a and
-// height 2a, Z = x / a against T = t sqrt(2 g / a), measured data in ../shared/reference/.
+// height 2a, Z = x / a against T = t sqrt(2 g / a); the measured data are in tests/reference/.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
