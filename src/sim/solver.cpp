@@ -434,8 +434,40 @@ void Solver::pressurePass(const K& k) {
                 az += d.z;
             }
         }
+        if (wall) {
+            const glm::vec3 rep = wallRepulsion({xi, yi, zi});
+            ax += rep.x;
+            ay += rep.y;
+            az += rep.z;
+        }
         state_.acceleration[i] += glm::vec3(ax, ay, az);
     }
+}
+
+glm::vec3 Solver::wallRepulsion(glm::vec3 x) const {
+    // Monaghan 1994, "Simulating free surface flows with SPH": a repulsive wall force
+    // a = D ((r0/d)^4 - (r0/d)^2) / d along the wall normal, active only closer than r0 = half a
+    // spacing to a wall plane, where no particle sits at rest. It backs up the wall particles where
+    // their push fades: a sheet of samples pushes a particle at distance d as d W(d), which for the
+    // cubic spline weakens again below about one spacing, so without it a particle pressed past that
+    // point met less resistance the deeper it went. D = 5 |g| H (Monaghan's choice, H the domain's
+    // height) plus c^2 / 100 for scenes without gravity.
+    const float r0 = 0.5f * params_.spacing;
+    const float D = 5.0f * std::sqrt(params_.gravity.x * params_.gravity.x + params_.gravity.y * params_.gravity.y +
+                                     params_.gravity.z * params_.gravity.z) * (domain_.max.z - domain_.min.z) +
+                    0.01f * soundSpeed(params_) * soundSpeed(params_);
+    const auto push = [&](float d) {
+        d = std::max(d, 0.05f * r0);  // on the plane itself (clamped there) the push stays finite
+        const float q2 = (r0 / d) * (r0 / d);
+        return D * (q2 * q2 - q2) / d;
+    };
+    glm::vec3 a(0.0f);
+    for (int axis = 0; axis < 3; ++axis) {
+        const float lo = x[axis] - domain_.min[axis], hi = domain_.max[axis] - x[axis];
+        if (lo < r0) a[axis] += push(lo);
+        if (hi < r0) a[axis] -= push(hi);
+    }
+    return a;
 }
 
 template <class K>

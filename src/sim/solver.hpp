@@ -103,6 +103,7 @@ private:
     template <class K> void pressurePass(const K& k);
     template <class K> void wallPressure(const K& k);
     template <class K> void viscosityPass(const K& k);
+    [[nodiscard]] glm::vec3 wallRepulsion(glm::vec3 x) const;
     void integrate(float dt);
     void clampToDomain();
 
