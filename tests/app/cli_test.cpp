@@ -2,6 +2,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -142,27 +143,24 @@ TEST(Cli, BadSceneExitsTwoWithTheMessageAndWritesNothing) {
 }
 
 TEST(Cli, EachKindOfBadInputExitsTwo) {
-    const Result missing = run("--headless no_such_scene");
-    EXPECT_EQ(missing.code, 2);
-    EXPECT_THAT(missing.output, HasSubstr("scene file not found"));
-    EXPECT_THAT(missing.output, HasSubstr("shipped scenes: "));
-    EXPECT_THAT(missing.output, HasSubstr("lecture"));
-    const Result range = run("--headless lecture --set dt=5");
-    EXPECT_EQ(range.code, 2);
-    EXPECT_THAT(range.output, HasSubstr("--set dt=5: solver.dt: 5 is out of range; allowed: 1e-07 .. 0.05 s"));
-    const Result key = run("--headless lecture --set solver.visc=1");
-    EXPECT_EQ(key.code, 2);
-    EXPECT_THAT(key.output, HasSubstr("unknown key"));
-    const Result outside = run("--check lecture --set fluid.0.max=[0.6,0.2,0.7]");
-    EXPECT_EQ(outside.code, 2);
-    EXPECT_THAT(outside.output, HasSubstr("lies outside the domain"));
-    const Result limit = run("--check lecture --set particles.max_count=1000");
-    EXPECT_EQ(limit.code, 2);
-    EXPECT_THAT(limit.output, HasSubstr("more than the limit of 1000"));
-    const Result flag = run("--headless lecture --frames -3");
-    EXPECT_EQ(flag.code, 2);
-    const Result render = run("--headless lecture --render fancy");
-    EXPECT_EQ(render.code, 2);
+    const struct {
+        const char* args;
+        const char* message;
+    } cases[] = {
+        {"--headless no_such_scene", "scene file not found"},
+        {"--headless no_such_scene", "shipped scenes: "},
+        {"--headless lecture --set dt=5", "--set dt=5: solver.dt: 5 is out of range; allowed: 1e-07 .. 0.05 s"},
+        {"--headless lecture --set solver.visc=1", "unknown key"},
+        {"--check lecture --set fluid.0.max=[0.6,0.2,0.7]", "lies outside the domain"},
+        {"--check lecture --set particles.max_count=1000", "more than the limit of 1000"},
+        {"--headless lecture --frames -3", "--frames"},
+        {"--headless lecture --render fancy", "--render"},
+    };
+    for (const auto& c : cases) {
+        const Result r = run(c.args);
+        EXPECT_EQ(r.code, 2) << c.args;
+        EXPECT_THAT(r.output, HasSubstr(c.message)) << c.args;
+    }
 }
 
 TEST(Cli, UnwritableOutputFolderExitsOneWithAMessage) {
@@ -183,5 +181,20 @@ TEST(Cli, PipedRunsStayQuietButForTheSummary) {
     EXPECT_EQ(r.code, 0);
     EXPECT_THAT(r.output, Not(HasSubstr("\r")));
     EXPECT_THAT(r.output, HasSubstr("stats.csv"));
+    fs::remove_all(out);
+}
+
+TEST(Cli, TerminalRunsShowProgress) {
+    // util-linux `script` gives the program a pseudo-terminal as stdout.
+    if (std::system("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "util-linux script is not installed";
+    const fs::path out = tempDir("tty");
+    const std::string cmd = "script -qec \"" + std::string(SPHDEMO_BIN) + " --headless free_fall --frames 5 --out " +
+                            out.string() + "\" /dev/null 2>&1";
+    std::FILE* p = popen(cmd.c_str(), "r");
+    std::string text;
+    std::array<char, 4096> buf{};
+    for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;) text.append(buf.data(), n);
+    EXPECT_EQ(pclose(p), 0);
+    EXPECT_THAT(text, HasSubstr("\rframe 5/5  t = 0.083 s  34 steps/frame"));
     fs::remove_all(out);
 }
