@@ -51,7 +51,11 @@ std::string fmt(double v) {
     return buf;
 }
 
-std::string fmt(glm::vec3 v) { return "[" + fmt(v.x) + ", " + fmt(v.y) + ", " + fmt(v.z) + "]"; }
+std::string fmt(glm::vec3 v) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "[%g, %g, %g]", static_cast<double>(v.x), static_cast<double>(v.y), static_cast<double>(v.z));
+    return buf;
+}
 
 std::string_view typeName(const toml::node& n) {
     switch (n.type()) {

@@ -397,6 +397,7 @@ void Solver::pressurePass(const K& k) {
     const float* wz = wall ? wall->grid.sortedZ().data() : nullptr;
     const float* psi = wall ? wall->psi.data() : nullptr;
     const float axis = 0.57735027f;  // (1, 1, 1) / sqrt(3)
+    const float repulsionD = wall ? wallRepulsionStrength() : 0.0f;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         const float xi = px[i], yi = py[i], zi = pz[i];
@@ -435,7 +436,7 @@ void Solver::pressurePass(const K& k) {
             }
         }
         if (wall) {
-            const glm::vec3 rep = wallRepulsion({xi, yi, zi});
+            const glm::vec3 rep = wallRepulsion({xi, yi, zi}, repulsionD);
             ax += rep.x;
             ay += rep.y;
             az += rep.z;
@@ -444,18 +445,20 @@ void Solver::pressurePass(const K& k) {
     }
 }
 
-glm::vec3 Solver::wallRepulsion(glm::vec3 x) const {
+float Solver::wallRepulsionStrength() const {
+    const glm::vec3 g = params_.gravity;
+    const float c = soundSpeed(params_);
+    return 5.0f * std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z) * (domain_.max.z - domain_.min.z) + 0.01f * c * c;
+}
+
+glm::vec3 Solver::wallRepulsion(glm::vec3 x, float D) const {
     // Monaghan 1994, "Simulating free surface flows with SPH": a repulsive wall force
     // a = D ((r0/d)^4 - (r0/d)^2) / d along the wall normal, active only closer than r0 = half a
     // spacing to a wall plane, where no particle sits at rest. It backs up the wall particles where
     // their push fades: a sheet of samples pushes a particle at distance d as d W(d), which for the
     // cubic spline weakens again below about one spacing, so without it a particle pressed past that
-    // point met less resistance the deeper it went. D = 5 |g| H (Monaghan's choice, H the domain's
-    // height) plus c^2 / 100 for scenes without gravity.
+    // point met less resistance the deeper it went. D (m^2/s^2): see wallRepulsionStrength.
     const float r0 = 0.5f * params_.spacing;
-    const float D = 5.0f * std::sqrt(params_.gravity.x * params_.gravity.x + params_.gravity.y * params_.gravity.y +
-                                     params_.gravity.z * params_.gravity.z) * (domain_.max.z - domain_.min.z) +
-                    0.01f * soundSpeed(params_) * soundSpeed(params_);
     const auto push = [&](float d) {
         d = std::max(d, 0.05f * r0);  // on the plane itself (clamped there) the push stays finite
         const float q2 = (r0 / d) * (r0 / d);

@@ -103,7 +103,9 @@ private:
     template <class K> void pressurePass(const K& k);
     template <class K> void wallPressure(const K& k);
     template <class K> void viscosityPass(const K& k);
-    [[nodiscard]] glm::vec3 wallRepulsion(glm::vec3 x) const;
+    /// D = 5 |g| H (Monaghan's choice, H the domain's height) plus c^2 / 100 for scenes without gravity.
+    [[nodiscard]] float wallRepulsionStrength() const;
+    [[nodiscard]] glm::vec3 wallRepulsion(glm::vec3 x, float D) const;
     void integrate(float dt);
     void clampToDomain();
 

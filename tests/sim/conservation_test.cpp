@@ -97,7 +97,7 @@ TEST(Conservation, CoincidentParticlesGetFiniteOppositeForces) {
     EXPECT_GT(scale, 0.0);
     EXPECT_LT(glm::length(total), 1e-5 * scale);  // float sums of ~30 terms: ~1e-7 each
     // the coincident pair (ids 13 and 27) is pushed apart
-    glm::vec3 a, b;
+    glm::vec3 a(0.0f), b(0.0f);
     for (std::size_t i = 0; i < n; ++i) {
         if (s.state().id[i] == 13) a = s.state().position[i];
         if (s.state().id[i] == 27) b = s.state().position[i];
