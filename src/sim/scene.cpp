@@ -126,7 +126,7 @@ public:
     }
 
     /// A string that must be one of `choices`.
-    std::string choice(const toml::table& t, std::string_view prefix, std::string_view key, std::string def,
+    std::string choice(const toml::table& t, std::string_view prefix, std::string_view key, const std::string& def,
                        const std::vector<std::string>& choices) const {
         std::string v = string(t, prefix, key, def);
         if (std::find(choices.begin(), choices.end(), v) == choices.end())

@@ -56,7 +56,7 @@ public:
         const float r2 = radius * radius;
         const int y0 = iy > 0 ? iy - 1 : 0, y1 = iy + 1 < ny_ ? iy + 1 : ny_ - 1;
         const int z0 = iz > 0 ? iz - 1 : 0, z1 = iz + 1 < nz_ ? iz + 1 : nz_ - 1;
-        float gy2[3];
+        float gy2[3] = {0.0f, 0.0f, 0.0f};
         for (int y = y0; y <= y1; ++y) {
             const float g = axisGap(p.y, min_.y, y, ny_);
             gy2[y - y0] = g * g;

@@ -86,7 +86,9 @@ TEST(Hydrostatic, SettledPressureMatchesRhoGDepthAndNothingLeaks) {
         std::printf("layer %2d  z = %.4f m  p = %7.1f Pa  rho0 g (H - z) = %7.1f Pa  (%+.1f %%)\n", k, z, p, expected,
                     100.0 * (p - expected) / expected);
         // Within 5 % below the top two layers, whose kernels reach past the free surface.
-        if (k < kLayers - 2) EXPECT_NEAR(p, expected, 0.05 * expected) << "layer " << k << " at z = " << z;
+        if (k < kLayers - 2) {
+            EXPECT_NEAR(p, expected, 0.05 * expected) << "layer " << k << " at z = " << z;
+        }
     }
 
     // The bottom layer rests half a spacing above the floor: not pulled into the wall (z << s/2) nor

@@ -117,7 +117,9 @@ TEST(SpatialHash, BuildSortsByCellSliceSoEveryRowIsContiguousAndOrderedInX) {
     for (std::uint32_t k = 0; k < order.size(); ++k) ASSERT_EQ(order[k], k);  // a permutation
     const float slice = 0.1f / SpatialHash::kSlices;
     for (std::size_t k = 0; k < pts.size(); ++k) {
-        if (k > 0) ASSERT_LE(grid.cellOfSorted(k - 1), grid.cellOfSorted(k));
+        if (k > 0) {
+            ASSERT_LE(grid.cellOfSorted(k - 1), grid.cellOfSorted(k));
+        }
         // the slice index is the x position in slice units: rows are ordered in x slice by slice
         const auto ix = static_cast<int>(grid.cellOfSorted(k) % static_cast<std::uint32_t>(grid.dims().x));
         ASSERT_EQ(ix, static_cast<int>(grid.sortedX()[k] / slice));
