@@ -128,6 +128,24 @@ Vec3Sum wallPressureRange(const K k, const float* __restrict wx, const float* __
     return {ax, ay, az, 0};
 }
 
+/// For one wall sample at (xb, yb, zb): sum_f W, sum_f p_f W and sum_f rho_f (g . x_bf) W over fluid f.
+template <class K>
+Vec3Sum wallPressureSums(const K k, const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                         const float* __restrict pf, const float* __restrict rf, std::size_t jb, std::size_t je,
+                         float xb, float yb, float zb, glm::vec3 g, float s2) {
+    float sw = 0.0f, sp = 0.0f, sh = 0.0f;
+#pragma omp simd reduction(+ : sw, sp, sh)
+    for (std::size_t j = jb; j < je; ++j) {
+        const float dx = xb - px[j], dy = yb - py[j], dz = zb - pz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const float w = r2 < s2 ? k.density(r2) : 0.0f;
+        sw += w;
+        sp += pf[j] * w;
+        sh += rf[j] * (g.x * dx + g.y * dy + g.z * dz) * w;
+    }
+    return {sw, sp, sh, 0};
+}
+
 /// sum_j V_j L(r_ij) (v_j - v_i) over j with r^2 < s2 (the self term is zero).
 template <class K>
 Vec3Sum viscosityRange(const K k, const float* __restrict px, const float* __restrict py, const float* __restrict pz,
@@ -362,16 +380,13 @@ void Solver::wallPressure(const K& k) {
     for (std::size_t b = 0; b < nb; ++b) {
         float sw = 0.0f, sp = 0.0f, sh = 0.0f;
         const float xb = wx[b], yb = wy[b], zb = wz[b];
-        for (int r = 0; r < wallFluidRanges_.count(b); ++r)
-            for (std::size_t j = wallFluidRanges_.begin(b)[r]; j < wallFluidRanges_.end(b)[r]; ++j) {
-                const float dx = xb - px[j], dy = yb - py[j], dz = zb - pz[j];
-                const float r2 = dx * dx + dy * dy + dz * dz;
-                if (r2 >= s2) continue;
-                const float w = k.density(r2);
-                sw += w;
-                sp += pf[j] * w;
-                sh += rf[j] * (g.x * dx + g.y * dy + g.z * dz) * w;
-            }
+        for (int r = 0; r < wallFluidRanges_.count(b); ++r) {
+            const Vec3Sum d = wallPressureSums(k, px, py, pz, pf, rf, wallFluidRanges_.begin(b)[r], wallFluidRanges_.end(b)[r],
+                                               xb, yb, zb, g, s2);
+            sw += d.x;
+            sp += d.y;
+            sh += d.z;
+        }
         const float pb = sw > 0.0f ? std::max((sp + sh) / sw, 0.0f) : 0.0f;
         const float rhob = p.eos == Eos::Tait ? p.rho0 * std::pow(pb / p.B + 1.0f, 1.0f / p.gamma) : p.rho0 * (1.0f + pb / p.B);
         wallP_[b] = pb;
