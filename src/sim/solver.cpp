@@ -215,12 +215,14 @@ void Solver::configureGeometry() {
     state_.mass.assign(state_.size(), particleMass_);
     if (runs(Stage::Neighbors)) {
         grid_ = SpatialHash(domain_.min, domain_.max, support_);
-        if (params_.boundary == BoundaryMethod::Particles)
-            boundary_ = std::make_unique<BoundaryParticles>(makeBoxBoundary(
-                domain_, params_.spacing,
-                params_.boundaryLayers > 0 ? params_.boundaryLayers : defaultWallLayers(params_.kernel, params_.h, params_.spacing), params_.kernel, params_.h, params_.rho0));
-        else
+        if (params_.boundary == BoundaryMethod::Particles) {
+            const int layers = params_.boundaryLayers > 0 ? params_.boundaryLayers
+                                                          : defaultWallLayers(params_.kernel, params_.h, params_.spacing);
+            boundary_ = std::make_unique<BoundaryParticles>(
+                makeBoxBoundary(domain_, params_.spacing, layers, params_.kernel, params_.h, params_.rho0));
+        } else {
             boundary_.reset();
+        }
     }
 }
 
