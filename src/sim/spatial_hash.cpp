@@ -77,23 +77,8 @@ void SpatialHash::build(std::span<const glm::vec3> positions) {
 }
 
 void NeighborRanges::buildSelf(const SpatialHash& grid, float radius) {
-    const std::size_t n = grid.sortedX().size();
-    begin_.resize(n * 9);
-    end_.resize(n * 9);
-    count_.resize(n);
-    const float* x = grid.sortedX().data();
-    const float* y = grid.sortedY().data();
-    const float* z = grid.sortedZ().data();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        std::uint32_t b[9], e[9];
-        const int c = grid.candidateRanges(grid.cellOfSorted(i), {x[i], y[i], z[i]}, radius, b, e);
-        for (int k = 0; k < c; ++k) {
-            begin_[i * 9 + static_cast<std::size_t>(k)] = b[k];
-            end_[i * 9 + static_cast<std::size_t>(k)] = e[k];
-        }
-        count_[i] = static_cast<std::uint8_t>(c);
-    }
+    // The sorted particles are query points like any other: cellOf(their position) is their own cell.
+    buildCross(grid, grid.sortedX().data(), grid.sortedY().data(), grid.sortedZ().data(), grid.sortedX().size(), radius);
 }
 
 void NeighborRanges::buildCross(const SpatialHash& grid, const float* x, const float* y, const float* z, std::size_t n,

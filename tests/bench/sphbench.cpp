@@ -40,6 +40,20 @@ std::vector<glm::vec3> lectureSet(bool jitter, int n = 40) {
     return pts;
 }
 
+/// The timing loop the neighbour benchmarks share: `rebuildAndVisit()` rebuilds the structure, visits
+/// every pair within the radius and returns how many it found (reported as the `pairs` counter, so the
+/// methods can be checked against each other).
+template <class F>
+void timePairs(benchmark::State& state, int threads, F&& rebuildAndVisit) {
+    omp_set_num_threads(threads);
+    long pairs = 0;
+    for (auto _ : state) {
+        pairs = rebuildAndVisit();
+        benchmark::DoNotOptimize(pairs);
+    }
+    state.counters["pairs"] = static_cast<double>(pairs);
+}
+
 /// Visits every pair within `radius` from each particle's side, as a solver pass does; returns the count.
 long visitPairs(const SpatialHash& grid, const NeighborRanges& ranges, float radius) {
     const float* x = grid.sortedX().data();
@@ -68,20 +82,15 @@ long visitPairs(const SpatialHash& grid, const NeighborRanges& ranges, float rad
 }
 
 void spatialHash(benchmark::State& state, bool jitter, float radius, int threads) {
-    omp_set_num_threads(threads);
     const std::vector<glm::vec3> pts = lectureSet(jitter);
-    double pairs = 0.0;
     // Built every iteration into the same objects, as the solver rebuilds them every step.
     SpatialHash grid(kLo, kHi, radius);
     NeighborRanges ranges;
-    for (auto _ : state) {
+    timePairs(state, threads, [&] {
         grid.build(pts);
         ranges.buildSelf(grid, radius);
-        const long count = visitPairs(grid, ranges, radius);
-        benchmark::DoNotOptimize(count);
-        pairs = static_cast<double>(count);
-    }
-    state.counters["pairs"] = pairs;
+        return visitPairs(grid, ranges, radius);
+    });
 }
 
 struct Cloud {
@@ -112,18 +121,13 @@ long kdVisit(const KdTree& tree, const std::vector<glm::vec3>& pts, float radius
 }
 
 void kdTree(benchmark::State& state, bool jitter, float radius, int threads) {
-    omp_set_num_threads(threads);
     const std::vector<glm::vec3> pts = lectureSet(jitter);
-    double pairs = 0.0;
     Cloud cloud{&pts};
     KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));  // leaf size 10, as in the lecture
-    for (auto _ : state) {
+    timePairs(state, threads, [&] {
         tree.buildIndex();  // rebuilt every iteration, as a moving particle set needs
-        const long count = kdVisit(tree, pts, radius);
-        benchmark::DoNotOptimize(count);
-        pairs = static_cast<double>(count);
-    }
-    state.counters["pairs"] = pairs;
+        return kdVisit(tree, pts, radius);
+    });
 }
 
 long bruteVisit(const std::vector<glm::vec3>& pts, float radius) {
@@ -141,15 +145,8 @@ long bruteVisit(const std::vector<glm::vec3>& pts, float radius) {
 }
 
 void bruteForce(benchmark::State& state, bool jitter, float radius, int threads) {
-    omp_set_num_threads(threads);
     const std::vector<glm::vec3> pts = lectureSet(jitter, 16);  // 4096 particles: O(N^2)
-    double pairs = 0.0;
-    for (auto _ : state) {
-        const long count = bruteVisit(pts, radius);
-        benchmark::DoNotOptimize(count);
-        pairs = static_cast<double>(count);
-    }
-    state.counters["pairs"] = pairs;
+    timePairs(state, threads, [&] { return bruteVisit(pts, radius); });
 }
 
 void step(benchmark::State& state, const std::vector<std::string>& overrides, int threads) {
