@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(sphdemo VERSION 0.1.0 LANGUAGES CXX
+project(sphdemo VERSION 0.2.0 LANGUAGES C CXX
         DESCRIPTION "Real-time weakly compressible SPH fluid demo")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -18,6 +18,12 @@ find_package(OpenMP REQUIRED)
 find_package(glm REQUIRED)            # libglm-dev: vector maths (header-only, no GL)
 find_package(tomlplusplus REQUIRED)   # libtomlplusplus-dev: scene files
 find_package(CLI11 REQUIRED)          # libcli11-dev: command line
+find_package(glfw3 3.3 REQUIRED)      # libglfw3-dev: the window, its GL context and input
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)      # libegl-dev: headless GL contexts (Mesa surfaceless)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # libimgui-dev: the panel (+ GLFW and OpenGL3 backends)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)      # libstb-dev: PNG writing (stb_image_write)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SPHDEMO_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -31,7 +37,15 @@ add_compile_options($<$<CONFIG:Release>:-fno-math-errno>)
 
 set(SPHDEMO_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets")
 
+# The GL loader, generated with Debian's glad (see third_party/glad/README.md). Compiled without our
+# warning flags: it is generated code.
+add_library(glad STATIC third_party/glad/src/gl.c)
+target_include_directories(glad SYSTEM PUBLIC third_party/glad/include)
+set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(glad PRIVATE -w)
+
 add_subdirectory(src/sim)
+add_subdirectory(src/render)
 add_subdirectory(src/app)
 
 if(SPHDEMO_BUILD_TESTS)

@@ -1,11 +1,19 @@
-# The app room: command line, frame loop, output. Wiring only.
+# The app room: command line, frame loop, window and EGL contexts, panel, recording. Wiring only.
 add_library(sphapp STATIC
   assets.cpp
   cli.cpp
+  egl_context.cpp
+  frame_recorder.cpp
+  frame_snapshot.cpp
   headless.cpp
+  panel.cpp
+  scene_drawing.cpp
+  sim_runner.cpp
+  window.cpp
 )
 target_include_directories(sphapp PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(sphapp PUBLIC sphsim CLI11::CLI11)
+target_link_libraries(sphapp PUBLIC sphsim sphrender CLI11::CLI11 glfw PkgConfig::EGL PkgConfig::IMGUI PkgConfig::STB
+                      Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(sphapp PRIVATE
   SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}"
   SPHDEMO_VERSION="${PROJECT_VERSION}")

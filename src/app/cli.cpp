@@ -1,5 +1,8 @@
 #include "app/cli.hpp"
 
+#include <algorithm>
+#include <cstdio>
+#include <iterator>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -11,7 +14,9 @@ namespace sph::app {
 std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
     Options o;
     CLI::App app{"sphdemo: a real-time weakly compressible SPH fluid demo.\n"
-                 "  sphdemo --headless [SCENE] [--render none] [--frames N] [--fps F] [--out DIR]\n"
+                 "  sphdemo [SCENE] [--set KEY=VALUE]... [--size WxH] [--video FILE.mp4] [--quit-after N]\n"
+                 "  sphdemo --headless [SCENE] [--render none|points] [--frames N] [--fps F] [--out DIR]\n"
+                 "                  [--size WxH] [--ui] [--video FILE.mp4] [--color Q]\n"
                  "                  [--export-every K] [--threads T] [--set KEY=VALUE]...\n"
                  "  sphdemo --check SCENE\n"
                  "SCENE is a file or the name of a shipped scene (assets/scenes/NAME.toml).",
@@ -20,7 +25,10 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
     app.add_option("scene", o.scene, "Scene file or shipped scene name (default: the demo's default scene)");
     app.add_flag("--headless", o.headless, "Run without a window and write the results to --out");
     app.add_flag("--check", o.check, "Validate the scene, print the resolved parameters and the stages that run");
-    app.add_option("--render", o.render, "Headless drawing mode")->check(CLI::IsMember({"none"}))->capture_default_str();
+    auto* render = app.add_option("--render", o.render,
+                                  "Headless drawing: none (stats and PLY only) or points (also DIR/frame_NNNNN.png); "
+                                  "default none, points when --size, --ui or --video is given")
+                       ->check(CLI::IsMember({"none", "points"}));
     app.add_option("--frames", o.frames, "Frames to simulate")->check(CLI::Range(0, 10'000'000))->capture_default_str();
     app.add_option("--fps", o.fps, "Frames per simulated second: each frame advances exactly 1/F s")
         ->check(CLI::Range(1.0, 1000.0))->capture_default_str();
@@ -31,8 +39,46 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
         ->check(CLI::Range(1, 256));
     app.add_option("--set", o.sets, "Override a scene key: a dotted name (solver.dt=0.0005) or an alias: " + aliasHelp())
         ->type_name("KEY=VALUE")->allow_extra_args(false);
+    std::string size;
+    auto* sizeOpt = app.add_option("--size", size, "Frame size in pixels, WxH (default 1280x720)")->type_name("WxH");
+    app.add_flag("--ui", o.ui, "Headless: draw the control panel into the frames (documentation screenshots)");
+    app.add_option("--video", o.video, "Also write the frames as an H.264 MP4 through ffmpeg")->type_name("FILE.mp4");
+    app.add_option("--color", o.color, "Colour the particles by: water, speed, density or pressure")
+        ->check(CLI::IsMember({"water", "speed", "density", "pressure"}))->capture_default_str();
+    app.add_flag("--half-positions", o.halfPositions, "Send positions to the GPU as half floats (8 bytes, not 12)");
+    app.add_option("--quit-after", o.quitAfter, "Window: quit after drawing N frames (0: run until closed)")
+        ->check(CLI::Range(0, 100'000'000));
+    app.add_option("--press", o.press, "Window: press KEY at drawn frame N (tests, demos), e.g. P@30 or space@10")
+        ->type_name("KEY@N")->allow_extra_args(false);
+    app.add_flag("--paused", o.paused, "Window: start paused");
     try {
         app.parse(argc, argv);
+        o.renderGiven = render->count() > 0;
+        if (sizeOpt->count() > 0) {
+            int w = 0, h = 0;
+            char tail = 0;
+            if (std::sscanf(size.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192) {
+                throw CLI::ValidationError("--size", "'" + size + "' is not WxH with 16 <= W, H <= 8192 (e.g. 1280x720)");
+            }
+            o.width = w;
+            o.height = h;
+            o.sizeGiven = true;
+        }
+        for (const std::string& k : o.press) {
+            const auto at = k.rfind('@');
+            const std::string key = k.substr(0, at);
+            static const char* const keys[] = {"P", "S", "R", "V", "space", "Tab", "Esc"};
+            const bool known = std::any_of(std::begin(keys), std::end(keys), [&](const char* x) { return key == x; });
+            if (at == std::string::npos || !known || at + 1 >= k.size() ||
+                k.find_first_not_of("0123456789", at + 1) != std::string::npos) {
+                throw CLI::ValidationError("--press", "'" + k + "' is not KEY@FRAME with KEY one of P, S, R, V, space, Tab, Esc");
+            }
+        }
+        if (!o.renderGiven && (o.ui || o.sizeGiven || !o.video.empty())) o.render = "points";
+        if (o.ui && o.render == "none") throw CLI::ValidationError("--ui", "needs --render points (it draws the panel into the frames)");
+        if (!o.video.empty() && o.render == "none" && o.headless) {
+            throw CLI::ValidationError("--video", "needs --render points (there is nothing to film with --render none)");
+        }
     } catch (const CLI::ParseError& e) {
         const int rc = app.exit(e);
         exitCode = rc == 0 ? 0 : 2;

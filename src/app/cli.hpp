@@ -18,6 +18,17 @@ struct Options {
     int exportEvery = 0;           ///< 0 = no particle export
     int threads = 0;               ///< 0 = OpenMP's default (OMP_NUM_THREADS or all cores)
     std::vector<std::string> sets; ///< --set KEY=VALUE, in order
+    // Drawing (window and headless)
+    bool renderGiven = false;      ///< --render was on the command line
+    int width = 1280, height = 720;  ///< --size WxH
+    bool sizeGiven = false;
+    bool ui = false;               ///< headless: draw the panel into the frames
+    std::string video;             ///< --video FILE.mp4
+    std::string color = "speed";   ///< colour quantity: water, speed, density, pressure
+    bool halfPositions = false;    ///< --half-positions: GL_HALF_FLOAT vertex positions
+    int quitAfter = 0;             ///< window: quit after this many drawn frames (0: never)
+    std::vector<std::string> press;  ///< window: KEY@FRAME, a key pressed by the program at that frame
+    bool paused = false;           ///< window: start paused
 };
 
 /// Parses argv. Returns the options, or the exit code to leave with (0 after --help/--version, 2 for a

@@ -1,6 +1,9 @@
 #include "app/headless.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <memory>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -9,6 +12,16 @@
 
 #include <unistd.h>
 
+#include <imgui.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include "app/assets.hpp"
+#include "app/egl_context.hpp"
+#include "app/frame_recorder.hpp"
+#include "app/frame_snapshot.hpp"
+#include "app/panel.hpp"
+#include "app/scene_drawing.hpp"
+#include "render/renderer.hpp"
 #include "sim/frame_stats.hpp"
 #include "sim/particle_ply.hpp"
 
@@ -31,11 +44,19 @@ std::string plyName(int frame) {
 
 class StatsCsv {
 public:
-    StatsCsv(std::FILE* f, const Solver& solver) : f_(f) {
+    /// `color`: frames are drawn, so each row also names the colour quantity and the legend's range.
+    StatsCsv(std::FILE* f, const Solver& solver, bool color) : f_(f), color_(color) {
         std::fprintf(f_, "frame,time_s,steps,dt_s,particles,neighbors_avg,density_err_avg_pct,density_err_max_pct,"
                          "kinetic_energy_J,max_speed_mps,mean_height_m,clamps,ms_step");
         for (Stage s : solver.stages()) std::fprintf(f_, ",ms_%s", std::string(stageName(s)).c_str());
+        if (color_) std::fprintf(f_, ",color,color_min,color_max");
         std::fprintf(f_, "\n");
+    }
+    void setColor(const Snapshot& s) {
+        char b[96];
+        std::snprintf(b, sizeof b, ",%s,%.6g,%.6g", std::string(colorQuantityName(s.quantity)).c_str(), s.rangeMin,
+                      s.rangeMax);
+        colorCells_ = b;
     }
     /// Returns false when the write failed (e.g. a full disk).
     bool row(int frame, double time, int steps, const Solver& solver) {
@@ -47,6 +68,7 @@ public:
                      optional(st.densityErrMaxPct).c_str(), st.kineticEnergyJ, st.maxSpeedMps, st.meanHeightM,
                      static_cast<unsigned long long>(solver.clampCount()), steps > 0 ? solver.stepMs() / n : 0.0);
         for (Stage s : solver.stages()) std::fprintf(f_, ",%.4f", steps > 0 ? solver.stageMs(s) / n : 0.0);
+        if (color_) std::fputs(colorCells_.c_str(), f_);
         std::fprintf(f_, "\n");
         lastTime_ = time;
         return std::fflush(f_) == 0 && !std::ferror(f_);
@@ -54,13 +76,110 @@ public:
 
 private:
     std::FILE* f_;
+    bool color_;
+    std::string colorCells_;
     double lastTime_ = 0.0;
+};
+
+/// Everything headless drawing needs: the EGL context, the renderer, an offscreen framebuffer and, with
+/// --ui, the panel. Built before any file is written, so a machine without EGL leaves nothing behind.
+struct HeadlessGraphics {
+    std::unique_ptr<EglContext> egl;
+    std::unique_ptr<render::Renderer> renderer;
+    std::unique_ptr<render::OffscreenTarget> target;
+    render::OrbitCamera camera;
+    ViewSettings view;
+    bool ui = false;
+    PanelHistory history;
+    std::vector<std::uint8_t> rgb;
+
+    ~HeadlessGraphics() {
+        if (ui) {
+            ImGui_ImplOpenGL3_Shutdown();
+            ImGui::DestroyContext();
+        }
+        target.reset();
+        renderer.reset();
+    }
+
+    std::string init(const Options& o, const Scene& scene) {
+        std::string err;
+        egl = EglContext::create(err);
+        if (!egl) return err;
+        try {
+            renderer = std::make_unique<render::Renderer>(scene.domain.min, scene.domain.max, scene.particleCount());
+            target = std::make_unique<render::OffscreenTarget>(o.width, o.height);
+        } catch (const render::GlError& e) {
+            return e.what();
+        }
+        camera = sceneCamera(scene);
+        view.quantity = colorQuantityFromName(o.color).value_or(ColorQuantity::Speed);
+        view.positions = o.halfPositions ? render::PositionFormat::Half16 : render::PositionFormat::Float32;
+        if (o.ui) {
+            IMGUI_CHECKVERSION();
+            ImGui::CreateContext();
+            setupImGuiStyle(std::max(1.0f, o.height / 720.0f));
+            if (!ImGui_ImplOpenGL3_Init("#version 330")) return "the ImGui OpenGL3 backend did not start";
+            ui = true;
+        }
+        return "";
+    }
+
+    /// Draws `s` and reads it back into rgb (upright).
+    void frame(const Options& o, const Scene& scene, const Snapshot& s, double wallFps) {
+        target->bind();
+        uploadSnapshot(*renderer, s, view);
+        drawSnapshot(*renderer, camera, s, view, scene.params.spacing, o.width, o.height);
+        if (ui) {
+            history.push(s);
+            PanelInput in;
+            in.snapshot = &s;
+            in.history = &history;
+            in.sceneName = scene.name;
+            in.sceneSpacing_m = scene.params.spacing;
+            in.maxParticles = scene.maxParticles;
+            in.scenes = shippedScenes();
+            in.fps = wallFps;
+            in.frameSeconds = 1.0 / o.fps;
+            in.realTimeRatio = wallFps / o.fps;
+            SolverParams params = s.params;
+            std::vector<Effect> effects = s.effects;
+            ViewSettings view2 = view;
+            PanelActions actions;
+            ImGuiIO& io = ImGui::GetIO();
+            io.DisplaySize = ImVec2(static_cast<float>(o.width), static_cast<float>(o.height));
+            io.DeltaTime = static_cast<float>(1.0 / o.fps);
+            // Twice on the first frame: ImGui sizes a new window's contents in the frame before it draws it.
+            for (int pass = s.frame == 0 ? 0 : 1; pass < 2; ++pass) {
+                ImGui_ImplOpenGL3_NewFrame();
+                ImGui::NewFrame();
+                drawPanel(in, params, effects, view2, actions);
+                ImGui::Render();
+            }
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        }
+        render::readPixelsUpright(o.width, o.height, rgb);
+    }
 };
 
 }  // namespace
 
 int runHeadless(const Options& o, const Scene& scene) {
     namespace fs = std::filesystem;
+    const bool drawing = o.render == "points";
+    HeadlessGraphics gfx;
+    if (drawing) {
+        const std::string err = gfx.init(o, scene);
+        if (!err.empty()) {
+            std::cerr << "sphdemo: cannot render headless: " << err
+                      << " (no usable EGL/OpenGL 3.3; --render none still simulates)\n";
+            return 1;
+        }
+    }
+    if (!o.video.empty() && !ffmpegAvailable()) {
+        std::cerr << "sphdemo: " << ffmpegMissingMessage() << "\n";
+        return 1;
+    }
     const fs::path dir = o.out.empty() ? fs::path("out") / scene.name : fs::path(o.out);
     std::error_code ec;
     fs::create_directories(dir, ec);
@@ -75,10 +194,22 @@ int runHeadless(const Options& o, const Scene& scene) {
         std::cerr << "sphdemo: cannot write " << csvPath.string() << ": " << std::strerror(errno) << "\n";
         return 1;
     }
+    // PNG frames unless only a video was asked for.
+    std::unique_ptr<FrameRecorder> pngs, video;
+    std::string recErr;
+    if (drawing && (o.renderGiven || o.video.empty() || o.ui || o.sizeGiven)) {
+        pngs = FrameRecorder::pngSequence(dir, 0, recErr);
+    }
+    if (recErr.empty() && !o.video.empty()) video = FrameRecorder::video(o.video, o.width, o.height, o.fps, recErr);
+    if (!recErr.empty()) {
+        std::fclose(csv);
+        std::cerr << "sphdemo: " << recErr << "\n";
+        return 1;
+    }
 
     Solver solver(scene.setup());
     solver.prime();
-    StatsCsv stats(csv, solver);
+    StatsCsv stats(csv, solver, drawing);
     const bool tty = isatty(STDOUT_FILENO) != 0;
     int exportCount = 0;
     const auto exportFrame = [&](int frame) {
@@ -93,10 +224,37 @@ int runHeadless(const Options& o, const Scene& scene) {
     };
     const auto fail = [&](const std::string& what) {
         std::fclose(csv);
+        if (pngs) pngs->finish();
+        if (video) video->finish();
         if (!what.empty()) std::cerr << "\nsphdemo: " << what << "\n";
         return 1;
     };
+    Snapshot snap;
+    const auto start = std::chrono::steady_clock::now();
+    // Draws frame `frame` and queues it; false once a recording has failed.
+    const auto drawFrame = [&](int frame, int steps) {
+        if (!drawing) return true;
+        fillSnapshot(solver, gfx.view.quantity, frame, steps, 1, snap);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        gfx.frame(o, scene, snap, frame > 0 && wall > 0 ? frame / wall : 0.0);
+        stats.setColor(snap);
+        if (pngs) {
+            if (pngs->failed()) return false;
+            pngs->push(video ? gfx.rgb : std::move(gfx.rgb), o.width, o.height);
+        }
+        if (video) {
+            if (video->failed()) return false;
+            video->push(std::move(gfx.rgb), o.width, o.height);
+        }
+        return true;
+    };
+    const auto recorderError = [&] {
+        if (pngs && pngs->failed()) return pngs->error();
+        if (video && video->failed()) return video->error();
+        return std::string();
+    };
 
+    if (!drawFrame(0, 0)) return fail(recorderError());
     if (!stats.row(0, 0.0, 0, solver)) return fail("cannot write " + csvPath.string() + ": " + std::strerror(errno));
     if (!exportFrame(0)) return fail("");
     const double frameSeconds = 1.0 / o.fps;
@@ -104,6 +262,7 @@ int runHeadless(const Options& o, const Scene& scene) {
         solver.resetTimers();
         const int steps = solver.advance(frameSeconds);
         const double t = frame / o.fps;
+        if (!drawFrame(frame, steps)) return fail(recorderError());
         if (!stats.row(frame, t, steps, solver)) return fail("cannot write " + csvPath.string() + ": " + std::strerror(errno));
         if (!exportFrame(frame)) return fail("");
         if (tty) {
@@ -112,6 +271,13 @@ int runHeadless(const Options& o, const Scene& scene) {
             std::fflush(stdout);
         }
     }
+    std::string err;
+    if (pngs) err = pngs->finish();
+    if (video) {
+        const std::string verr = video->finish();
+        if (err.empty()) err = verr;
+    }
+    if (!err.empty()) return fail(err);
     if (std::fclose(csv) != 0) {
         std::cerr << "\nsphdemo: cannot write " << csvPath.string() << ": " << std::strerror(errno) << "\n";
         return 1;
@@ -120,6 +286,8 @@ int runHeadless(const Options& o, const Scene& scene) {
     std::printf("sphdemo: %s: %d frames (%.3f s simulated, %zu particles) -> %s", scene.name.c_str(), o.frames,
                 o.frames / o.fps, solver.state().size(), csvPath.string().c_str());
     if (exportCount) std::printf(" and %d PLY file(s)", exportCount);
+    if (pngs) std::printf(", %d PNG frame(s) %dx%d", pngs->framesWritten(), o.width, o.height);
+    if (video) std::printf(", video %s", o.video.c_str());
     std::printf("\n");
     return 0;
 }

@@ -1,4 +1,5 @@
 // sphdemo's entry point: parse the command line, load the scene, run the requested mode.
+#include <csignal>
 #include <iostream>
 
 #include <omp.h>
@@ -6,6 +7,7 @@
 #include "app/assets.hpp"
 #include "app/cli.hpp"
 #include "app/headless.hpp"
+#include "app/window.hpp"
 #include "sim/scene.hpp"
 
 int main(int argc, char** argv) {
@@ -26,9 +28,7 @@ int main(int argc, char** argv) {
         std::cout << scene.describe();
         return 0;
     }
-    if (!options->headless) {
-        std::cerr << "sphdemo: this build has no window yet; add --headless to simulate without one (see --help)\n";
-        return 1;
-    }
+    std::signal(SIGPIPE, SIG_IGN);  // a dead ffmpeg shows up as a failed write, not a killed demo
+    if (!options->headless) return app::runWindow(*options, scene);
     return app::runHeadless(*options, scene);
 }

@@ -19,6 +19,8 @@ inline constexpr std::array<Effect, 3> kAllEffects{Effect::Gravity, Effect::Pres
 /// effects that need them; `Integrate` and `Boundary` always run.
 enum class Stage { Neighbors, Density, Pressure, Viscosity, Gravity, Integrate, Boundary };
 inline constexpr std::size_t kStageCount = 7;
+inline constexpr std::array<Stage, kStageCount> kAllStages{Stage::Neighbors, Stage::Density,   Stage::Pressure, Stage::Viscosity,
+                                                        Stage::Gravity,   Stage::Integrate, Stage::Boundary};
 
 [[nodiscard]] std::string_view effectName(Effect e);
 [[nodiscard]] std::optional<Effect> effectFromName(std::string_view name);

@@ -1,6 +1,7 @@
 #include "sim/solver.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -13,6 +14,14 @@ std::string_view boundaryName(BoundaryMethod b) { return b == BoundaryMethod::Cl
 float soundSpeed(const SolverParams& p) {
     const float k = p.eos == Eos::Tait ? p.gamma : 1.0f;
     return std::sqrt(k * p.B / p.rho0);
+}
+
+DtLimits dtLimits(const SolverParams& p, float lambda) {
+    DtLimits l;
+    const float c = soundSpeed(p);
+    l.cfl = c > 0.0f ? lambda * p.h / c : std::numeric_limits<float>::infinity();
+    l.viscous = p.mu > 0.0f ? 0.125f * p.h * p.h * p.rho0 / p.mu : std::numeric_limits<float>::infinity();
+    return l;
 }
 
 namespace {
@@ -183,10 +192,7 @@ double latticeKernelSum(KernelKind kernel, float h, float spacing) {
 }
 
 Solver::Solver(SolverSetup setup)
-    : params_(setup.params), domain_(setup.domain), effects_(std::move(setup.effects)) {
-    stages_ = stagesFor(effects_);
-    for (Stage s : stages_) runs_[static_cast<std::size_t>(s)] = true;
-
+    : params_(setup.params), domain_(setup.domain) {
     const std::size_t n = setup.positions.size();
     state_.position = std::move(setup.positions);
     state_.velocity = std::move(setup.velocities);
@@ -194,16 +200,29 @@ Solver::Solver(SolverSetup setup)
     state_.acceleration.assign(n, glm::vec3(0.0f));
     state_.id.resize(n);
     std::iota(state_.id.begin(), state_.id.end(), 0u);
-    // Allocate only what the stages that run need.
-    if (runs(Stage::Density)) {
-        state_.density.assign(n, params_.rho0);
-        state_.neighbors.assign(n, 0);
-    }
-    if (runs(Stage::Pressure)) {
-        state_.pressure.assign(n, 0.0f);
-        pOverRho2_.assign(n, 0.0f);
-    }
-    if (runs(Stage::Viscosity)) volume_.assign(n, 0.0f);
+    setEffects(std::move(setup.effects));
+}
+
+void Solver::setEffects(std::vector<Effect> effects) {
+    effects_ = std::move(effects);
+    stages_ = stagesFor(effects_);
+    runs_.fill(false);
+    for (Stage s : stages_) runs_[static_cast<std::size_t>(s)] = true;
+    // Allocate only what the stages that run need, and give back what a stage no longer uses.
+    const std::size_t n = state_.size();
+    const auto keep = [n](auto& v, bool used, auto value) {
+        if (!used) {
+            v.clear();
+            v.shrink_to_fit();
+        } else if (v.size() != n) {
+            v.assign(n, value);
+        }
+    };
+    keep(state_.density, runs(Stage::Density), params_.rho0);
+    keep(state_.neighbors, runs(Stage::Density), std::uint16_t{0});
+    keep(state_.pressure, runs(Stage::Pressure), 0.0f);
+    keep(pOverRho2_, runs(Stage::Pressure), 0.0f);
+    keep(volume_, runs(Stage::Viscosity), 0.0f);
     configureGeometry();
 }
 
@@ -223,6 +242,8 @@ void Solver::configureGeometry() {
         } else {
             boundary_.reset();
         }
+    } else {
+        boundary_.reset();  // wall particles act only through the neighbour-based stages
     }
 }
 

@@ -94,6 +94,9 @@ public:
     /// particles and the particle mass; B, gamma, rho0, mu, dt, gravity and restitution take effect at the
     /// next step. Spacing is fixed by the particle set (a new spacing needs a new Solver).
     void setParams(const SolverParams& p);
+    /// Changes the effects between steps, keeping the particles: stages are re-resolved, arrays of
+    /// stages that no longer run are freed (a disabled effect costs nothing), new ones allocated.
+    void setEffects(std::vector<Effect> effects);
 
 private:
     void runStages(float dt);

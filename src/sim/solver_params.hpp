@@ -48,9 +48,25 @@ struct SolverParams {
     float restitution = 0.0f;  ///< fraction of normal speed kept when a particle is clamped at a wall
     int boundaryLayers = 0;    ///< sheets of wall particles (boundary = particles); 0 = enough to cover the support
     float spacing = 0.018f;    ///< initial particle spacing, m (sets the mass and the wall sampling)
+    bool operator==(const SolverParams&) const = default;
 };
 
 /// Speed of sound of the EOS, m/s: c = sqrt(dp/drho at rho0) = sqrt(gamma B / rho0) for Tait.
 [[nodiscard]] float soundSpeed(const SolverParams& p);
+
+}  // namespace sph
+
+namespace sph {
+
+/// The time-step limits a parameter set implies (Monaghan 1992; Morris et al. 1997, "Modeling low
+/// Reynolds number incompressible flows using SPH"), s: acoustic CFL dt <= lambda h / c and viscous
+/// dt <= 0.125 h^2 / nu with nu = mu / rho0. The panel's slider ranges come from these.
+struct DtLimits {
+    float cfl = 0.0f;
+    float viscous = 0.0f;
+    [[nodiscard]] float tightest() const { return cfl < viscous ? cfl : viscous; }
+};
+inline constexpr float kCflNumber = 0.4f;  ///< lambda of the panel's stability limit
+[[nodiscard]] DtLimits dtLimits(const SolverParams& p, float lambda = kCflNumber);
 
 }  // namespace sph

@@ -1,0 +1,10 @@
+# Writes OUT: a header with one std::string_view per shader file in FILES (name.vert -> name_vert).
+set(text "#pragma once\n// Generated from shaders/ by cmake/embed_shaders.cmake: do not edit.\n#include <string_view>\nnamespace sph::render::shaders {\n")
+foreach(f IN LISTS FILES)
+  get_filename_component(name "${f}" NAME)
+  string(REPLACE "." "_" var "${name}")
+  file(READ "${f}" src)
+  string(APPEND text "inline constexpr std::string_view ${var} = R\"glsl(${src})glsl\";\n")
+endforeach()
+string(APPEND text "}  // namespace sph::render::shaders\n")
+file(WRITE "${OUT}" "${text}")

@@ -1,0 +1,88 @@
+#include "app/frame_snapshot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace sph::app {
+
+std::string_view colorQuantityName(ColorQuantity q) {
+    switch (q) {
+        case ColorQuantity::Water: return "water";
+        case ColorQuantity::Speed: return "speed";
+        case ColorQuantity::Density: return "density";
+        case ColorQuantity::Pressure: return "pressure";
+    }
+    return "?";
+}
+
+std::string_view colorQuantityUnit(ColorQuantity q) {
+    switch (q) {
+        case ColorQuantity::Water: return "";
+        case ColorQuantity::Speed: return "m/s";
+        case ColorQuantity::Density: return "kg/m^3";
+        case ColorQuantity::Pressure: return "Pa";
+    }
+    return "";
+}
+
+std::optional<ColorQuantity> colorQuantityFromName(std::string_view name) {
+    for (ColorQuantity q : kAllColorQuantities) {
+        if (colorQuantityName(q) == name) return q;
+    }
+    return std::nullopt;
+}
+
+render::Colormap colormapFor(ColorQuantity q) {
+    return q == ColorQuantity::Density ? render::Colormap::CoolWarm : render::Colormap::Viridis;
+}
+
+void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, std::uint64_t generation, Snapshot& out) {
+    const ParticleState& s = solver.state();
+    const std::size_t n = s.size();
+    out.generation = generation;
+    out.frame = frame;
+    out.time_s = solver.time();
+    out.positions.assign(s.position.begin(), s.position.end());
+    // A scene without density (gravity only) has nothing to show for density or pressure: speed instead.
+    if ((q == ColorQuantity::Density && s.density.empty()) || (q == ColorQuantity::Pressure && s.pressure.empty())) {
+        q = ColorQuantity::Speed;
+    }
+    out.quantity = q;
+    out.scalar.resize(q == ColorQuantity::Water ? 0 : n);
+    switch (q) {
+        case ColorQuantity::Water: break;
+        case ColorQuantity::Speed:
+            for (std::size_t i = 0; i < n; ++i) out.scalar[i] = glm::length(s.velocity[i]);
+            break;
+        case ColorQuantity::Density: std::copy(s.density.begin(), s.density.end(), out.scalar.begin()); break;
+        case ColorQuantity::Pressure: std::copy(s.pressure.begin(), s.pressure.end(), out.scalar.begin()); break;
+    }
+    if (out.scalar.empty()) {
+        out.rangeMin = 0.0f;
+        out.rangeMax = 1.0f;
+    } else if (q == ColorQuantity::Density) {
+        // Diverging about rho0, so white always means "at rest density" and the two ends are symmetric.
+        const float rho0 = solver.params().rho0;
+        float dev = 1e-3f * rho0;
+        for (float r : out.scalar) dev = std::max(dev, std::abs(r - rho0));
+        out.rangeMin = rho0 - dev;
+        out.rangeMax = rho0 + dev;
+    } else {
+        const auto [lo, hi] = std::minmax_element(out.scalar.begin(), out.scalar.end());
+        out.rangeMin = q == ColorQuantity::Speed ? 0.0f : *lo;
+        out.rangeMax = std::max(*hi, out.rangeMin + 1e-6f);
+    }
+    out.stats = measure(solver);
+    out.stages = solver.stages();
+    const int timed = std::max(1, solver.timedSteps());
+    for (Stage st : kAllStages) out.stageMsPerStep[static_cast<std::size_t>(st)] = solver.stageMs(st) / timed;
+    out.msPerStep = steps > 0 ? solver.stepMs() / timed : 0.0;
+    out.steps = steps;
+    out.clamps = solver.clampCount();
+    out.params = solver.params();
+    out.effects = solver.effects();
+}
+
+}  // namespace sph::app

@@ -1,0 +1,246 @@
+#include "app/panel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <imgui.h>
+
+namespace sph::app {
+
+namespace {
+
+constexpr float kMinDt_s = 1e-5f;
+constexpr float kMaxDt_s = 0.01f;
+
+const char* const kKernelLabels[] = {"cubic spline", "Mueller (poly6/spiky/visc.)", "Gaussian"};
+const char* const kEosLabels[] = {"Tait  p = B((rho/rho0)^g - 1)", "ideal gas  p = B/rho0 (rho - rho0)"};
+const char* const kBoundaryLabels[] = {"clamp (lecture)", "wall particles (Akinci 2012)"};
+
+void sectionHeader(const char* text) {
+    ImGui::Spacing();
+    ImGui::TextColored(ImVec4(0.55f, 0.78f, 1.0f, 1.0f), "%s", text);
+    ImGui::Separator();
+}
+
+/// The colour legend: a gradient bar with the data's range under it.
+void legend(const Snapshot& s) {
+    if (s.quantity == ColorQuantity::Water) {
+        ImGui::TextDisabled("plain water colour (no quantity)");
+        return;
+    }
+    const render::Colormap map = colormapFor(s.quantity);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float w = ImGui::GetContentRegionAvail().x, hgt = ImGui::GetFrameHeight() * 0.8f;
+    constexpr int kSegments = 32;
+    for (int i = 0; i < kSegments; ++i) {
+        const glm::vec3 a = render::sampleColormap(map, static_cast<float>(i) / kSegments);
+        const glm::vec3 b = render::sampleColormap(map, static_cast<float>(i + 1) / kSegments);
+        const ImU32 ca = ImGui::GetColorU32(ImVec4(a.r, a.g, a.b, 1.0f));
+        const ImU32 cb = ImGui::GetColorU32(ImVec4(b.r, b.g, b.b, 1.0f));
+        const float x0 = p.x + w * i / kSegments, x1 = p.x + w * (i + 1) / kSegments;
+        dl->AddRectFilledMultiColor(ImVec2(x0, p.y), ImVec2(x1, p.y + hgt), ca, cb, cb, ca);
+    }
+    ImGui::Dummy(ImVec2(w, hgt));
+    const std::string unit(colorQuantityUnit(s.quantity));
+    char lo[48], mid[48], hi[48];
+    std::snprintf(lo, sizeof lo, "%.4g", s.rangeMin);
+    std::snprintf(mid, sizeof mid, "%.4g %s", 0.5 * (s.rangeMin + s.rangeMax), unit.c_str());
+    std::snprintf(hi, sizeof hi, "%.4g", s.rangeMax);
+    ImGui::TextUnformatted(lo);
+    ImGui::SameLine(0.5f * (w - ImGui::CalcTextSize(mid).x));
+    ImGui::TextUnformatted(mid);
+    ImGui::SameLine(w - ImGui::CalcTextSize(hi).x);
+    ImGui::TextUnformatted(hi);
+}
+
+bool has(const std::vector<Effect>& effects, Effect e) {
+    return std::find(effects.begin(), effects.end(), e) != effects.end();
+}
+
+}  // namespace
+
+void PanelHistory::push(const Snapshot& s) {
+    const auto add = [](std::vector<float>& v, float x) {
+        if (v.size() == kLength) v.erase(v.begin());
+        v.push_back(x);
+    };
+    if (s.steps == 0) return;  // a republished frame (paused, edited) adds no point in time
+    add(densityErr_, static_cast<float>(s.stats.densityErrAvgPct.value_or(0.0)));
+    add(msPerStep_, static_cast<float>(s.msPerStep));
+}
+
+void PanelHistory::clear() {
+    densityErr_.clear();
+    msPerStep_.clear();
+}
+
+std::string keepDtStable(SolverParams& p) {
+    const DtLimits l = dtLimits(p);
+    const float limit = std::max(kMinDt_s, std::min({l.tightest(), kMaxDt_s}));
+    if (p.dt <= limit * 1.0001f) return "";
+    p.dt = limit;
+    char b[160];
+    std::snprintf(b, sizeof b, "dt lowered to %.3g ms: %s", 1e3 * limit,
+                  l.cfl <= l.viscous ? "the sound speed needs c dt / h <= 0.4" : "the viscosity needs dt <= h^2 / (8 nu)");
+    return b;
+}
+
+void setupImGuiStyle(float scale) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the layout is the program's, not a file in the working folder
+    const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    if (std::filesystem::exists(font)) io.Fonts->AddFontFromFileTTF(font, 15.0f * scale);
+    ImGui::StyleColorsDark();
+    ImGuiStyle& st = ImGui::GetStyle();
+    st.WindowRounding = 6.0f;
+    st.FrameRounding = 3.0f;
+    st.GrabRounding = 3.0f;
+    st.WindowBorderSize = 0.0f;
+    st.Colors[ImGuiCol_WindowBg].w = 0.88f;
+    st.ScaleAllSizes(scale);
+}
+
+void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& effects, ViewSettings& view,
+               PanelActions& out) {
+    const Snapshot& s = *in.snapshot;
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(390, std::max(200.0f, io.DisplaySize.y - 20)), ImGuiCond_FirstUseEver);
+    ImGui::Begin("sphdemo");
+
+    // Scene and transport.
+    const auto it = std::find(in.scenes.begin(), in.scenes.end(), in.sceneName);
+    int sceneIndex = it == in.scenes.end() ? -1 : static_cast<int>(it - in.scenes.begin());
+    ImGui::SetNextItemWidth(-90);
+    if (ImGui::BeginCombo("scene", in.sceneName.c_str())) {
+        for (int i = 0; i < static_cast<int>(in.scenes.size()); ++i) {
+            if (ImGui::Selectable(in.scenes[i].c_str(), i == sceneIndex)) out.scene = in.scenes[i];
+        }
+        ImGui::EndCombo();
+    }
+    if (ImGui::Button(in.paused ? "Run (space)" : "Pause (space)")) out.togglePause = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Step (S)")) out.step = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Reset (R)")) out.reset = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Shot (P)")) out.screenshot = true;
+    ImGui::SameLine();
+    if (ImGui::Button(in.recording.empty() ? "Rec (V)" : "Stop (V)")) out.toggleRecording = true;
+    ImGui::Text("t = %.3f s   frame %d   %d steps/frame", s.time_s, s.frame, s.steps);
+    ImGui::Text("%.0f fps   %.3f simulated s per wall s%s", in.fps, in.realTimeRatio, in.paused ? "  (paused)" : "");
+    if (!in.recording.empty()) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "REC %s", in.recording.c_str());
+    if (!in.message.empty()) ImGui::TextWrapped("%s", in.message.c_str());
+
+    // The design's four, with units and the ranges stability allows.
+    sectionHeader("Solver (live)");
+    const float spacing = in.sceneSpacing_m;
+    SolverParams p = params;
+    float hMm = p.h * 1e3f;
+    char fmt[64];
+    std::snprintf(fmt, sizeof fmt, "%%.2f mm (%.2f spacings)", p.h / spacing);
+    if (ImGui::SliderFloat("h", &hMm, 1e3f * spacing, 2.5e3f * spacing, fmt)) p.h = hMm * 1e-3f;
+    float B = p.B;
+    if (ImGui::SliderFloat("B", &B, 1.0f, 1e7f, "%.4g Pa", ImGuiSliderFlags_Logarithmic)) p.B = B;
+    float mu = p.mu;
+    if (ImGui::SliderFloat("mu", &mu, 0.0f, 1000.0f, "%.4g Pa s", ImGuiSliderFlags_Logarithmic)) p.mu = mu;
+    const DtLimits lim = dtLimits(p);
+    const float dtMax = std::max(kMinDt_s, std::min({lim.tightest(), kMaxDt_s}));
+    float dtMs = p.dt * 1e3f;
+    if (ImGui::SliderFloat("dt", &dtMs, 1e3f * kMinDt_s, 1e3f * dtMax, "%.4g ms", ImGuiSliderFlags_Logarithmic)) {
+        p.dt = std::clamp(dtMs * 1e-3f, kMinDt_s, dtMax);
+    }
+    float gamma = p.gamma;
+    if (ImGui::SliderFloat("gamma", &gamma, 1.0f, 7.0f, "%.2f")) p.gamma = gamma;
+    float rho0 = p.rho0;
+    if (ImGui::SliderFloat("rho0", &rho0, 500.0f, 2000.0f, "%.0f kg/m^3")) p.rho0 = rho0;
+    int kernel = static_cast<int>(p.kernel);
+    if (ImGui::Combo("kernel", &kernel, kKernelLabels, 3)) p.kernel = static_cast<KernelKind>(kernel);
+    int eos = static_cast<int>(p.eos);
+    if (ImGui::Combo("EOS", &eos, kEosLabels, 2)) p.eos = static_cast<Eos>(eos);
+    int boundary = static_cast<int>(p.boundary);
+    if (ImGui::Combo("walls", &boundary, kBoundaryLabels, 2)) p.boundary = static_cast<BoundaryMethod>(boundary);
+    const std::string notice = keepDtStable(p);
+    if (!notice.empty()) out.notice = notice;
+    if (!(p == params)) {
+        params = p;
+        out.paramsChanged = true;
+    }
+    const float c = soundSpeed(params);
+    const int stepsPerFrame = static_cast<int>(std::ceil(in.frameSeconds / params.dt - 1e-9));
+    ImGui::TextDisabled("c = %.3g m/s   c dt/h = %.2f   %d steps/frame", c, c * params.dt / params.h, stepsPerFrame);
+    ImGui::TextDisabled("costs ~%.1f ms of solver per frame at %.2f ms/step", stepsPerFrame * s.msPerStep, s.msPerStep);
+
+    ImGui::Text("effects");
+    for (Effect e : kAllEffects) {
+        ImGui::SameLine();
+        bool on = has(effects, e);
+        if (ImGui::Checkbox(std::string(effectName(e)).c_str(), &on)) {
+            std::vector<Effect> next;
+            for (Effect k : kAllEffects) {
+                if (k == e ? on : has(effects, k)) next.push_back(k);
+            }
+            effects = next;
+            out.effectsChanged = true;
+        }
+    }
+    float spacingMm = spacing * 1e3f;
+    std::snprintf(fmt, sizeof fmt, "%%.1f mm (%zu particles)", s.positions.size());
+    ImGui::SliderFloat("spacing", &spacingMm, 0.5e3f * spacing, 2e3f * spacing, fmt);
+    if (ImGui::IsItemDeactivatedAfterEdit() && std::abs(spacingMm * 1e-3f - spacing) > 1e-6f) out.spacing_m = spacingMm * 1e-3f;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("A new particle set: resets the scene (h keeps its ratio to the spacing)");
+
+    sectionHeader("View");
+    int q = static_cast<int>(view.quantity);
+    const char* const quantities[] = {"water", "speed", "density", "pressure"};
+    if (ImGui::Combo("colour", &q, quantities, 4)) view.quantity = static_cast<ColorQuantity>(q);
+    legend(s);
+    ImGui::SliderFloat("size", &view.radiusSpacings, 0.2f, 1.0f, "%.2f spacings (radius)");
+    int half = view.positions == render::PositionFormat::Half16 ? 1 : 0;
+    ImGui::Text("positions");
+    ImGui::SameLine();
+    ImGui::RadioButton("float32", &half, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("half16", &half, 1);
+    view.positions = half ? render::PositionFormat::Half16 : render::PositionFormat::Float32;
+
+    sectionHeader("Frame");
+    ImGui::Text("%zu particles", s.stats.particles);
+    if (s.stats.neighborsAvg) ImGui::Text("neighbours %.1f avg", *s.stats.neighborsAvg);
+    if (s.stats.densityErrAvgPct) {
+        ImGui::Text("density error %.3f %% avg, %.3f %% max", *s.stats.densityErrAvgPct, *s.stats.densityErrMaxPct);
+    }
+    ImGui::Text("max speed %.3f m/s   KE %.4g J", s.stats.maxSpeedMps, s.stats.kineticEnergyJ);
+    if (ImGui::BeginTable("stages", 2, ImGuiTableFlags_SizingStretchProp)) {
+        for (Stage st : s.stages) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(std::string(stageName(st)).c_str());
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f ms", s.stageMsPerStep[static_cast<std::size_t>(st)]);
+        }
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted("step");
+        ImGui::TableNextColumn();
+        ImGui::Text("%.3f ms", s.msPerStep);
+        ImGui::EndTable();
+    }
+    const auto plot = [](const char* label, const std::vector<float>& v, const char* unit) {
+        if (v.empty()) return;
+        const float hi = *std::max_element(v.begin(), v.end());
+        char overlay[64];
+        std::snprintf(overlay, sizeof overlay, "%.3g %s (max %.3g)", v.back(), unit, hi);
+        ImGui::PlotLines(label, v.data(), static_cast<int>(v.size()), 0, overlay, 0.0f, std::max(hi * 1.1f, 1e-6f),
+                         ImVec2(0, 48));
+    };
+    plot("density err", in.history->densityErrorPct(), "%");
+    plot("ms/step", in.history->msPerStep(), "ms");
+    ImGui::TextDisabled("drag: orbit   right/middle drag: pan   wheel: zoom   Tab: panel   Esc: quit");
+    ImGui::End();
+}
+
+}  // namespace sph::app

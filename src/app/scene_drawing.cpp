@@ -1,0 +1,31 @@
+#include "app/scene_drawing.hpp"
+
+namespace sph::app {
+
+render::OrbitCamera sceneCamera(const Scene& scene) {
+    return render::OrbitCamera(scene.camera.eye, scene.camera.target, scene.camera.up, scene.camera.fovDeg);
+}
+
+void uploadSnapshot(render::Renderer& r, const Snapshot& s, const ViewSettings& view) {
+    r.setPositionFormat(view.positions);
+    r.uploadParticles(s.positions, s.scalar);
+}
+
+void drawSnapshot(render::Renderer& r, const render::OrbitCamera& camera, const Snapshot& s, const ViewSettings& view,
+                  float spacing_m, int width, int height) {
+    render::FrameView v;
+    v.width = width;
+    v.height = height;
+    v.fovDeg = camera.fovDeg();
+    v.view = camera.view();
+    v.projection = camera.projection(static_cast<float>(width) / static_cast<float>(height));
+    render::ParticleStyle style;
+    style.water = s.quantity == ColorQuantity::Water;
+    style.colormap = colormapFor(s.quantity);
+    style.rangeMin = s.rangeMin;
+    style.rangeMax = s.rangeMax;
+    style.radius_m = view.radiusSpacings * spacing_m;
+    r.draw(v, style);
+}
+
+}  // namespace sph::app

@@ -1,0 +1,23 @@
+#pragma once
+// The one path from a Snapshot to pixels, shared by the window and headless frames: upload the live
+// particles, then draw them with the scene's camera and the view settings.
+
+#include "app/frame_snapshot.hpp"
+#include "app/panel.hpp"
+#include "render/camera.hpp"
+#include "render/renderer.hpp"
+#include "sim/scene.hpp"
+
+namespace sph::app {
+
+/// The scene file's camera as an orbit camera.
+[[nodiscard]] render::OrbitCamera sceneCamera(const Scene& scene);
+
+/// Sends `s` to the GPU (positions in the chosen format and the colour scalar).
+void uploadSnapshot(render::Renderer& r, const Snapshot& s, const ViewSettings& view);
+
+/// Draws the uploaded particles into the bound framebuffer (width x height pixels).
+void drawSnapshot(render::Renderer& r, const render::OrbitCamera& camera, const Snapshot& s, const ViewSettings& view,
+                  float spacing_m, int width, int height);
+
+}  // namespace sph::app

@@ -1,0 +1,452 @@
+#include "app/window.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glad/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include "app/assets.hpp"
+#include "app/frame_recorder.hpp"
+#include "app/panel.hpp"
+#include "app/scene_drawing.hpp"
+#include "app/sim_runner.hpp"
+
+namespace sph::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string glfwLastError;
+void onGlfwError(int, const char* text) { glfwLastError = text ? text : "unknown GLFW error"; }
+
+/// "20261212-171530-042": for file and folder names that sort by time.
+std::string timestamp() {
+    const auto now = std::chrono::system_clock::now();
+    const std::time_t t = std::chrono::system_clock::to_time_t(now);
+    std::tm tm{};
+    localtime_r(&t, &tm);
+    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+    char b[64];
+    std::snprintf(b, sizeof b, "%04d%02d%02d-%02d%02d%02d-%03d", tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
+                  tm.tm_hour, tm.tm_min, tm.tm_sec, static_cast<int>(ms));
+    return b;
+}
+
+enum class Key { Pause, Step, Reset, Screenshot, Record, Panel, Quit };
+
+struct Demo {
+    explicit Demo(const Options& o) : options(o) {}
+    const Options& options;
+    GLFWwindow* window = nullptr;
+    std::unique_ptr<SimRunner> runner;
+    std::unique_ptr<render::Renderer> renderer;
+    render::OrbitCamera camera;
+    Scene scene;                 // the running particle set's scene (its spacing, domain, name)
+    SolverParams params;         // the user's working copy (what the panel edits)
+    std::vector<Effect> effects;
+    ViewSettings view;
+    ViewSettings uploadedView;
+    Snapshot snap;
+    PanelHistory history;
+    std::uint64_t generation = 0;
+    bool showPanel = true;
+    std::vector<Key> keys;       // pressed this frame, handled in the loop
+    std::string message;
+    // recording (V) and --video
+    std::unique_ptr<FrameRecorder> recorder;
+    std::unique_ptr<FrameRecorder> video;
+    int lastRecordedFrame = -1;
+    std::uint64_t recordedGeneration = 0;
+    // mouse
+    enum class Drag { None, Orbit, Pan } drag = Drag::None;
+    double lastX = 0.0, lastY = 0.0;
+
+    [[nodiscard]] fs::path outDir() const { return options.out.empty() ? fs::path("out") / scene.name : fs::path(options.out); }
+
+    void say(const std::string& text) {
+        message = text;
+        std::cout << "sphdemo: " << text << std::endl;
+    }
+
+    void applyScene(Scene s) {
+        scene = s;
+        params = s.params;
+        effects = s.effects;
+        renderer->setDomain(s.domain.min, s.domain.max);
+        renderer->reserve(s.particleCount());
+        camera = sceneCamera(s);
+        history.clear();
+        runner->loadScene(std::move(s));
+    }
+
+    void toggleRecording() {
+        if (recorder) {
+            const int n = recorder->framesWritten();
+            const std::string err = recorder->finish();
+            say(err.empty() ? "recorded " + std::to_string(n) + " frames into " + recorder->target().string() : err);
+            recorder.reset();
+            runner->setLockstep(video != nullptr);
+            return;
+        }
+        std::string err;
+        recorder = FrameRecorder::pngSequence(outDir() / timestamp(), 0, err);
+        if (!recorder) {
+            say("cannot record: " + err);
+            return;
+        }
+        lastRecordedFrame = -1;
+        recordedGeneration = generation;
+        runner->setLockstep(true);
+        say("recording every simulated frame into " + recorder->target().string() + " (V stops)");
+    }
+
+    void handle(Key k) {
+        switch (k) {
+            case Key::Pause: runner->setPaused(!runner->paused()); break;
+            case Key::Step:
+                runner->setPaused(true);
+                runner->requestStep();
+                break;
+            case Key::Reset:
+                history.clear();
+                runner->reset();
+                break;
+            case Key::Screenshot: screenshotPending = true; break;
+            case Key::Record: toggleRecording(); break;
+            case Key::Panel: showPanel = !showPanel; break;
+            case Key::Quit: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
+        }
+    }
+
+    bool screenshotPending = false;
+
+    void takeScreenshot(int w, int h) {
+        std::vector<std::uint8_t> rgb;
+        render::readPixelsUpright(w, h, rgb);
+        std::error_code ec;
+        fs::create_directories(outDir(), ec);
+        const fs::path file = outDir() / ("screenshot_" + timestamp() + ".png");
+        const std::string err = writePng(file, w, h, rgb);
+        say(err.empty() ? "screenshot " + file.string() : err);
+    }
+};
+
+Demo* demoOf(GLFWwindow* w) { return static_cast<Demo*>(glfwGetWindowUserPointer(w)); }
+
+void onKey(GLFWwindow* w, int key, int, int action, int) {
+    if (action != GLFW_PRESS) return;
+    if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard) return;
+    Demo* d = demoOf(w);
+    switch (key) {
+        case GLFW_KEY_SPACE: d->keys.push_back(Key::Pause); break;
+        case GLFW_KEY_S: d->keys.push_back(Key::Step); break;
+        case GLFW_KEY_R: d->keys.push_back(Key::Reset); break;
+        case GLFW_KEY_P: d->keys.push_back(Key::Screenshot); break;
+        case GLFW_KEY_V: d->keys.push_back(Key::Record); break;
+        case GLFW_KEY_TAB: d->keys.push_back(Key::Panel); break;
+        case GLFW_KEY_ESCAPE: d->keys.push_back(Key::Quit); break;
+        default: break;
+    }
+}
+
+void onMouseButton(GLFWwindow* w, int button, int action, int) {
+    Demo* d = demoOf(w);
+    if (action == GLFW_RELEASE) {
+        d->drag = Demo::Drag::None;
+        return;
+    }
+    if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
+    glfwGetCursorPos(w, &d->lastX, &d->lastY);
+    d->drag = button == GLFW_MOUSE_BUTTON_LEFT ? Demo::Drag::Orbit : Demo::Drag::Pan;
+}
+
+void onCursor(GLFWwindow* w, double x, double y) {
+    Demo* d = demoOf(w);
+    const auto dx = static_cast<float>(x - d->lastX), dy = static_cast<float>(y - d->lastY);
+    d->lastX = x;
+    d->lastY = y;
+    if (d->drag == Demo::Drag::Orbit) d->camera.orbit(dx, dy);
+    if (d->drag == Demo::Drag::Pan) {
+        int fw = 0, fh = 0;
+        glfwGetWindowSize(w, &fw, &fh);
+        d->camera.pan(dx, dy, static_cast<float>(fh));
+    }
+}
+
+void onScroll(GLFWwindow* w, double, double dy) {
+    if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
+    demoOf(w)->camera.zoom(static_cast<float>(dy));
+}
+
+std::optional<Key> keyFromName(const std::string& name) {
+    if (name == "space") return Key::Pause;
+    if (name == "S") return Key::Step;
+    if (name == "R") return Key::Reset;
+    if (name == "P") return Key::Screenshot;
+    if (name == "V") return Key::Record;
+    if (name == "Tab") return Key::Panel;
+    if (name == "Esc") return Key::Quit;
+    return std::nullopt;
+}
+
+}  // namespace
+
+int runWindow(const Options& o, const Scene& startScene) {
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((!display || !*display) && (!wayland || !*wayland)) {
+        std::cerr << "sphdemo: no display (DISPLAY and WAYLAND_DISPLAY are not set): run with --headless to render "
+                     "frames into a folder instead\n";
+        return 1;
+    }
+    glfwSetErrorCallback(onGlfwError);
+    if (!glfwInit()) {
+        std::cerr << "sphdemo: cannot open a window: " << glfwLastError << " (try --headless)\n";
+        return 1;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_RESIZABLE, o.video.empty() ? GLFW_TRUE : GLFW_FALSE);  // a video keeps one size
+    const std::string title = "sphdemo - " + startScene.name;
+    GLFWwindow* window = glfwCreateWindow(o.width, o.height, title.c_str(), nullptr, nullptr);
+    if (!window) {
+        std::cerr << "sphdemo: cannot open an OpenGL 3.3 core window: " << glfwLastError << " (try --headless)\n";
+        glfwTerminate();
+        return 1;
+    }
+    glfwMakeContextCurrent(window);
+    if (!gladLoadGL(glfwGetProcAddress)) {
+        std::cerr << "sphdemo: cannot load OpenGL 3.3 functions (try --headless)\n";
+        glfwDestroyWindow(window);
+        glfwTerminate();
+        return 1;
+    }
+    glfwSwapInterval(1);
+
+    int rc = 0;
+    {
+        Demo d(o);
+        d.window = window;
+        d.scene = startScene;
+        d.params = startScene.params;
+        d.effects = startScene.effects;
+        d.view.quantity = colorQuantityFromName(o.color).value_or(ColorQuantity::Speed);
+        d.view.positions = o.halfPositions ? render::PositionFormat::Half16 : render::PositionFormat::Float32;
+        d.camera = sceneCamera(startScene);
+        try {
+            d.renderer = std::make_unique<render::Renderer>(startScene.domain.min, startScene.domain.max,
+                                                            startScene.particleCount());
+        } catch (const render::GlError& e) {
+            std::cerr << "sphdemo: " << e.what() << "\n";
+            glfwDestroyWindow(window);
+            glfwTerminate();
+            return 1;
+        }
+        d.runner = std::make_unique<SimRunner>(startScene, 1.0 / o.fps, d.view.quantity, o.paused);
+        glfwSetWindowUserPointer(window, &d);
+        // Ours first: ImGui's GLFW backend chains to the callbacks installed before it.
+        glfwSetKeyCallback(window, onKey);
+        glfwSetMouseButtonCallback(window, onMouseButton);
+        glfwSetCursorPosCallback(window, onCursor);
+        glfwSetScrollCallback(window, onScroll);
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        float xs = 1.0f, ys = 1.0f;
+        glfwGetWindowContentScale(window, &xs, &ys);
+        setupImGuiStyle(std::max(1.0f, ys));
+        ImGui_ImplGlfw_InitForOpenGL(window, true);
+        ImGui_ImplOpenGL3_Init("#version 330");
+
+        if (!o.video.empty()) {
+            int fw = 0, fh = 0;
+            glfwGetFramebufferSize(window, &fw, &fh);
+            std::string err;
+            d.video = FrameRecorder::video(o.video, fw, fh, o.fps, err);
+            if (!d.video) {
+                std::cerr << "sphdemo: " << err << "\n";
+                rc = 1;
+                glfwSetWindowShouldClose(window, GLFW_TRUE);
+            } else {
+                d.runner->setLockstep(true);
+                d.say("recording " + o.video);
+            }
+        }
+
+        std::vector<std::pair<int, Key>> scripted;
+        for (const std::string& p : o.press) {
+            const auto at = p.rfind('@');
+            if (auto k = keyFromName(p.substr(0, at))) scripted.emplace_back(std::stoi(p.substr(at + 1)), *k);
+        }
+
+        std::vector<std::string> scenes = shippedScenes();
+        double fps = 0.0, lastTime = glfwGetTime();
+        int drawn = 0;
+        while (!glfwWindowShouldClose(window)) {
+            glfwPollEvents();
+            for (const auto& [frame, key] : scripted) {
+                if (frame == drawn) d.keys.push_back(key);
+            }
+            for (Key k : std::exchange(d.keys, {})) d.handle(k);
+
+            // The newest simulated frame; while recording only when the recorder can take it, so the
+            // solver (in lockstep) waits rather than a frame being dropped.
+            const bool room = (!d.recorder || d.recorder->hasRoom()) && (!d.video || d.video->hasRoom());
+            bool fresh = false;
+            if (room && d.runner->take(d.snap)) {
+                fresh = true;
+                if (d.snap.generation != d.generation) {
+                    d.generation = d.snap.generation;
+                    d.history.clear();
+                }
+                d.history.push(d.snap);
+                uploadSnapshot(*d.renderer, d.snap, d.view);
+                d.uploadedView = d.view;
+            } else if (d.view.positions != d.uploadedView.positions) {
+                uploadSnapshot(*d.renderer, d.snap, d.view);
+                d.uploadedView = d.view;
+            }
+
+            int fw = 0, fh = 0;
+            glfwGetFramebufferSize(window, &fw, &fh);
+            if (fw > 0 && fh > 0) {
+                glBindFramebuffer(GL_FRAMEBUFFER, 0);
+                drawSnapshot(*d.renderer, d.camera, d.snap, d.view, d.scene.params.spacing, fw, fh);
+                // Recordings hold the 3D view without the panel, one image per simulated frame.
+                const bool newFrame = fresh && d.snap.steps > 0 && d.snap.frame != d.lastRecordedFrame;
+                if (newFrame && (d.recorder || d.video)) {
+                    std::vector<std::uint8_t> rgb;
+                    render::readPixelsUpright(fw, fh, rgb);
+                    if (d.recorder && d.video) {
+                        d.recorder->push(rgb, fw, fh);
+                        d.video->push(std::move(rgb), fw, fh);
+                    } else if (d.recorder) {
+                        d.recorder->push(std::move(rgb), fw, fh);
+                    } else {
+                        d.video->push(std::move(rgb), fw, fh);
+                    }
+                    d.lastRecordedFrame = d.snap.frame;
+                }
+                if (d.recorder && d.recorder->failed()) {
+                    d.say("recording stopped: " + d.recorder->error());
+                    d.recorder.reset();
+                    d.runner->setLockstep(d.video != nullptr);
+                }
+                if (d.video && d.video->failed()) {
+                    d.say("video stopped: " + d.video->error());
+                    d.video.reset();
+                    d.runner->setLockstep(d.recorder != nullptr);
+                    rc = 1;
+                }
+            }
+
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            PanelActions actions;
+            if (d.showPanel) {
+                PanelInput in;
+                in.snapshot = &d.snap;
+                in.history = &d.history;
+                in.sceneName = d.scene.name;
+                in.sceneSpacing_m = d.scene.params.spacing;
+                in.maxParticles = d.scene.maxParticles;
+                in.scenes = scenes;
+                in.fps = fps;
+                in.frameSeconds = 1.0 / o.fps;
+                in.realTimeRatio = d.runner->realTimeRatio();
+                in.paused = d.runner->paused();
+                if (d.recorder) in.recording = d.recorder->target().string() + " (" + std::to_string(d.recorder->framesWritten()) + ")";
+                if (d.video) in.recording += (in.recording.empty() ? "" : ", ") + o.video;
+                in.message = d.runner->error().empty() ? d.message : "solver stopped: " + d.runner->error();
+                const ColorQuantity before = d.view.quantity;
+                drawPanel(in, d.params, d.effects, d.view, actions);
+                if (d.view.quantity != before) d.runner->setQuantity(d.view.quantity);
+            }
+            ImGui::Render();
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            if (d.screenshotPending && fw > 0 && fh > 0) {
+                d.takeScreenshot(fw, fh);  // what the player sees, panel included
+                d.screenshotPending = false;
+            }
+            glfwSwapBuffers(window);
+
+            // Panel actions, applied after the frame that showed them.
+            if (!actions.notice.empty()) d.say(actions.notice);
+            if (actions.paramsChanged) d.runner->setParams(d.params);
+            if (actions.effectsChanged) d.runner->setEffects(d.effects);
+            if (actions.togglePause) d.handle(Key::Pause);
+            if (actions.step) d.handle(Key::Step);
+            if (actions.reset) d.handle(Key::Reset);
+            if (actions.screenshot) d.handle(Key::Screenshot);
+            if (actions.toggleRecording) d.handle(Key::Record);
+            if (actions.scene) {
+                try {
+                    d.applyScene(loadScene(resolveScene(*actions.scene)));
+                    glfwSetWindowTitle(window, ("sphdemo - " + *actions.scene).c_str());
+                } catch (const SceneError& e) {
+                    d.say(e.what());
+                }
+            }
+            if (actions.spacing_m) {
+                Scene s = d.scene;
+                s.params = d.params;
+                s.effects = d.effects;
+                s.params.h = d.params.h / d.scene.params.spacing * *actions.spacing_m;
+                s.params.spacing = *actions.spacing_m;
+                if (s.particleCount() > s.maxParticles) {
+                    d.say("spacing " + std::to_string(*actions.spacing_m * 1e3f) + " mm would make " +
+                          std::to_string(s.particleCount()) + " particles, above this scene's particles.max_count " +
+                          std::to_string(s.maxParticles));
+                } else {
+                    d.applyScene(std::move(s));
+                }
+            }
+
+            const double now = glfwGetTime();
+            const double inst = now > lastTime ? 1.0 / (now - lastTime) : 0.0;
+            fps = fps == 0.0 ? inst : 0.9 * fps + 0.1 * inst;
+            lastTime = now;
+            ++drawn;
+            if (o.quitAfter > 0 && drawn >= o.quitAfter) glfwSetWindowShouldClose(window, GLFW_TRUE);
+        }
+        if (d.recorder) d.toggleRecording();
+        if (d.video) {
+            const std::string err = d.video->finish();
+            if (!err.empty()) {
+                std::cerr << "sphdemo: " << err << "\n";
+                rc = 1;
+            } else {
+                d.say("video " + o.video + " (" + std::to_string(d.video->framesWritten()) + " frames)");
+            }
+        }
+        d.runner.reset();
+        std::cout << "sphdemo: " << drawn << " frames drawn, " << d.snap.frame << " simulated, "
+                  << (fps > 0 ? static_cast<int>(fps + 0.5) : 0) << " fps at the end" << std::endl;
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+        d.renderer.reset();
+    }
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return rc;
+}
+
+}  // namespace sph::app

@@ -1,0 +1,68 @@
+#include "render/gl_program.hpp"
+
+#include <utility>
+
+namespace sph::render {
+
+namespace {
+
+GLuint compile(GLenum type, std::string_view name, std::string_view source) {
+    const GLuint s = glCreateShader(type);
+    const char* text = source.data();
+    const auto length = static_cast<GLint>(source.size());
+    glShaderSource(s, 1, &text, &length);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        glGetShaderInfoLog(s, sizeof log, nullptr, log);
+        glDeleteShader(s);
+        throw GlError("shader " + std::string(name) + (type == GL_VERTEX_SHADER ? ".vert" : ".frag") +
+                      " does not compile: " + log);
+    }
+    return s;
+}
+
+}  // namespace
+
+GlProgram::GlProgram(std::string_view name, std::string_view vs, std::string_view fs) {
+    const GLuint v = compile(GL_VERTEX_SHADER, name, vs);
+    const GLuint f = compile(GL_FRAGMENT_SHADER, name, fs);
+    id_ = glCreateProgram();
+    glAttachShader(id_, v);
+    glAttachShader(id_, f);
+    glLinkProgram(id_);
+    glDeleteShader(v);
+    glDeleteShader(f);
+    GLint ok = 0;
+    glGetProgramiv(id_, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        glGetProgramInfoLog(id_, sizeof log, nullptr, log);
+        glDeleteProgram(id_);
+        id_ = 0;
+        throw GlError("shader program " + std::string(name) + " does not link: " + log);
+    }
+}
+
+GlProgram::~GlProgram() {
+    if (id_) glDeleteProgram(id_);
+}
+
+GlProgram& GlProgram::operator=(GlProgram&& o) noexcept {
+    std::swap(id_, o.id_);
+    return *this;
+}
+
+void checkGl(const char* where) {
+    GLenum first = glGetError();
+    if (first == GL_NO_ERROR) return;
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    char b[96];
+    std::snprintf(b, sizeof b, "OpenGL error 0x%04x in %s", first, where);
+    throw GlError(b);
+}
+
+}  // namespace sph::render

@@ -1,0 +1,37 @@
+#pragma once
+// A linked GLSL program from embedded sources; compile and link errors throw with the shader's log.
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include <glad/gl.h>
+
+namespace sph::render {
+
+class GlError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class GlProgram {
+public:
+    GlProgram() = default;
+    GlProgram(std::string_view name, std::string_view vertexSource, std::string_view fragmentSource);
+    ~GlProgram();
+    GlProgram(const GlProgram&) = delete;
+    GlProgram& operator=(const GlProgram&) = delete;
+    GlProgram(GlProgram&& o) noexcept : id_(o.id_) { o.id_ = 0; }
+    GlProgram& operator=(GlProgram&& o) noexcept;
+
+    [[nodiscard]] GLuint id() const { return id_; }
+    [[nodiscard]] GLint uniform(const char* name) const { return glGetUniformLocation(id_, name); }
+
+private:
+    GLuint id_ = 0;
+};
+
+/// Throws GlError naming `where` if the GL reports an error (glGetError drained).
+void checkGl(const char* where);
+
+}  // namespace sph::render

@@ -1,0 +1,263 @@
+#include "render/renderer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/embedded_shaders.hpp"
+#include "render/half_float.hpp"
+
+namespace sph::render {
+
+namespace {
+
+constexpr int kColormapTexels = 256;
+
+GLuint makeColormapTexture(Colormap m) {
+    std::array<std::uint8_t, 3 * kColormapTexels> texels{};
+    for (int i = 0; i < kColormapTexels; ++i) {
+        const glm::vec3 c = sampleColormap(m, static_cast<float>(i) / (kColormapTexels - 1));
+        for (int k = 0; k < 3; ++k) texels[3 * i + k] = static_cast<std::uint8_t>(std::lround(255.0f * c[k]));
+    }
+    GLuint tex = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_1D, tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB8, kColormapTexels, 0, GL_RGB, GL_UNSIGNED_BYTE, texels.data());
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    return tex;
+}
+
+std::size_t positionBytes(std::size_t n) { return n * sizeof(glm::vec3); }  // the larger of the two formats
+
+}  // namespace
+
+Renderer::Renderer(glm::vec3 domainMin, glm::vec3 domainMax, std::size_t capacity)
+    : particles_("particles", shaders::particles_vert, shaders::particles_frag),
+      lines_("lines", shaders::lines_vert, shaders::lines_frag),
+      floor_("floor", shaders::floor_vert, shaders::floor_frag),
+      background_("background", shaders::background_vert, shaders::background_frag) {
+    GLfloat range[2] = {1.0f, 64.0f};
+    glGetFloatv(GL_POINT_SIZE_RANGE, range);
+    maxPointSize_ = range[1];
+
+    glGenVertexArrays(1, &particleVao_);
+    glGenBuffers(1, &positionVbo_);
+    glGenBuffers(1, &scalarVbo_);
+    glGenVertexArrays(1, &lineVao_);
+    glGenBuffers(1, &lineVbo_);
+    glGenVertexArrays(1, &floorVao_);
+    glGenBuffers(1, &floorVbo_);
+    glGenVertexArrays(1, &emptyVao_);
+    colormapTex_[0] = makeColormapTexture(Colormap::Viridis);
+    colormapTex_[1] = makeColormapTexture(Colormap::CoolWarm);
+
+    reserve(std::max<std::size_t>(capacity, 1));
+    setDomain(domainMin, domainMax);
+    checkGl("Renderer set-up");
+}
+
+Renderer::~Renderer() {
+    glDeleteVertexArrays(1, &particleVao_);
+    glDeleteVertexArrays(1, &lineVao_);
+    glDeleteVertexArrays(1, &floorVao_);
+    glDeleteVertexArrays(1, &emptyVao_);
+    const GLuint buffers[] = {positionVbo_, scalarVbo_, lineVbo_, floorVbo_};
+    glDeleteBuffers(4, buffers);
+    glDeleteTextures(2, colormapTex_);
+}
+
+void Renderer::reserve(std::size_t capacity) {
+    if (capacity <= capacity_) return;
+    capacity_ = capacity;
+    // Allocated once at capacity; each frame replaces only the live part (glBufferSubData).
+    glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(positionBytes(capacity_)), nullptr, GL_STREAM_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, scalarVbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(capacity_ * sizeof(float)), nullptr, GL_STREAM_DRAW);
+    glBindVertexArray(particleVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, scalarVbo_);
+    glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glBindVertexArray(0);
+    boundFormat_ = format_ == PositionFormat::Float32 ? PositionFormat::Half16 : PositionFormat::Float32;
+    bindPositionFormat();
+}
+
+void Renderer::bindPositionFormat() {
+    if (boundFormat_ == format_) return;
+    glBindVertexArray(particleVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
+    if (format_ == PositionFormat::Float32) {
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    } else {
+        glVertexAttribPointer(0, 3, GL_HALF_FLOAT, GL_FALSE, 4 * sizeof(std::uint16_t), nullptr);
+    }
+    glEnableVertexAttribArray(0);
+    glBindVertexArray(0);
+    boundFormat_ = format_;
+}
+
+void Renderer::setDomain(glm::vec3 lo, glm::vec3 hi) {
+    min_ = lo;
+    max_ = hi;
+    // The wire box: 12 edges.
+    std::array<glm::vec3, 24> edges{};
+    int k = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+        for (int corner = 0; corner < 4; ++corner) {
+            glm::vec3 p0 = lo, p1 = lo;
+            p0[a] = p1[a] = (corner & 1) ? hi[a] : lo[a];
+            p0[b] = p1[b] = (corner & 2) ? hi[b] : lo[b];
+            p0[axis] = lo[axis];
+            p1[axis] = hi[axis];
+            edges[k++] = p0;
+            edges[k++] = p1;
+        }
+    }
+    glBindVertexArray(lineVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, lineVbo_);
+    glBufferData(GL_ARRAY_BUFFER, sizeof edges, edges.data(), GL_STATIC_DRAW);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glEnableVertexAttribArray(0);
+
+    // The floor: the footprint grown by a margin it fades out over, a hair below the domain's bottom.
+    const float margin = 0.25f * glm::length(glm::vec2(hi - lo));
+    const float z = lo.z - 1e-4f * (hi.z - lo.z);
+    const std::array<glm::vec3, 4> quad{glm::vec3(lo.x - margin, lo.y - margin, z), glm::vec3(hi.x + margin, lo.y - margin, z),
+                                        glm::vec3(lo.x - margin, hi.y + margin, z), glm::vec3(hi.x + margin, hi.y + margin, z)};
+    glBindVertexArray(floorVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, floorVbo_);
+    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad.data(), GL_STATIC_DRAW);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glEnableVertexAttribArray(0);
+    glBindVertexArray(0);
+}
+
+void Renderer::uploadParticles(std::span<const glm::vec3> positions, std::span<const float> scalars) {
+    reserve(positions.size());
+    count_ = positions.size();
+    bindPositionFormat();
+    glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
+    if (format_ == PositionFormat::Float32) {
+        glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(positions.size_bytes()), positions.data());
+    } else {
+        packHalfPositions(positions, 0.5f * (min_ + max_), halfScratch_);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(halfScratch_.size() * sizeof(std::uint16_t)),
+                        halfScratch_.data());
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, scalarVbo_);
+    if (scalars.size() == positions.size()) {
+        glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(scalars.size_bytes()), scalars.data());
+    }
+}
+
+void Renderer::draw(const FrameView& v, const ParticleStyle& style) {
+    glViewport(0, 0, v.width, v.height);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glUseProgram(background_.id());
+    glUniform3f(background_.uniform("uBottom"), 0.075f, 0.078f, 0.085f);
+    glUniform3f(background_.uniform("uTop"), 0.22f, 0.225f, 0.235f);
+    glBindVertexArray(emptyVao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+
+    const glm::mat4 viewProj = v.projection * v.view;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glUseProgram(floor_.id());
+    glUniformMatrix4fv(floor_.uniform("uViewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
+    glUniform2f(floor_.uniform("uMin"), min_.x, min_.y);
+    glUniform2f(floor_.uniform("uMax"), max_.x, max_.y);
+    glUniform1f(floor_.uniform("uGridStep_m"), 0.1f);
+    glBindVertexArray(floorVao_);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glDisable(GL_BLEND);
+
+    if (count_ > 0) {
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        glUseProgram(particles_.id());
+        glUniformMatrix4fv(particles_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
+        glUniformMatrix4fv(particles_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
+        const glm::vec3 offset = format_ == PositionFormat::Half16 ? 0.5f * (min_ + max_) : glm::vec3(0.0f);
+        glUniform3f(particles_.uniform("uOffset"), offset.x, offset.y, offset.z);
+        glUniform1f(particles_.uniform("uRadius_m"), style.radius_m);
+        const float pixelsPerUnit = 0.5f * static_cast<float>(v.height) / std::tan(0.5f * glm::radians(v.fovDeg));
+        glUniform1f(particles_.uniform("uPixelsPerUnitAtOne"), pixelsPerUnit);
+        glUniform1f(particles_.uniform("uMaxPointSize"), maxPointSize_);
+        glUniform2f(particles_.uniform("uRange"), style.rangeMin, style.rangeMax);
+        glUniform1i(particles_.uniform("uWater"), style.water ? 1 : 0);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_1D, colormapTex_[style.colormap == Colormap::Viridis ? 0 : 1]);
+        glUniform1i(particles_.uniform("uColormap"), 0);
+        glBindVertexArray(particleVao_);
+        glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count_));
+    }
+
+    glUseProgram(lines_.id());
+    glUniformMatrix4fv(lines_.uniform("uViewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
+    glUniform4f(lines_.uniform("uColour"), 0.72f, 0.75f, 0.80f, 1.0f);
+    glBindVertexArray(lineVao_);
+    glDrawArrays(GL_LINES, 0, 24);
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+void readPixelsUpright(int width, int height, std::vector<std::uint8_t>& rgb) {
+    const std::size_t row = 3 * static_cast<std::size_t>(width);
+    rgb.resize(row * static_cast<std::size_t>(height));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    // GL's rows run bottom to top; images run top to bottom.
+    std::vector<std::uint8_t> tmp(row);
+    for (int y = 0; y < height / 2; ++y) {
+        std::uint8_t* a = rgb.data() + row * static_cast<std::size_t>(y);
+        std::uint8_t* b = rgb.data() + row * static_cast<std::size_t>(height - 1 - y);
+        std::copy(a, a + row, tmp.data());
+        std::copy(b, b + row, a);
+        std::copy(tmp.data(), tmp.data() + row, b);
+    }
+}
+
+OffscreenTarget::OffscreenTarget(int width, int height) : width_(width), height_(height) {
+    glGenFramebuffers(1, &fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glGenRenderbuffers(1, &colour_);
+    glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+    glGenRenderbuffers(1, &depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        throw GlError("the offscreen framebuffer (" + std::to_string(width) + "x" + std::to_string(height) +
+                      ") is incomplete");
+    }
+    checkGl("OffscreenTarget");
+}
+
+OffscreenTarget::~OffscreenTarget() {
+    glDeleteFramebuffers(1, &fbo_);
+    glDeleteRenderbuffers(1, &colour_);
+    glDeleteRenderbuffers(1, &depth_);
+}
+
+void OffscreenTarget::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, fbo_); }
+
+}  // namespace sph::render

@@ -1,0 +1,98 @@
+#pragma once
+// Draws a frame of the demo: background, floor, the domain's wire box and the particles as lit sphere
+// impostors. Takes plain arrays (positions, one colour scalar per particle) and knows nothing of the
+// solver or of the UI. Needs a current OpenGL 3.3 core context with glad loaded.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glad/gl.h>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "render/colormap.hpp"
+#include "render/gl_program.hpp"
+
+namespace sph::render {
+
+/// How particle positions go to the GPU: 12 bytes per particle, or 8 (GL_HALF_FLOAT, relative to the
+/// domain's centre: about 0.25 mm resolution in a 1 m box).
+enum class PositionFormat { Float32, Half16 };
+
+struct ParticleStyle {
+    bool water = false;                  ///< plain water colour instead of the colour map
+    Colormap colormap = Colormap::Viridis;
+    float rangeMin = 0.0f;               ///< scalar at the map's first colour
+    float rangeMax = 1.0f;               ///< ... and at its last
+    float radius_m = 0.01f;              ///< sphere radius, world metres
+};
+
+struct FrameView {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    float fovDeg = 45.0f;
+    int width = 1;   ///< viewport, pixels
+    int height = 1;
+};
+
+class Renderer {
+public:
+    /// `capacity`: particles the buffers hold (allocated once; reserve() grows them for a larger scene).
+    Renderer(glm::vec3 domainMin, glm::vec3 domainMax, std::size_t capacity);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    void setDomain(glm::vec3 domainMin, glm::vec3 domainMax);
+    void reserve(std::size_t capacity);
+    [[nodiscard]] std::size_t capacity() const { return capacity_; }
+    void setPositionFormat(PositionFormat f) { format_ = f; }
+    [[nodiscard]] PositionFormat positionFormat() const { return format_; }
+
+    /// Sends the live particles (only these bytes) to the GPU. `scalars` is empty or one per position.
+    /// More particles than the capacity grows the buffers first.
+    void uploadParticles(std::span<const glm::vec3> positions, std::span<const float> scalars);
+    [[nodiscard]] std::size_t particleCount() const { return count_; }
+
+    /// Draws into the bound framebuffer (viewport set from `v`).
+    void draw(const FrameView& v, const ParticleStyle& style);
+
+private:
+    void buildStatic();
+    void bindPositionFormat();
+
+    GlProgram particles_, lines_, floor_, background_;
+    GLuint particleVao_ = 0, positionVbo_ = 0, scalarVbo_ = 0;
+    GLuint lineVao_ = 0, lineVbo_ = 0, floorVao_ = 0, floorVbo_ = 0, emptyVao_ = 0;
+    GLuint colormapTex_[2] = {0, 0};
+    std::size_t capacity_ = 0;
+    std::size_t count_ = 0;
+    PositionFormat format_ = PositionFormat::Float32;
+    PositionFormat boundFormat_ = PositionFormat::Float32;
+    glm::vec3 min_{0.0f}, max_{1.0f};
+    float maxPointSize_ = 64.0f;
+    std::vector<std::uint16_t> halfScratch_;
+};
+
+/// Reads the bound framebuffer's colour (RGB, 8 bits) into `rgb`, rows top to bottom (upright image).
+void readPixelsUpright(int width, int height, std::vector<std::uint8_t>& rgb);
+
+/// A colour + depth framebuffer to draw into without a window (headless frames, tests).
+class OffscreenTarget {
+public:
+    OffscreenTarget(int width, int height);
+    ~OffscreenTarget();
+    OffscreenTarget(const OffscreenTarget&) = delete;
+    OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+    void bind() const;
+    [[nodiscard]] int width() const { return width_; }
+    [[nodiscard]] int height() const { return height_; }
+
+private:
+    GLuint fbo_ = 0, colour_ = 0, depth_ = 0;
+    int width_, height_;
+};
+
+}  // namespace sph::render
