@@ -90,6 +90,7 @@ struct HeadlessGraphics {
     render::OrbitCamera camera;
     ViewSettings view;
     bool ui = false;
+    float panelRight = 0.0f;
     PanelHistory history;
     std::vector<std::uint8_t> rgb;
 
@@ -129,7 +130,10 @@ struct HeadlessGraphics {
     void frame(const Options& o, const Scene& scene, const Snapshot& s, double wallFps) {
         target->bind();
         uploadSnapshot(*renderer, s, view);
-        drawSnapshot(*renderer, camera, s, view, scene.params.spacing, o.width, o.height);
+        const float fontScale = std::max(1.0f, o.height / 720.0f);
+        // With the panel, the scene centres in the part of the frame the panel leaves free.
+        const float shift = ui ? 0.5f * (panelRight > 0 ? panelRight : panelRightEstimate(fontScale)) : 0.0f;
+        drawSnapshot(*renderer, camera, s, view, scene.params.spacing, o.width, o.height, shift);
         if (ui) {
             history.push(s);
             PanelInput in;
@@ -157,6 +161,7 @@ struct HeadlessGraphics {
                 ImGui::Render();
             }
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            panelRight = actions.panelRight_px;
         }
         render::readPixelsUpright(o.width, o.height, rgb);
     }

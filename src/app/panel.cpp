@@ -12,6 +12,7 @@ namespace sph::app {
 namespace {
 
 constexpr float kMinDt_s = 1e-5f;
+constexpr float kPanelWidth = 370.0f;  // at a 15 px font
 constexpr float kMaxDt_s = 0.01f;
 
 const char* const kKernelLabels[] = {"cubic spline", "Mueller (poly6/spiky/visc.)", "Gaussian"};
@@ -77,6 +78,8 @@ void PanelHistory::clear() {
     msPerStep_.clear();
 }
 
+float panelRightEstimate(float fontScale) { return 8.0f + kPanelWidth * fontScale; }
+
 std::string keepDtStable(SolverParams& p) {
     const DtLimits l = dtLimits(p);
     const float limit = std::max(kMinDt_s, std::min({l.tightest(), kMaxDt_s}));
@@ -107,8 +110,9 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
                PanelActions& out) {
     const Snapshot& s = *in.snapshot;
     const ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(390, std::max(200.0f, io.DisplaySize.y - 20)), ImGuiCond_FirstUseEver);
+    const float scale = ImGui::GetFontSize() / 15.0f;
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth * scale, std::min(io.DisplaySize.y - 16, 640.0f * scale)), ImGuiCond_FirstUseEver);
     ImGui::Begin("sphdemo");
 
     // Scene and transport.
@@ -121,15 +125,20 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
         }
         ImGui::EndCombo();
     }
-    if (ImGui::Button(in.paused ? "Run (space)" : "Pause (space)")) out.togglePause = true;
-    ImGui::SameLine();
-    if (ImGui::Button("Step (S)")) out.step = true;
-    ImGui::SameLine();
-    if (ImGui::Button("Reset (R)")) out.reset = true;
-    ImGui::SameLine();
-    if (ImGui::Button("Shot (P)")) out.screenshot = true;
-    ImGui::SameLine();
-    if (ImGui::Button(in.recording.empty() ? "Rec (V)" : "Stop (V)")) out.toggleRecording = true;
+    const auto button = [](const char* label, const char* tip) {
+        const bool pressed = ImGui::Button(label);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+        ImGui::SameLine();
+        return pressed;
+    };
+    if (button(in.paused ? "Run" : "Pause", "space")) out.togglePause = true;
+    if (button("Step", "S: one frame, then paused")) out.step = true;
+    if (button("Reset", "R: the scene's particles again, keeping the parameters")) out.reset = true;
+    if (button("Shot", "P: screenshot into out/<scene>/")) out.screenshot = true;
+    if (button(in.recording.empty() ? "Record" : "Stop", "V: one PNG per simulated frame into out/<scene>/<time>/")) {
+        out.toggleRecording = true;
+    }
+    ImGui::NewLine();
     ImGui::Text("t = %.3f s   frame %d   %d steps/frame", s.time_s, s.frame, s.steps);
     ImGui::Text("%.0f fps   %.3f simulated s per wall s%s", in.fps, in.realTimeRatio, in.paused ? "  (paused)" : "");
     if (!in.recording.empty()) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "REC %s", in.recording.c_str());
@@ -171,8 +180,8 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     }
     const float c = soundSpeed(params);
     const int stepsPerFrame = static_cast<int>(std::ceil(in.frameSeconds / params.dt - 1e-9));
-    ImGui::TextDisabled("c = %.3g m/s   c dt/h = %.2f   %d steps/frame", c, c * params.dt / params.h, stepsPerFrame);
-    ImGui::TextDisabled("costs ~%.1f ms of solver per frame at %.2f ms/step", stepsPerFrame * s.msPerStep, s.msPerStep);
+    ImGui::TextDisabled("c = %.3g m/s, c dt/h = %.2f: %d steps/frame", c, c * params.dt / params.h, stepsPerFrame);
+    ImGui::TextDisabled("= %.1f ms of solver per frame (%.2f ms/step)", stepsPerFrame * s.msPerStep, s.msPerStep);
 
     ImGui::Text("effects");
     for (Effect e : kAllEffects) {
@@ -207,22 +216,31 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     ImGui::RadioButton("half16", &half, 1);
     view.positions = half ? render::PositionFormat::Half16 : render::PositionFormat::Float32;
 
-    sectionHeader("Frame");
-    ImGui::Text("%zu particles", s.stats.particles);
-    if (s.stats.neighborsAvg) ImGui::Text("neighbours %.1f avg", *s.stats.neighborsAvg);
+    ImGui::TextDisabled("drag: orbit  right/middle: pan  wheel: zoom");
+    ImGui::TextDisabled("Tab: panel  Esc: quit");
+    out.panelRight_px = ImGui::GetWindowPos().x + ImGui::GetWindowWidth();
+    ImGui::End();
+
+    // Measurements of the frame on screen, top right.
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+    ImGui::Begin("frame", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    if (s.stats.neighborsAvg) {
+        ImGui::Text("%zu particles, %.1f neighbours avg", s.stats.particles, *s.stats.neighborsAvg);
+    } else {
+        ImGui::Text("%zu particles", s.stats.particles);
+    }
     if (s.stats.densityErrAvgPct) {
         ImGui::Text("density error %.3f %% avg, %.3f %% max", *s.stats.densityErrAvgPct, *s.stats.densityErrMaxPct);
     }
     ImGui::Text("max speed %.3f m/s   KE %.4g J", s.stats.maxSpeedMps, s.stats.kineticEnergyJ);
-    if (ImGui::BeginTable("stages", 2, ImGuiTableFlags_SizingStretchProp)) {
+    // ms per step of each stage that runs (two per row), then the whole step.
+    if (ImGui::BeginTable("stages", 4, ImGuiTableFlags_SizingStretchProp)) {
         for (Stage st : s.stages) {
-            ImGui::TableNextRow();
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(std::string(stageName(st)).c_str());
+            ImGui::TextDisabled("%s", std::string(stageName(st)).c_str());
             ImGui::TableNextColumn();
             ImGui::Text("%.3f ms", s.stageMsPerStep[static_cast<std::size_t>(st)]);
         }
-        ImGui::TableNextRow();
         ImGui::TableNextColumn();
         ImGui::TextUnformatted("step");
         ImGui::TableNextColumn();
@@ -235,11 +253,10 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
         char overlay[64];
         std::snprintf(overlay, sizeof overlay, "%.3g %s (max %.3g)", v.back(), unit, hi);
         ImGui::PlotLines(label, v.data(), static_cast<int>(v.size()), 0, overlay, 0.0f, std::max(hi * 1.1f, 1e-6f),
-                         ImVec2(0, 48));
+                         ImVec2(ImGui::GetContentRegionAvail().x * 0.72f, 42.0f * ImGui::GetFontSize() / 15.0f));
     };
     plot("density err", in.history->densityErrorPct(), "%");
     plot("ms/step", in.history->msPerStep(), "ms");
-    ImGui::TextDisabled("drag: orbit   right/middle drag: pan   wheel: zoom   Tab: panel   Esc: quit");
     ImGui::End();
 }
 

@@ -58,7 +58,11 @@ struct PanelActions {
     std::optional<std::string> scene;     ///< load this shipped scene
     std::optional<float> spacing_m;       ///< a new particle set at this spacing (resets)
     std::string notice;                   ///< e.g. "dt lowered to 0.21 ms to keep c dt / h <= 0.4"
+    float panelRight_px = 0.0f;           ///< right edge of the controls window (the view centres in the rest)
 };
+
+/// Where the controls window will end before it has been drawn once (font scale 1 = 15 px).
+[[nodiscard]] float panelRightEstimate(float fontScale);
 
 /// Draws the panel (between ImGui::NewFrame and ImGui::Render). `params`/`effects` are the user's
 /// working copy, edited in place.

@@ -12,10 +12,11 @@ void uploadSnapshot(render::Renderer& r, const Snapshot& s, const ViewSettings& 
 }
 
 void drawSnapshot(render::Renderer& r, const render::OrbitCamera& camera, const Snapshot& s, const ViewSettings& view,
-                  float spacing_m, int width, int height) {
+                  float spacing_m, int width, int height, float centreShift_px) {
     render::FrameView v;
     v.width = width;
     v.height = height;
+    v.centreShift_px = centreShift_px;
     v.fovDeg = camera.fovDeg();
     v.view = camera.view();
     v.projection = camera.projection(static_cast<float>(width) / static_cast<float>(height));

@@ -65,6 +65,7 @@ struct Demo {
     PanelHistory history;
     std::uint64_t generation = 0;
     bool showPanel = true;
+    float panelRight = panelRightEstimate(1.0f);  // window coordinates
     std::vector<Key> keys;       // pressed this frame, handled in the loop
     std::string message;
     // recording (V) and --video
@@ -297,6 +298,7 @@ int runWindow(const Options& o, const Scene& startScene) {
 
         std::vector<std::string> scenes = shippedScenes();
         double fps = 0.0, lastTime = glfwGetTime();
+        const double startTime = lastTime;
         int drawn = 0;
         while (!glfwWindowShouldClose(window)) {
             glfwPollEvents();
@@ -323,11 +325,13 @@ int runWindow(const Options& o, const Scene& startScene) {
                 d.uploadedView = d.view;
             }
 
-            int fw = 0, fh = 0;
+            int fw = 0, fh = 0, ww = 0, wh = 0;
             glfwGetFramebufferSize(window, &fw, &fh);
+            glfwGetWindowSize(window, &ww, &wh);
             if (fw > 0 && fh > 0) {
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
-                drawSnapshot(*d.renderer, d.camera, d.snap, d.view, d.scene.params.spacing, fw, fh);
+                const float shift = d.showPanel ? 0.5f * d.panelRight * static_cast<float>(fw) / std::max(1, ww) : 0.0f;
+                drawSnapshot(*d.renderer, d.camera, d.snap, d.view, d.scene.params.spacing, fw, fh, shift);
                 // Recordings hold the 3D view without the panel, one image per simulated frame.
                 const bool newFrame = fresh && d.snap.steps > 0 && d.snap.frame != d.lastRecordedFrame;
                 if (newFrame && (d.recorder || d.video)) {
@@ -381,6 +385,7 @@ int runWindow(const Options& o, const Scene& startScene) {
             }
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            if (d.showPanel) d.panelRight = actions.panelRight_px;
             if (d.screenshotPending && fw > 0 && fh > 0) {
                 d.takeScreenshot(fw, fh);  // what the player sees, panel included
                 d.screenshotPending = false;
@@ -437,8 +442,11 @@ int runWindow(const Options& o, const Scene& startScene) {
             }
         }
         d.runner.reset();
-        std::cout << "sphdemo: " << drawn << " frames drawn, " << d.snap.frame << " simulated, "
-                  << (fps > 0 ? static_cast<int>(fps + 0.5) : 0) << " fps at the end" << std::endl;
+        const double wall = glfwGetTime() - startTime;
+        char line[160];
+        std::snprintf(line, sizeof line, "%d frames drawn in %.2f s (%.1f fps), %d simulated frames", drawn, wall,
+                      wall > 0 ? drawn / wall : 0.0, d.snap.frame);
+        std::cout << "sphdemo: " << line << std::endl;
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();

@@ -158,7 +158,13 @@ void Renderer::uploadParticles(std::span<const glm::vec3> positions, std::span<c
     }
 }
 
-void Renderer::draw(const FrameView& v, const ParticleStyle& style) {
+void Renderer::draw(const FrameView& frame, const ParticleStyle& style) {
+    FrameView v = frame;
+    if (v.centreShift_px != 0.0f) {
+        glm::mat4 shift(1.0f);
+        shift[3][0] = 2.0f * v.centreShift_px / static_cast<float>(v.width);
+        v.projection = shift * v.projection;
+    }
     glViewport(0, 0, v.width, v.height);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);

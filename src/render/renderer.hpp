@@ -35,6 +35,7 @@ struct FrameView {
     float fovDeg = 45.0f;
     int width = 1;   ///< viewport, pixels
     int height = 1;
+    float centreShift_px = 0.0f;  ///< moves the image right (a lens shift), e.g. to centre it beside a panel
 };
 
 class Renderer {
