@@ -24,6 +24,21 @@ target_compile_definitions(app_tests PRIVATE SPHDEMO_BIN="$<TARGET_FILE:sphdemo>
 add_dependencies(app_tests sphdemo)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# Render tests: the render room in-process (EGL), golden frames and frame properties through the binary.
+add_executable(render_tests render/renderer_test.cpp render/golden_test.cpp render/image_support.cpp)
+target_link_libraries(render_tests PRIVATE sphapp GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE SPHDEMO_BIN="$<TARGET_FILE:sphdemo>"
+  SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}" SPHDEMO_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden")
+add_dependencies(render_tests sphdemo)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The window under Xvfb.
+add_executable(window_tests app/window_test.cpp render/image_support.cpp)
+target_link_libraries(window_tests PRIVATE GTest::gmock GTest::gtest_main glm::glm PkgConfig::STB)
+target_compile_definitions(window_tests PRIVATE SPHDEMO_BIN="$<TARGET_FILE:sphdemo>")
+add_dependencies(window_tests sphdemo)
+gtest_discover_tests(window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 if(SPHDEMO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

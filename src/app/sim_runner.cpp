@@ -1,6 +1,7 @@
 #include "app/sim_runner.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <exception>
 #include <utility>
 
@@ -52,6 +53,7 @@ void SimRunner::publish(int steps) {
 void SimRunner::run() {
     using Clock = std::chrono::steady_clock;
     auto windowStart = Clock::now();
+    auto nextDue = windowStart;  // when the next frame is due at real-time speed
     double windowSim = 0.0;
     for (;;) {
         bool doFrame = false, republish = false;
@@ -101,21 +103,31 @@ void SimRunner::run() {
                 const int steps = solver_->advance(frameSeconds_);
                 ++frame_;
                 windowSim += frameSeconds_;
+                publish(steps);
+                // Never faster than real time: a cheap scene plays at its true speed, not in fast-forward.
+                // (Slower than real time when a frame costs more; the drawing side stays smooth either way.)
                 const auto now = Clock::now();
-                const double wall = std::chrono::duration<double>(now - windowStart).count();
+                const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(frameSeconds_));
+                nextDue = std::max(nextDue + period, now - period);
+                if (nextDue > now) {
+                    std::unique_lock lock(mutex_);
+                    cv_.wait_until(lock, nextDue, [&] {
+                        return quit_ || paused_ || pendingScene_ || pendingReset_ || pendingParams_ || pendingEffects_ ||
+                               republish_;
+                    });
+                }
+                const double wall = std::chrono::duration<double>(Clock::now() - windowStart).count();
                 if (wall >= 0.5) {
                     ratio_ = windowSim / wall;
                     windowSim = 0.0;
-                    windowStart = now;
+                    windowStart = Clock::now();
                 }
-                publish(steps);
-            } else if (republish) {
-                publish(0);
-            }
-            if (!doFrame) {
+            } else {
+                if (republish) publish(0);
                 ratio_ = 0.0;
                 windowSim = 0.0;
                 windowStart = Clock::now();
+                nextDue = windowStart;
             }
         } catch (const std::exception& e) {
             std::lock_guard lock(mutex_);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -31,6 +32,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
+constexpr double kMaxDrawFps = 60.0;
 std::string glfwLastError;
 void onGlfwError(int, const char* text) { glfwLastError = text ? text : "unknown GLFW error"; }
 
@@ -97,8 +99,8 @@ struct Demo {
 
     void toggleRecording() {
         if (recorder) {
-            const int n = recorder->framesWritten();
             const std::string err = recorder->finish();
+            const int n = recorder->framesWritten();
             say(err.empty() ? "recorded " + std::to_string(n) + " frames into " + recorder->target().string() : err);
             recorder.reset();
             runner->setLockstep(video != nullptr);
@@ -424,6 +426,10 @@ int runWindow(const Options& o, const Scene& startScene) {
                 }
             }
 
+            // At most kMaxDrawFps: without vsync (Xvfb, some drivers) the loop would otherwise spin and take
+            // the cores the solver needs.
+            const double due = lastTime + 1.0 / kMaxDrawFps;
+            if (glfwGetTime() < due) std::this_thread::sleep_for(std::chrono::duration<double>(due - glfwGetTime()));
             const double now = glfwGetTime();
             const double inst = now > lastTime ? 1.0 / (now - lastTime) : 0.0;
             fps = fps == 0.0 ? inst : 0.9 * fps + 0.1 * inst;

@@ -1,0 +1,155 @@
+// The window under Xvfb (xvfb-run, Debian's xvfb): it opens, draws with the panel, takes a screenshot
+// through its own key path, records every simulated frame exactly once, and quits with 0.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "../render/image_support.hpp"
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+namespace {
+
+int run(const std::string& cmd, std::string& out) {
+    std::FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+    std::array<char, 4096> buf{};
+    out.clear();
+    for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
+    const int status = pclose(p);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool haveXvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
+
+/// Skipped only where xvfb-run is missing and SPHDEMO_REQUIRE_GL is not 1 (CI sets it).
+bool skipWithoutXvfb() {
+    if (haveXvfb()) return false;
+    const char* require = std::getenv("SPHDEMO_REQUIRE_GL");
+    return !(require && std::string(require) == "1");
+}
+
+std::string inXvfb(const std::string& args, const std::string& screen = "1280x720x24") {
+    return "xvfb-run -a -s '-screen 0 " + screen + "' " + std::string(SPHDEMO_BIN) + " " + args;
+}
+
+fs::path tempDir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("sphdemo_window_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    return d;
+}
+
+std::vector<fs::path> filesIn(const fs::path& dir, const std::string& prefix) {
+    std::vector<fs::path> v;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+        if (e.path().filename().string().rfind(prefix, 0) == 0) v.push_back(e.path());
+    std::sort(v.begin(), v.end());
+    return v;
+}
+
+}  // namespace
+
+TEST(Window, OpensDrawsSixtyFramesWithPanelTakesScreenshotAndExitsZero) {
+    if (skipWithoutXvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+    const fs::path dir = tempDir("smoke");
+    std::string out;
+    const int rc = run(inXvfb("splash --quit-after 60 --press P@30 --out " + dir.string()), out);
+    ASSERT_EQ(rc, 0) << out;
+    EXPECT_THAT(out, HasSubstr("60 frames drawn"));
+    const auto shots = filesIn(dir, "screenshot_");
+    ASSERT_EQ(shots.size(), 1u) << out;
+    const sph::test::Image img = sph::test::loadPng(shots[0]);
+    ASSERT_EQ(img.width, 1280);
+    ASSERT_EQ(img.height, 720);
+    // The panel is in the screenshot: the controls' dark body at the left, the measurements window's
+    // title bar (ImGui's dark theme: blue when focused, the last window opened is) at the top right,
+    // and the scene's neutral grey background between them at the bottom.
+    const glm::ivec3 title = img.at(1180, 17), body = img.at(200, 300), scene = img.at(700, 690);
+    EXPECT_GT(title.z, title.x + 20) << "no measurements window at the top right";
+    EXPECT_LT(body.x, 30) << "no panel body at the left";
+    EXPECT_LE(std::abs(scene.x - scene.z), 6) << "the scene's neutral background should show beside the panel";
+    fs::remove_all(dir);
+}
+
+// V starts a recording and V stops it. With the panel hidden (Tab) the recorded images are exactly the
+// headless frames of the same scene, one after another: so not one simulated frame was lost or repeated,
+// however the window's frame rate and the solver's step rate differed.
+TEST(Window, RecordingHoldsEverySimulatedFrameExactlyOnce) {
+    // The window's X visual and the headless framebuffer round a few pixels differently where spheres
+    // cut the floor plane (seen: up to 27 of 76,800 as the block lands); neighbouring simulated frames
+    // differ in 200+ pixels even at rest on the floor. So recorded image i must match headless frame
+    // start + i to within 1e-3 of pixels, and match it at least 2x better than either neighbour frame.
+    constexpr int kLevels = 2;
+    constexpr double kSameShare = 1e-3;
+    if (skipWithoutXvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+    const fs::path dir = tempDir("record");
+    std::string out;
+    const int rc = run(inXvfb("free_fall --size 320x240 --quit-after 150 --press Tab@0 --press V@5 --press V@120 --out " +
+                              (dir / "window").string()),
+                       out);
+    ASSERT_EQ(rc, 0) << out;
+    EXPECT_THAT(out, HasSubstr("recorded "));
+    std::vector<fs::path> folders;
+    for (const auto& e : fs::directory_iterator(dir / "window"))
+        if (e.is_directory()) folders.push_back(e.path());
+    ASSERT_EQ(folders.size(), 1u);
+    const auto recorded = filesIn(folders[0], "frame_");
+    ASSERT_GE(recorded.size(), 20u) << out;
+    ASSERT_EQ(recorded.front().filename(), "frame_00000.png");
+    char last[32];
+    std::snprintf(last, sizeof last, "frame_%05zu.png", recorded.size() - 1);
+    ASSERT_EQ(recorded.back().filename(), last) << "numbered without gaps";
+
+    ASSERT_EQ(run(std::string(SPHDEMO_BIN) + " --headless free_fall --render points --size 320x240 --frames 80 --out " +
+                      (dir / "headless").string(),
+                  out),
+              0)
+        << out;
+    const auto headless = [&](int k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05d.png", k);
+        return sph::test::loadPng(dir / "headless" / name);
+    };
+    const auto share = [&](const sph::test::Image& a, const sph::test::Image& b) {
+        return sph::test::compareImages(a, b, kLevels).shareDiffering;
+    };
+    // Find the headless frame the recording started at, then require the rest to follow one by one.
+    const sph::test::Image first = sph::test::loadPng(recorded[0]);
+    int start = -1;
+    for (int k = 0; k <= 80 && start < 0; ++k) {
+        if (share(first, headless(k)) <= kSameShare) start = k;
+    }
+    ASSERT_GE(start, 0) << "the first recorded image is none of the simulated frames";
+    for (int i = 0; i < static_cast<int>(recorded.size()) && start + i < 80; ++i) {
+        const sph::test::Image img = sph::test::loadPng(recorded[static_cast<std::size_t>(i)]);
+        const double same = share(img, headless(start + i));
+        EXPECT_LE(same, kSameShare) << "recorded frame " << i << " is not simulated frame " << start + i;
+        // Where the fluid is at rest, neighbouring frames are identical and say nothing about order.
+        for (int k : {start + i - 1, start + i + 1}) {
+            if (k < 0 || k > 80) continue;
+            const sph::test::Image neighbour = headless(k);
+            if (share(headless(start + i), neighbour) <= 2 * kSameShare) continue;
+            EXPECT_LT(2 * same, share(img, neighbour)) << "recorded frame " << i << " looks more like frame " << k;
+        }
+    }
+    fs::remove_all(dir);
+}
+
+TEST(Window, WithoutADisplaySaysSoInOneLineAndExitsNonZero) {
+    std::string out;
+    const int rc = run("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(SPHDEMO_BIN) + " splash", out);
+    EXPECT_EQ(rc, 1);
+    EXPECT_THAT(out, HasSubstr("no display"));
+    EXPECT_THAT(out, HasSubstr("--headless"));
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+}

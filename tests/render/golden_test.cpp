@@ -1,0 +1,216 @@
+// Headless frames against golden PNGs (tests/golden, cases.txt), and properties of the frames that
+// hold whatever the goldens say: the background is where nothing is, fluid covers exactly where the
+// particles project, and the colour legend's range is the data's range.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/trigonometric.hpp>
+#include <gtest/gtest.h>
+
+#include "app/scene_drawing.hpp"
+#include "image_support.hpp"
+#include "sim/scene.hpp"
+
+namespace fs = std::filesystem;
+using sph::test::Image;
+
+namespace {
+
+int runQuiet(const std::string& args, std::string* output = nullptr) {
+    const std::string cmd = std::string(SPHDEMO_BIN) + " " + args + " 2>&1";
+    std::FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf{};
+    for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
+    const int status = pclose(p);
+    if (output) *output = out;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+fs::path tempDir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("sphdemo_render_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    return d;
+}
+
+/// GL tests are skipped only where EGL cannot give a context at all, and never when
+/// SPHDEMO_REQUIRE_GL=1 (CI on a machine like ours sets it: there a missing context is a failure).
+bool glMissing(const std::string& output) {
+    const bool missing = output.find("cannot render headless") != std::string::npos;
+    const char* require = std::getenv("SPHDEMO_REQUIRE_GL");
+    return missing && !(require && std::string(require) == "1");
+}
+
+struct GoldenCase {
+    std::string name, scene, color;
+    int frames = 0;
+};
+
+std::vector<GoldenCase> goldenCases() {
+    std::vector<GoldenCase> cases;
+    std::ifstream in(std::string(SPHDEMO_GOLDEN_DIR) + "/cases.txt");
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream ss(line);
+        GoldenCase c;
+        if (ss >> c.name >> c.scene >> c.frames >> c.color) cases.push_back(c);
+    }
+    return cases;
+}
+
+std::string frameFile(int frame) {
+    char b[32];
+    std::snprintf(b, sizeof b, "frame_%05d.png", frame);
+    return b;
+}
+
+std::vector<std::vector<std::string>> readCsv(const fs::path& file) {
+    std::vector<std::vector<std::string>> rows;
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) {
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+        rows.push_back(cells);
+    }
+    return rows;
+}
+
+double cell(const std::vector<std::vector<std::string>>& rows, std::size_t row, const std::string& column) {
+    const auto& header = rows.at(0);
+    const auto it = std::find(header.begin(), header.end(), column);
+    if (it == header.end()) throw std::runtime_error("no column " + column);
+    return std::stod(rows.at(row).at(static_cast<std::size_t>(it - header.begin())));
+}
+
+}  // namespace
+
+class Golden : public ::testing::TestWithParam<GoldenCase> {};
+
+// Rendering is deterministic (the solver is bit-identical for any thread count, llvmpipe rasterises
+// deterministically), so the tolerance is tight: it only absorbs a different CPU's rounding in the
+// solver (FMA contraction under -march=native) shifting a few particles by a fraction of a pixel.
+TEST_P(Golden, FrameMatchesGoldenImage) {
+    const GoldenCase& c = GetParam();
+    const fs::path dir = tempDir(c.name);
+    std::string out;
+    const int rc = runQuiet("--headless " + c.scene + " --render points --size 320x240 --frames " +
+                                std::to_string(c.frames) + " --color " + c.color + " --out " + dir.string(),
+                            &out);
+    if (glMissing(out)) GTEST_SKIP() << "no EGL context on this machine: " << out;
+    ASSERT_EQ(rc, 0) << out;
+    const Image frame = sph::test::loadPng(dir / frameFile(c.frames));
+    ASSERT_FALSE(frame.empty()) << "no " << frameFile(c.frames) << " in " << dir;
+    EXPECT_EQ(frame.width, 320);
+    EXPECT_EQ(frame.height, 240);
+    const fs::path goldenFile = fs::path(SPHDEMO_GOLDEN_DIR) / (c.name + ".png");
+    const Image golden = sph::test::loadPng(goldenFile);
+    ASSERT_FALSE(golden.empty()) << goldenFile << " is missing: run scripts/update-goldens and look at the images";
+    const sph::test::ImageDiff d = sph::test::compareImages(frame, golden, 24);
+    EXPECT_LE(d.meanAbs, 0.5) << c.name << ": mean abs difference " << d.meanAbs << " (0..255); frame kept in " << dir;
+    EXPECT_LE(d.shareDiffering, 0.005) << c.name << ": " << 100 * d.shareDiffering << " % of pixels differ by > 24";
+    if (d.meanAbs <= 0.5 && d.shareDiffering <= 0.005) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedScenes, Golden, ::testing::ValuesIn(goldenCases()),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(GoldenCases, ListIsNotEmpty) { EXPECT_GE(goldenCases().size(), 4u); }
+
+// Frame 0 is the scene's initial lattice, known without the solver: every particle centre must land on
+// a water pixel, every water pixel must lie within a sprite's radius of a projected centre, and the top
+// corners (nothing drawn there) must show the background gradient.
+TEST(FrameProperties, FluidCoversExactlyWhereParticlesProjectAndBackgroundElsewhere) {
+    const fs::path dir = tempDir("properties");
+    std::string out;
+    const int rc = runQuiet("--headless dam_break --frames 0 --size 320x240 --color water --out " + dir.string(), &out);
+    if (glMissing(out)) GTEST_SKIP() << out;
+    ASSERT_EQ(rc, 0) << out;
+    const Image img = sph::test::loadPng(dir / "frame_00000.png");
+    ASSERT_FALSE(img.empty());
+
+    const sph::Scene scene = sph::loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/dam_break.toml");
+    const sph::SolverSetup setup = scene.setup();
+    const sph::render::OrbitCamera cam = sph::app::sceneCamera(scene);
+    const glm::mat4 viewProj = cam.projection(320.0f / 240.0f) * cam.view();
+    const glm::mat4 view = cam.view();
+    // Sprite radius in pixels: 0.5 spacings at the particle's depth.
+    const float pixelsPerUnit = 0.5f * 240.0f / std::tan(0.5f * glm::radians(cam.fovDeg()));
+    std::vector<float> reach(static_cast<std::size_t>(img.width) * img.height, -1.0f);  // max over sprites of r - d
+    int centresOnWater = 0, centresInside = 0;
+    for (const glm::vec3& p : setup.positions) {
+        const glm::vec4 clip = viewProj * glm::vec4(p, 1.0f);
+        const float x = (0.5f * clip.x / clip.w + 0.5f) * 320.0f, y = (0.5f - 0.5f * clip.y / clip.w) * 240.0f;
+        const float depth = -(view * glm::vec4(p, 1.0f)).z;
+        const float r = 0.5f * scene.params.spacing * pixelsPerUnit / depth;
+        if (x < 0 || y < 0 || x >= 320 || y >= 240) continue;
+        ++centresInside;
+        if (sph::test::isWaterPixel(img.at(static_cast<int>(x), static_cast<int>(y)))) ++centresOnWater;
+        for (int py = std::max(0, int(y - r - 3)); py <= std::min(239, int(y + r + 3)); ++py) {
+            for (int px = std::max(0, int(x - r - 3)); px <= std::min(319, int(x + r + 3)); ++px) {
+                const float d = std::hypot(px + 0.5f - x, py + 0.5f - y);
+                float& m = reach[static_cast<std::size_t>(py) * 320 + px];
+                m = std::max(m, r + 1.5f - d);
+            }
+        }
+    }
+    ASSERT_GT(centresInside, 1000);
+    EXPECT_EQ(centresOnWater, centresInside) << "particle centres not drawn as water";
+    int strayWater = 0, water = 0;
+    for (int y = 0; y < 240; ++y) {
+        for (int x = 0; x < 320; ++x) {
+            if (!sph::test::isWaterPixel(img.at(x, y))) continue;
+            ++water;
+            if (reach[static_cast<std::size_t>(y) * 320 + x] < 0.0f) ++strayWater;
+        }
+    }
+    EXPECT_GT(water, 2000);
+    EXPECT_EQ(strayWater, 0) << "water pixels where no particle projects";
+    // The background: a vertical grey gradient (shaders/background.frag), neutral in hue.
+    for (int x : {2, 317}) {
+        const glm::ivec3 top = img.at(x, 1), lower = img.at(x, 60);
+        EXPECT_NEAR(top.x, 0.22 * 255, 3) << "x = " << x;
+        EXPECT_LE(std::abs(top.x - top.z), 4);
+        EXPECT_GT(top.x, lower.x) << "the gradient darkens downwards";
+    }
+    fs::remove_all(dir);
+}
+
+// The legend's ends (stats.csv color_min/max, the same numbers the panel prints under the colour bar)
+// are the data's range: speed from 0 to the fastest particle, density symmetric about rho0 out to the
+// largest deviation.
+TEST(FrameProperties, LegendRangeMatchesTheData) {
+    const fs::path dir = tempDir("legend");
+    std::string out;
+    int rc = runQuiet("--headless splash --frames 4 --size 64x48 --color speed --out " + dir.string(), &out);
+    if (glMissing(out)) GTEST_SKIP() << out;
+    ASSERT_EQ(rc, 0) << out;
+    auto rows = readCsv(dir / "stats.csv");
+    ASSERT_EQ(rows.size(), 6u);
+    for (std::size_t r = 2; r < rows.size(); ++r) {
+        EXPECT_EQ(cell(rows, r, "color_min"), 0.0);
+        EXPECT_NEAR(cell(rows, r, "color_max"), cell(rows, r, "max_speed_mps"), 1e-5 * cell(rows, r, "max_speed_mps"));
+    }
+    rc = runQuiet("--headless splash --frames 4 --size 64x48 --color density --out " + dir.string(), &out);
+    ASSERT_EQ(rc, 0) << out;
+    rows = readCsv(dir / "stats.csv");
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        const double lo = cell(rows, r, "color_min"), hi = cell(rows, r, "color_max");
+        EXPECT_NEAR(0.5 * (lo + hi), 1000.0, 1e-2);
+        EXPECT_NEAR((hi - 1000.0) / 10.0, cell(rows, r, "density_err_max_pct"), 1e-3 * cell(rows, r, "density_err_max_pct"));
+    }
+    fs::remove_all(dir);
+}
