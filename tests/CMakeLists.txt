@@ -32,6 +32,12 @@ target_compile_definitions(render_tests PRIVATE SPHDEMO_BIN="$<TARGET_FILE:sphde
 add_dependencies(render_tests sphdemo)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# The app room's pieces in-process (solver thread, panel rules).
+add_executable(app_unit_tests app/sim_runner_test.cpp)
+target_link_libraries(app_unit_tests PRIVATE sphapp GTest::gtest_main)
+target_compile_definitions(app_unit_tests PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
+gtest_discover_tests(app_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 # The window under Xvfb.
 add_executable(window_tests app/window_test.cpp render/image_support.cpp)
 target_link_libraries(window_tests PRIVATE GTest::gmock GTest::gtest_main glm::glm PkgConfig::STB)

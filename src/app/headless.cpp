@@ -202,7 +202,7 @@ int runHeadless(const Options& o, const Scene& scene) {
     // PNG frames unless only a video was asked for.
     std::unique_ptr<FrameRecorder> pngs, video;
     std::string recErr;
-    if (drawing && (o.renderGiven || o.video.empty() || o.ui || o.sizeGiven)) {
+    if (drawing && (o.renderGiven || o.video.empty())) {
         pngs = FrameRecorder::pngSequence(dir, 0, recErr);
     }
     if (recErr.empty() && !o.video.empty()) video = FrameRecorder::video(o.video, o.width, o.height, o.fps, recErr);

@@ -46,7 +46,6 @@ std::string slurp(const fs::path& p) {
     return ss.str();
 }
 
-std::string scene(const std::string& name) { return std::string(SPHDEMO_ASSET_DIR) + "/scenes/" + name + ".toml"; }
 
 }  // namespace
 
@@ -155,6 +154,14 @@ TEST(Cli, EachKindOfBadInputExitsTwo) {
         {"--check lecture --set particles.max_count=1000", "more than the limit of 1000"},
         {"--headless lecture --frames -3", "--frames"},
         {"--headless lecture --render fancy", "--render"},
+        {"--headless lecture --size 320", "is not WxH with 16 <= W, H <= 8192"},
+        {"--headless lecture --size 10x10", "is not WxH"},
+        {"--headless lecture --size 640x480x3", "is not WxH"},
+        {"--headless lecture --render none --ui", "--ui: needs --render points"},
+        {"--headless lecture --render none --video a.mp4", "--video: needs --render points"},
+        {"--headless lecture --color rainbow", "--color"},
+        {"lecture --press X@3", "is not KEY@FRAME with KEY one of P, S, R, V, space, Tab, Esc"},
+        {"lecture --press P@-1", "is not KEY@FRAME"},
     };
     for (const auto& c : cases) {
         const Result r = run(c.args);
@@ -197,4 +204,79 @@ TEST(Cli, TerminalRunsShowProgress) {
     EXPECT_EQ(pclose(p), 0);
     EXPECT_THAT(text, HasSubstr("\rframe 5/5  t = 0.083 s  34 steps/frame"));
     fs::remove_all(out);
+}
+
+// --render points writes one upright PNG per frame (frame 0 = the initial state) at --size, besides the
+// stats, and names the colour quantity and its range in stats.csv.
+TEST(Cli, RenderPointsWritesOnePngPerFrameAtTheRequestedSize) {
+    const fs::path dir = tempDir("pngs");
+    const Result r = run("--headless free_fall --render points --frames 3 --size 96x64 --out " + dir.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("4 PNG frame(s) 96x64"));
+    for (int k = 0; k <= 3; ++k) {
+        const std::string png = slurp(dir / ("frame_0000" + std::to_string(k) + ".png"));
+        ASSERT_GE(png.size(), 24u) << k;
+        EXPECT_EQ(png.substr(1, 3), "PNG");
+        // IHDR: width and height, big-endian, at bytes 16..23.
+        const auto be32 = [&](std::size_t o) {
+            return (unsigned(std::uint8_t(png[o])) << 24) | (unsigned(std::uint8_t(png[o + 1])) << 16) |
+                   (unsigned(std::uint8_t(png[o + 2])) << 8) | unsigned(std::uint8_t(png[o + 3]));
+        };
+        EXPECT_EQ(be32(16), 96u);
+        EXPECT_EQ(be32(20), 64u);
+    }
+    EXPECT_FALSE(fs::exists(dir / "frame_00004.png"));
+    EXPECT_THAT(slurp(dir / "stats.csv"), HasSubstr(",color,color_min,color_max\n"));
+    // No temporary files are left behind.
+    for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().extension() != ".part", true) << e.path();
+    fs::remove_all(dir);
+}
+
+TEST(Cli, RenderNoneStaysSimulationOnly) {
+    const fs::path dir = tempDir("none");
+    const Result r = run("--headless free_fall --frames 2 --out " + dir.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "frame_00000.png"));
+    EXPECT_THAT(slurp(dir / "stats.csv"), Not(HasSubstr("color")));
+    fs::remove_all(dir);
+}
+
+// --video pipes the frames to ffmpeg: an H.264 yuv420p MP4 with one video frame per simulated frame.
+TEST(Cli, VideoWritesAnH264Mp4WithEveryFrame) {
+    if (std::system("command -v ffmpeg > /dev/null 2>&1 && command -v ffprobe > /dev/null 2>&1") != 0) {
+        GTEST_SKIP() << "ffmpeg is not installed (scripts/setup installs it)";
+    }
+    const fs::path dir = tempDir("video");
+    const fs::path mp4 = dir / "clip.mp4";
+    const Result r = run("--headless free_fall --frames 11 --size 160x120 --video " + mp4.string() + " --out " +
+                         (dir / "run").string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(mp4));
+    EXPECT_FALSE(fs::exists(fs::path(mp4).concat(".part")));
+    EXPECT_FALSE(fs::exists(dir / "run" / "frame_00000.png")) << "--video alone writes no PNG sequence";
+    std::FILE* p = popen(("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+                          "stream=codec_name,pix_fmt,width,height,nb_read_frames -of csv=p=0 " + mp4.string())
+                             .c_str(),
+                         "r");
+    char buf[256] = {};
+    const std::size_t n = std::fread(buf, 1, sizeof buf - 1, p);
+    pclose(p);
+    EXPECT_EQ(std::string(buf, n), "h264,160,120,yuv420p,12\n");
+    fs::remove_all(dir);
+}
+
+TEST(Cli, VideoWithoutFfmpegSaysHowToGetItAndWritesNothing) {
+    const fs::path dir = tempDir("noffmpeg");
+    // Run with a PATH that has no ffmpeg (the binary is called by its full path).
+    const std::string cmd = "env PATH=/nonexistent " + std::string(SPHDEMO_BIN) + " --headless free_fall --frames 2 --video " +
+                            (dir / "a.mp4").string() + " --out " + (dir / "run").string() + " 2>&1";
+    std::FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf{};
+    for (std::size_t k; (k = std::fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), k);
+    const int status = pclose(p);
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    EXPECT_THAT(out, HasSubstr("apt-get install ffmpeg"));
+    EXPECT_FALSE(fs::exists(dir)) << "nothing may be written";
+    fs::remove_all(dir);
 }

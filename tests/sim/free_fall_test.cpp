@@ -37,3 +37,28 @@ TEST(FreeFall, GravityOnlySceneRunsNoNeighbourSearchDensityOrPressure) {
     EXPECT_EQ(s.stageMs(Stage::Density), 0.0);
     EXPECT_FALSE(measure(s).densityErrAvgPct.has_value());
 }
+
+// Effects switched off live (the panel's toggles) free their stages' arrays and cost nothing; switched
+// back on, the stages allocate again and run from the particles' current state.
+TEST(FreeFall, EffectsToggledLiveFreeAndReallocateTheirStages) {
+    Solver s(test::shippedScene("hydrostatic").setup());
+    s.advance(0.01);
+    ASSERT_FALSE(s.state().pressure.empty());
+    const glm::vec3 p0 = s.state().position[0];
+    s.setEffects({Effect::Gravity});
+    EXPECT_TRUE(s.state().density.empty());
+    EXPECT_TRUE(s.state().pressure.empty());
+    EXPECT_TRUE(s.state().neighbors.empty());
+    EXPECT_EQ(s.boundary(), nullptr) << "wall particles act only through neighbour stages";
+    s.resetTimers();
+    s.advance(0.01);
+    EXPECT_EQ(s.stageMs(Stage::Neighbors), 0.0);
+    EXPECT_EQ(s.stageMs(Stage::Pressure), 0.0);
+    EXPECT_LT(s.state().position[0].z, p0.z + 1e-6f) << "the particles kept their state and fall";
+    s.setEffects({Effect::Gravity, Effect::Pressure, Effect::Viscosity});
+    EXPECT_EQ(s.state().pressure.size(), s.state().size());
+    EXPECT_NE(s.boundary(), nullptr);
+    s.advance(0.01);
+    EXPECT_GT(s.stageMs(Stage::Pressure), 0.0);
+    EXPECT_TRUE(measure(s).densityErrAvgPct.has_value());
+}

@@ -1,0 +1,136 @@
+// The solver thread as the window drives it: frames arrive in order, live parameter changes apply at
+// the next step without a reset, a reset or a new particle set starts again, lockstep loses nothing.
+#include <chrono>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "app/panel.hpp"
+#include "app/sim_runner.hpp"
+#include "sim/scene.hpp"
+
+using namespace sph;
+using namespace sph::app;
+
+namespace {
+
+Scene freeFall() { return loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/free_fall.toml"); }
+// The shipped tank at twice the spacing (1/8 of the particles): the same physics, quick to step.
+Scene hydrostatic() {
+    return loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/hydrostatic.toml", {"spacing=0.02", "h=0.03", "dt=0.0002"});
+}
+
+/// Waits (up to 20 s) for a frame satisfying `pred`.
+template <class P>
+bool waitFor(SimRunner& r, Snapshot& s, P pred) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (r.take(s) && pred(s)) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return false;
+}
+
+}  // namespace
+
+TEST(SimRunner, StartsWithTheInitialStateAndPublishesFramesInOrder) {
+    SimRunner r(freeFall(), 1.0 / 60.0, ColorQuantity::Speed, false);
+    Snapshot s;
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot&) { return true; }));
+    EXPECT_EQ(s.frame, 0);
+    int last = 0;
+    for (int k = 0; k < 5; ++k) {
+        ASSERT_TRUE(waitFor(r, s, [&](const Snapshot& x) { return x.frame > last; }));
+        EXPECT_NEAR(s.time_s, s.frame / 60.0, 1e-9) << "a frame is exactly 1/60 s of simulated time";
+        last = s.frame;
+    }
+}
+
+// Paced to real time: a cheap scene must not run in fast-forward.
+TEST(SimRunner, NeverRunsFasterThanRealTime) {
+    SimRunner r(freeFall(), 1.0 / 60.0, ColorQuantity::Speed, false);
+    Snapshot s;
+    const auto t0 = std::chrono::steady_clock::now();
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return x.frame >= 30; }));
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_GE(wall, 0.45) << "30 frames of 1/60 s took only " << wall << " s of wall time";
+}
+
+TEST(SimRunner, LiveParametersApplyAtTheNextStepWithoutReset) {
+    SimRunner r(hydrostatic(), 1.0 / 60.0, ColorQuantity::Speed, false);
+    Snapshot s;
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return x.frame >= 2; }));
+    const std::uint64_t generation = s.generation;
+    const int before = s.frame;
+    SolverParams p = s.params;
+    p.B *= 2.0f;
+    p.mu = 1.0f;
+    p.dt *= 0.5f;
+    p.h *= 1.1f;
+    r.setParams(p);
+    ASSERT_TRUE(waitFor(r, s, [&](const Snapshot& x) { return x.params == p && x.steps > 0; }));
+    EXPECT_EQ(s.generation, generation) << "no reset";
+    EXPECT_GT(s.frame, before) << "the frame count goes on";
+    EXPECT_EQ(s.steps, static_cast<int>(std::ceil((1.0 / 60.0) / p.dt - 1e-9))) << "the new dt sets the steps";
+}
+
+TEST(SimRunner, ResetAndNewParticleSetStartAgainFromFrameZero) {
+    SimRunner r(freeFall(), 1.0 / 60.0, ColorQuantity::Speed, false);
+    Snapshot s;
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return x.frame >= 3; }));
+    const std::uint64_t g = s.generation;
+    r.setPaused(true);
+    r.reset();
+    ASSERT_TRUE(waitFor(r, s, [&](const Snapshot& x) { return x.generation > g; }));
+    EXPECT_EQ(s.frame, 0);
+    EXPECT_EQ(s.time_s, 0.0);
+    Scene denser = freeFall();
+    denser.params.spacing *= 0.5f;
+    const std::size_t n = denser.particleCount();
+    r.loadScene(denser);
+    ASSERT_TRUE(waitFor(r, s, [&](const Snapshot& x) { return x.generation > g + 1; }));
+    EXPECT_EQ(s.positions.size(), n);
+    EXPECT_EQ(s.frame, 0);
+}
+
+TEST(SimRunner, PausedRunnerStepsOneFrameAtATime) {
+    SimRunner r(freeFall(), 1.0 / 60.0, ColorQuantity::Speed, true);
+    Snapshot s;
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot&) { return true; }));
+    r.requestStep();
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return x.frame == 1; }));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    EXPECT_FALSE(r.take(s)) << "paused: nothing new without a step request";
+    EXPECT_EQ(s.frame, 1);
+}
+
+TEST(SimRunner, EffectTogglesApplyLiveAndFreeTheStage) {
+    SimRunner r(hydrostatic(), 1.0 / 60.0, ColorQuantity::Speed, true);
+    Snapshot s;
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot&) { return true; }));
+    r.setEffects({Effect::Gravity});
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return x.effects.size() == 1; }));
+    EXPECT_EQ(s.stages, (std::vector<Stage>{Stage::Gravity, Stage::Integrate, Stage::Boundary}));
+    EXPECT_FALSE(s.stats.densityErrAvgPct) << "no density stage, no density figures";
+}
+
+// The panel's stability rule: dt never exceeds the CFL and viscous limits of the other parameters.
+TEST(Panel, KeepDtStableLowersDtToTheTightestLimitAndSaysWhy) {
+    SolverParams p;
+    p.h = 0.03f;
+    p.B = 1e6f;
+    p.gamma = 7.0f;
+    p.rho0 = 1000.0f;
+    p.mu = 0.0f;
+    p.dt = 0.001f;
+    const std::string why = keepDtStable(p);
+    const float c = std::sqrt(7.0f * 1e6f / 1000.0f);
+    EXPECT_NEAR(p.dt, 0.4f * 0.03f / c, 1e-9f);
+    EXPECT_NE(why.find("c dt / h <= 0.4"), std::string::npos) << why;
+    EXPECT_EQ(keepDtStable(p), "") << "already stable: unchanged";
+    p.B = 1.0f;
+    p.mu = 1000.0f;
+    p.dt = 0.001f;
+    EXPECT_NE(keepDtStable(p).find("viscosity"), std::string::npos);
+    EXPECT_NEAR(p.dt, 0.125f * 0.03f * 0.03f * 1000.0f / 1000.0f, 1e-9f);
+}
