@@ -90,7 +90,7 @@ struct HeadlessGraphics {
     render::OrbitCamera camera;
     ViewSettings view;
     bool ui = false;
-    float panelRight = 0.0f;
+    float viewShift = 0.0f;
     PanelHistory history;
     std::vector<std::uint8_t> rgb;
 
@@ -132,7 +132,7 @@ struct HeadlessGraphics {
         uploadSnapshot(*renderer, s, view);
         const float fontScale = std::max(1.0f, o.height / 720.0f);
         // With the panel, the scene centres in the part of the frame the panel leaves free.
-        const float shift = ui ? 0.5f * (panelRight > 0 ? panelRight : panelRightEstimate(fontScale)) : 0.0f;
+        const float shift = ui ? (viewShift != 0.0f ? viewShift : viewShiftEstimate(fontScale)) : 0.0f;
         drawSnapshot(*renderer, camera, s, view, scene.params.spacing, o.width, o.height, shift);
         if (ui) {
             history.push(s);
@@ -161,7 +161,7 @@ struct HeadlessGraphics {
                 ImGui::Render();
             }
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-            panelRight = actions.panelRight_px;
+            viewShift = actions.viewShift_px();
         }
         render::readPixelsUpright(o.width, o.height, rgb);
     }

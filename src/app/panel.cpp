@@ -79,6 +79,7 @@ void PanelHistory::clear() {
 }
 
 float panelRightEstimate(float fontScale) { return 8.0f + kPanelWidth * fontScale; }
+float viewShiftEstimate(float fontScale) { return 0.5f * (panelRightEstimate(fontScale) - (8.0f + 290.0f * fontScale)); }
 
 std::string keepDtStable(SolverParams& p) {
     const DtLimits l = dtLimits(p);
@@ -224,6 +225,7 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     // Measurements of the frame on screen, top right.
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
     ImGui::Begin("frame", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    out.statsWidth_px = ImGui::GetWindowWidth();
     if (s.stats.neighborsAvg) {
         ImGui::Text("%zu particles, %.1f neighbours avg", s.stats.particles, *s.stats.neighborsAvg);
     } else {

@@ -67,7 +67,7 @@ struct Demo {
     PanelHistory history;
     std::uint64_t generation = 0;
     bool showPanel = true;
-    float panelRight = panelRightEstimate(1.0f);  // window coordinates
+    float viewShift = viewShiftEstimate(1.0f);  // window coordinates
     std::vector<Key> keys;       // pressed this frame, handled in the loop
     std::string message;
     // recording (V) and --video
@@ -332,7 +332,7 @@ int runWindow(const Options& o, const Scene& startScene) {
             glfwGetWindowSize(window, &ww, &wh);
             if (fw > 0 && fh > 0) {
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
-                const float shift = d.showPanel ? 0.5f * d.panelRight * static_cast<float>(fw) / std::max(1, ww) : 0.0f;
+                const float shift = d.showPanel ? d.viewShift * static_cast<float>(fw) / std::max(1, ww) : 0.0f;
                 drawSnapshot(*d.renderer, d.camera, d.snap, d.view, d.scene.params.spacing, fw, fh, shift);
                 // Recordings hold the 3D view without the panel, one image per simulated frame.
                 const bool newFrame = fresh && d.snap.steps > 0 && d.snap.frame != d.lastRecordedFrame;
@@ -387,7 +387,7 @@ int runWindow(const Options& o, const Scene& startScene) {
             }
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-            if (d.showPanel) d.panelRight = actions.panelRight_px;
+            if (d.showPanel) d.viewShift = actions.viewShift_px();
             if (d.screenshotPending && fw > 0 && fh > 0) {
                 d.takeScreenshot(fw, fh);  // what the player sees, panel included
                 d.screenshotPending = false;

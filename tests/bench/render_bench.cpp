@@ -2,6 +2,7 @@
 // the particle buffer in float and half-float positions, drawing the particles, reading a frame back
 // and encoding it as PNG (what recording costs per frame). Needs an EGL context; prints what it measured.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <random>
@@ -130,7 +131,9 @@ int main(int argc, char** argv) {
     gContext = app::EglContext::create(err);
     if (!gContext) {
         std::fprintf(stderr, "renderbench: no EGL context: %s\n", err.c_str());
-        return 1;
+        // 77: ctest reports a skip, except where GL is required (CI on a machine with Mesa EGL).
+        const char* require = std::getenv("SPHDEMO_REQUIRE_GL");
+        return require && std::string(require) == "1" ? 1 : 77;
     }
     std::printf("renderbench: %s\n", gContext->describe().c_str());
     for (long n : {5760L, 64000L}) {
