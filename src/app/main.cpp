@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     std::signal(SIGPIPE, SIG_IGN);  // a dead ffmpeg shows up as a failed write, not a killed demo
+    std::signal(SIGXFSZ, SIG_IGN);  // so does a file-size limit: a message, not a kill
     if (!options->headless) return app::runWindow(*options, scene);
     return app::runHeadless(*options, scene);
 }

@@ -280,3 +280,25 @@ TEST(Cli, VideoWithoutFfmpegSaysHowToGetItAndWritesNothing) {
     EXPECT_FALSE(fs::exists(dir)) << "nothing may be written";
     fs::remove_all(dir);
 }
+
+// A write that fails part-way (here a file-size limit, as a full disk would) stops the run with a
+// message and exit 1, and leaves no half-written image.
+TEST(Cli, AFailedFrameWriteStopsWithAMessageAndLeavesNoHalfImage) {
+    const fs::path dir = tempDir("full");
+    const std::string cmd = "bash -c 'ulimit -f 200; " + std::string(SPHDEMO_BIN) +
+                            " --headless splash --render points --frames 20 --size 1280x720 --out " + dir.string() + "' 2>&1";
+    std::FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf{};
+    for (std::size_t k; (k = std::fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), k);
+    const int status = pclose(p);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed instead of stopping: " << out;
+    EXPECT_EQ(WEXITSTATUS(status), 1) << out;
+    EXPECT_THAT(out, HasSubstr("cannot write"));
+    EXPECT_THAT(out, HasSubstr("frame_"));
+    // The limit is per file and a 1280x720 frame is larger, so the very first frame fails: no frame_00000.png,
+    // no .part left over.
+    EXPECT_FALSE(fs::exists(dir / "frame_00000.png"));
+    for (const auto& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".part") << e.path();
+    fs::remove_all(dir);
+}

@@ -153,3 +153,19 @@ TEST(Window, WithoutADisplaySaysSoInOneLineAndExitsNonZero) {
     EXPECT_THAT(out, HasSubstr("--headless"));
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }
+
+// Recording into a folder that cannot be created: the player is told, the demo goes on and exits 0.
+TEST(Window, RecordingIntoAnUnwritableFolderSaysSoAndKeepsRunning) {
+    if (skipWithoutXvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+    const fs::path dir = tempDir("unwritable");
+    fs::create_directories(dir);
+    const fs::path file = dir / "a_file";  // a folder below a regular file cannot be created, even by root
+    { std::FILE* f = std::fopen(file.c_str(), "w"); std::fputs("x", f); std::fclose(f); }
+    std::string out;
+    const int rc = run(inXvfb("free_fall --size 320x240 --quit-after 20 --press V@2 --press P@4 --out " + (file / "sub").string()), out);
+    EXPECT_EQ(rc, 0) << out;
+    EXPECT_THAT(out, HasSubstr("cannot record: cannot create the folder"));
+    EXPECT_THAT(out, HasSubstr("cannot write"));  // the screenshot, too
+    EXPECT_THAT(out, HasSubstr("20 frames drawn"));
+    fs::remove_all(dir);
+}
