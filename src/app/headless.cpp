@@ -91,6 +91,7 @@ struct HeadlessGraphics {
     ViewSettings view;
     bool ui = false;
     float viewShift = 0.0f;
+    std::vector<std::string> scenes;  // for the panel's picker, listed once
     PanelHistory history;
     std::vector<std::uint8_t> rgb;
 
@@ -121,6 +122,7 @@ struct HeadlessGraphics {
             ImGui::CreateContext();
             setupImGuiStyle(std::max(1.0f, o.height / 720.0f));
             if (!ImGui_ImplOpenGL3_Init("#version 330")) return "the ImGui OpenGL3 backend did not start";
+            scenes = shippedScenes();
             ui = true;
         }
         return "";
@@ -142,7 +144,7 @@ struct HeadlessGraphics {
             in.sceneName = scene.name;
             in.sceneSpacing_m = scene.params.spacing;
             in.maxParticles = scene.maxParticles;
-            in.scenes = shippedScenes();
+            in.scenes = scenes;
             in.fps = wallFps;
             in.frameSeconds = 1.0 / o.fps;
             in.realTimeRatio = wallFps / o.fps;

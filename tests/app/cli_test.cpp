@@ -12,32 +12,19 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../support/command.hpp"
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
 namespace {
 
-struct Result {
-    int code;
-    std::string output;  // stdout and stderr
-};
+using Result = sph::test::CommandResult;
 
-Result run(const std::string& args) {
-    const std::string cmd = std::string(SPHDEMO_BIN) + " " + args + " 2>&1";
-    std::FILE* p = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf{};
-    for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
-    const int status = pclose(p);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result run(const std::string& args) { return sph::test::runCommand(std::string(SPHDEMO_BIN) + " " + args); }
 
-fs::path tempDir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("sphdemo_cli_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    return d;
-}
+fs::path tempDir(const std::string& name) { return sph::test::freshTempDir("cli", name); }
 
 std::string slurp(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -195,14 +182,10 @@ TEST(Cli, TerminalRunsShowProgress) {
     // util-linux `script` gives the program a pseudo-terminal as stdout.
     if (std::system("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "util-linux script is not installed";
     const fs::path out = tempDir("tty");
-    const std::string cmd = "script -qec \"" + std::string(SPHDEMO_BIN) + " --headless free_fall --frames 5 --out " +
-                            out.string() + "\" /dev/null 2>&1";
-    std::FILE* p = popen(cmd.c_str(), "r");
-    std::string text;
-    std::array<char, 4096> buf{};
-    for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;) text.append(buf.data(), n);
-    EXPECT_EQ(pclose(p), 0);
-    EXPECT_THAT(text, HasSubstr("\rframe 5/5  t = 0.083 s  34 steps/frame"));
+    const Result r = sph::test::runCommand("script -qec \"" + std::string(SPHDEMO_BIN) +
+                                           " --headless free_fall --frames 5 --out " + out.string() + "\" /dev/null");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_THAT(r.output, HasSubstr("\rframe 5/5  t = 0.083 s  34 steps/frame"));
     fs::remove_all(out);
 }
 
@@ -254,29 +237,21 @@ TEST(Cli, VideoWritesAnH264Mp4WithEveryFrame) {
     EXPECT_TRUE(fs::exists(mp4));
     EXPECT_FALSE(fs::exists(fs::path(mp4).concat(".part")));
     EXPECT_FALSE(fs::exists(dir / "run" / "frame_00000.png")) << "--video alone writes no PNG sequence";
-    std::FILE* p = popen(("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-                          "stream=codec_name,pix_fmt,width,height,nb_read_frames -of csv=p=0 " + mp4.string())
-                             .c_str(),
-                         "r");
-    char buf[256] = {};
-    const std::size_t n = std::fread(buf, 1, sizeof buf - 1, p);
-    pclose(p);
-    EXPECT_EQ(std::string(buf, n), "h264,160,120,yuv420p,12\n");
+    const Result probe = sph::test::runCommand("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+                                               "stream=codec_name,pix_fmt,width,height,nb_read_frames -of csv=p=0 " +
+                                               mp4.string());
+    EXPECT_EQ(probe.output, "h264,160,120,yuv420p,12\n");
     fs::remove_all(dir);
 }
 
 TEST(Cli, VideoWithoutFfmpegSaysHowToGetItAndWritesNothing) {
     const fs::path dir = tempDir("noffmpeg");
     // Run with a PATH that has no ffmpeg (the binary is called by its full path).
-    const std::string cmd = "env PATH=/nonexistent " + std::string(SPHDEMO_BIN) + " --headless free_fall --frames 2 --video " +
-                            (dir / "a.mp4").string() + " --out " + (dir / "run").string() + " 2>&1";
-    std::FILE* p = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf{};
-    for (std::size_t k; (k = std::fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), k);
-    const int status = pclose(p);
-    EXPECT_EQ(WEXITSTATUS(status), 1);
-    EXPECT_THAT(out, HasSubstr("apt-get install ffmpeg"));
+    const Result r = sph::test::runCommand("env PATH=/nonexistent " + std::string(SPHDEMO_BIN) +
+                                           " --headless free_fall --frames 2 --video " + (dir / "a.mp4").string() +
+                                           " --out " + (dir / "run").string());
+    EXPECT_EQ(r.code, 1);
+    EXPECT_THAT(r.output, HasSubstr("apt-get install ffmpeg"));
     EXPECT_FALSE(fs::exists(dir)) << "nothing may be written";
     fs::remove_all(dir);
 }
@@ -285,17 +260,12 @@ TEST(Cli, VideoWithoutFfmpegSaysHowToGetItAndWritesNothing) {
 // message and exit 1, and leaves no half-written image.
 TEST(Cli, AFailedFrameWriteStopsWithAMessageAndLeavesNoHalfImage) {
     const fs::path dir = tempDir("full");
-    const std::string cmd = "bash -c 'ulimit -f 200; " + std::string(SPHDEMO_BIN) +
-                            " --headless splash --render points --frames 20 --size 1280x720 --out " + dir.string() + "' 2>&1";
-    std::FILE* p = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf{};
-    for (std::size_t k; (k = std::fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), k);
-    const int status = pclose(p);
-    ASSERT_TRUE(WIFEXITED(status)) << "killed instead of stopping: " << out;
-    EXPECT_EQ(WEXITSTATUS(status), 1) << out;
-    EXPECT_THAT(out, HasSubstr("cannot write"));
-    EXPECT_THAT(out, HasSubstr("frame_"));
+    const Result r = sph::test::runCommand("bash -c 'ulimit -f 200; " + std::string(SPHDEMO_BIN) +
+                                           " --headless splash --render points --frames 20 --size 1280x720 --out " +
+                                           dir.string() + "'");
+    EXPECT_EQ(r.code, 1) << "(-1: killed instead of stopping) " << r.output;
+    EXPECT_THAT(r.output, HasSubstr("cannot write"));
+    EXPECT_THAT(r.output, HasSubstr("frame_"));
     // The limit is per file and a 1280x720 frame is larger, so the very first frame fails: no frame_00000.png,
     // no .part left over.
     EXPECT_FALSE(fs::exists(dir / "frame_00000.png"));

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "../render/image_support.hpp"
+#include "../support/command.hpp"
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
@@ -21,12 +22,9 @@ using ::testing::HasSubstr;
 namespace {
 
 int run(const std::string& cmd, std::string& out) {
-    std::FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-    std::array<char, 4096> buf{};
-    out.clear();
-    for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
-    const int status = pclose(p);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const sph::test::CommandResult r = sph::test::runCommand(cmd);
+    out = r.output;
+    return r.code;
 }
 
 bool haveXvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
@@ -42,11 +40,7 @@ std::string inXvfb(const std::string& args, const std::string& screen = "1280x72
     return "xvfb-run -a -s '-screen 0 " + screen + "' " + std::string(SPHDEMO_BIN) + " " + args;
 }
 
-fs::path tempDir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("sphdemo_window_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    return d;
-}
+fs::path tempDir(const std::string& name) { return sph::test::freshTempDir("window", name); }
 
 std::vector<fs::path> filesIn(const fs::path& dir, const std::string& prefix) {
     std::vector<fs::path> v;

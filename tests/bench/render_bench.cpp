@@ -39,6 +39,17 @@ void particles(std::size_t n, std::vector<glm::vec3>& pos, std::vector<float>& s
             }
 }
 
+/// The lecture's camera on a w x h frame.
+render::FrameView lectureView(int w, int h) {
+    const render::OrbitCamera cam({1.0f, 2.0f, 1.5f}, {0.0f, 0.0f, 0.25f}, {0.0f, 0.0f, 1.0f}, 45.0f);
+    render::FrameView v;
+    v.width = w;
+    v.height = h;
+    v.view = cam.view();
+    v.projection = cam.projection(static_cast<float>(w) / h);
+    return v;
+}
+
 void upload(benchmark::State& state, render::PositionFormat format) {
     const auto n = static_cast<std::size_t>(state.range(0));
     std::vector<glm::vec3> pos;
@@ -80,12 +91,7 @@ void draw(benchmark::State& state) {
     r.uploadParticles(pos, scalar);
     render::OffscreenTarget target(w, h);
     target.bind();
-    const render::OrbitCamera cam({1.0f, 2.0f, 1.5f}, {0.0f, 0.0f, 0.25f}, {0.0f, 0.0f, 1.0f}, 45.0f);
-    render::FrameView v;
-    v.width = w;
-    v.height = h;
-    v.view = cam.view();
-    v.projection = cam.projection(static_cast<float>(w) / h);
+    const render::FrameView v = lectureView(w, h);
     render::ParticleStyle style;
     style.radius_m = 0.009f;
     for (auto _ : state) {
@@ -104,12 +110,7 @@ void readback(benchmark::State& state, bool png) {
     r.uploadParticles(pos, scalar);
     render::OffscreenTarget target(w, h);
     target.bind();
-    const render::OrbitCamera cam({1.0f, 2.0f, 1.5f}, {0.0f, 0.0f, 0.25f}, {0.0f, 0.0f, 1.0f}, 45.0f);
-    render::FrameView v;
-    v.width = w;
-    v.height = h;
-    v.view = cam.view();
-    v.projection = cam.projection(static_cast<float>(w) / h);
+    const render::FrameView v = lectureView(w, h);
     r.draw(v, {});
     std::vector<std::uint8_t> rgb;
     const auto file = std::filesystem::temp_directory_path() / "sphdemo_bench_frame.png";

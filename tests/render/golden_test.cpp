@@ -20,6 +20,7 @@
 #include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
+#include "../support/command.hpp"
 #include "app/scene_drawing.hpp"
 #include "image_support.hpp"
 #include "sim/scene.hpp"
@@ -29,22 +30,13 @@ using sph::test::Image;
 
 namespace {
 
-int runQuiet(const std::string& args, std::string* output = nullptr) {
-    const std::string cmd = std::string(SPHDEMO_BIN) + " " + args + " 2>&1";
-    std::FILE* p = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf{};
-    for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
-    const int status = pclose(p);
-    if (output) *output = out;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+int runQuiet(const std::string& args, std::string* output) {
+    const sph::test::CommandResult r = sph::test::runCommand(std::string(SPHDEMO_BIN) + " " + args);
+    *output = r.output;
+    return r.code;
 }
 
-fs::path tempDir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("sphdemo_render_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    return d;
-}
+fs::path tempDir(const std::string& name) { return sph::test::freshTempDir("render", name); }
 
 /// GL tests are skipped only where EGL cannot give a context at all, and never when
 /// SPHDEMO_REQUIRE_GL=1 (CI on a machine like ours sets it: there a missing context is a failure).
