@@ -21,6 +21,8 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
                  "  sphdemo --check SCENE\n"
                  "SCENE is a file or the name of a shipped scene (assets/scenes/NAME.toml).",
                  "sphdemo"};
+    // A later option wins over an earlier one (scripts/run passes defaults the user may override).
+    app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     app.set_version_flag("--version", std::string("sphdemo ") + SPHDEMO_VERSION);
     app.add_option("scene", o.scene, "Scene file or shipped scene name (default: the demo's default scene)");
     app.add_flag("--headless", o.headless, "Run without a window and write the results to --out");
@@ -38,7 +40,7 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
     app.add_option("--threads", o.threads, "Solver threads (default: OMP_NUM_THREADS, else all cores)")
         ->check(CLI::Range(1, 256));
     app.add_option("--set", o.sets, "Override a scene key: a dotted name (solver.dt=0.0005) or an alias: " + aliasHelp())
-        ->type_name("KEY=VALUE")->allow_extra_args(false);
+        ->type_name("KEY=VALUE")->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     std::string size;
     auto* sizeOpt = app.add_option("--size", size, "Frame size in pixels, WxH (default 1280x720)")->type_name("WxH");
     app.add_flag("--ui", o.ui, "Headless: draw the control panel into the frames (documentation screenshots)");
@@ -49,7 +51,7 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
     app.add_option("--quit-after", o.quitAfter, "Window: quit after drawing N frames (0: run until closed)")
         ->check(CLI::Range(0, 100'000'000));
     app.add_option("--press", o.press, "Window: press KEY at drawn frame N (tests, demos), e.g. P@30 or space@10")
-        ->type_name("KEY@N")->allow_extra_args(false);
+        ->type_name("KEY@N")->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     app.add_flag("--paused", o.paused, "Window: start paused");
     try {
         app.parse(argc, argv);

@@ -272,3 +272,16 @@ TEST(Cli, AFailedFrameWriteStopsWithAMessageAndLeavesNoHalfImage) {
     for (const auto& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".part") << e.path();
     fs::remove_all(dir);
 }
+
+// scripts/run passes its defaults first (--render points --frames 300); the user's own value, given
+// later, wins. --set and --press keep every occurrence.
+TEST(Cli, ALaterOptionOverridesAnEarlierOne) {
+    const fs::path dir = tempDir("later");
+    const Result r = run("--headless free_fall --frames 300 --frames 2 --set dt=0.001 --set mu=1 --out " + dir.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("free_fall: 2 frames"));
+    const std::string csv = slurp(dir / "stats.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << "header + frames 0..2";
+    EXPECT_THAT(csv, HasSubstr(",17,0.00098"));  // dt = 0.001: 17 steps of 0.98 ms per frame
+    fs::remove_all(dir);
+}
