@@ -45,6 +45,7 @@ set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(glad PRIVATE -w)
 
 add_subdirectory(src/sim)
+add_subdirectory(src/surface)
 add_subdirectory(src/render)
 add_subdirectory(src/app)
 

@@ -24,6 +24,11 @@ target_compile_definitions(app_tests PRIVATE SPHDEMO_BIN="$<TARGET_FILE:sphdemo>
 add_dependencies(app_tests sphdemo)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# The surface room: marching cubes and the colour field.
+add_executable(surface_tests surface/marching_cubes_test.cpp)
+target_link_libraries(surface_tests PRIVATE sphsurface GTest::gtest_main)
+gtest_discover_tests(surface_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 # Render tests: the render room in-process (EGL), golden frames and frame properties through the binary.
 add_executable(render_tests render/renderer_test.cpp render/golden_test.cpp render/image_support.cpp)
 target_link_libraries(render_tests PRIVATE sphapp GTest::gtest_main)

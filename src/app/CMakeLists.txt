@@ -12,7 +12,7 @@ add_library(sphapp STATIC
   window.cpp
 )
 target_include_directories(sphapp PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(sphapp PUBLIC sphsim sphrender CLI11::CLI11 glfw PkgConfig::EGL PkgConfig::IMGUI PkgConfig::STB
+target_link_libraries(sphapp PUBLIC sphsim sphsurface sphrender CLI11::CLI11 glfw PkgConfig::EGL PkgConfig::IMGUI PkgConfig::STB
                       Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(sphapp PRIVATE
   SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}"
