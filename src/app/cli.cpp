@@ -28,9 +28,10 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
     app.add_flag("--headless", o.headless, "Run without a window and write the results to --out");
     app.add_flag("--check", o.check, "Validate the scene, print the resolved parameters and the stages that run");
     auto* render = app.add_option("--render", o.render,
-                                  "Headless drawing: none (stats and PLY only) or points (also DIR/frame_NNNNN.png); "
-                                  "default none, points when --size, --ui or --video is given")
-                       ->check(CLI::IsMember({"none", "points"}));
+                                  "What is drawn: none (headless: stats and PLY only), points, surface (marching cubes) or "
+                                  "points+surface; headless default none (points when --size, --ui or --video is given), "
+                                  "window default points")
+                       ->check(CLI::IsMember({"none", "points", "surface", "points+surface"}));
     app.add_option("--frames", o.frames, "Frames to simulate")->check(CLI::Range(0, 10'000'000))->capture_default_str();
     app.add_option("--fps", o.fps, "Frames per simulated second: each frame advances exactly 1/F s")
         ->check(CLI::Range(1.0, 1000.0))->capture_default_str();
@@ -53,6 +54,15 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
     app.add_option("--press", o.press, "Window: press KEY at drawn frame N (tests, demos), e.g. P@30 or space@10")
         ->type_name("KEY@N")->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     app.add_flag("--paused", o.paused, "Window: start paused");
+    app.add_option("--surface-step", o.surfaceStep, "Marching-cubes grid step in metres (default h/2)")
+        ->check(CLI::Range(1e-4f, 1.0f));
+    app.add_option("--iso", o.iso, "Iso-level of the colour field (0..1, default 0.5: halfway between fluid and air)")
+        ->check(CLI::Range(0.01f, 0.99f))->capture_default_str();
+    app.add_option("--surface-smoothing", o.surfaceSmoothing, "Colour-field smoothing length in metres (default one spacing)")
+        ->check(CLI::Range(1e-4f, 1.0f));
+    app.add_option("--export-mesh-every", o.exportMeshEvery,
+                   "Headless: write DIR/surface_NNNNN.ply (the marching-cubes mesh) every K frames (0: never)")
+        ->check(CLI::Range(0, 10'000'000));
     try {
         app.parse(argc, argv);
         o.renderGiven = render->count() > 0;
@@ -77,6 +87,7 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
             }
         }
         if (!o.renderGiven && (o.ui || o.sizeGiven || !o.video.empty())) o.render = "points";
+        if (!o.headless && o.render == "none") o.render = "points";  // the window always draws something
         if (o.ui && o.render == "none") throw CLI::ValidationError("--ui", "needs --render points (it draws the panel into the frames)");
         if (!o.video.empty() && o.render == "none" && o.headless) {
             throw CLI::ValidationError("--video", "needs --render points (there is nothing to film with --render none)");

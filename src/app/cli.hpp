@@ -29,6 +29,10 @@ struct Options {
     int quitAfter = 0;             ///< window: quit after this many drawn frames (0: never)
     std::vector<std::string> press;  ///< window: KEY@FRAME, a key pressed by the program at that frame
     bool paused = false;           ///< window: start paused
+    float surfaceStep = 0.0f;      ///< marching-cubes grid step, m (0: h/2)
+    float iso = 0.5f;              ///< colour-field iso-level
+    float surfaceSmoothing = 0.0f; ///< colour-field smoothing length, m (0: one spacing)
+    int exportMeshEvery = 0;       ///< headless: DIR/surface_NNNNN.ply every K frames
 };
 
 /// Parses argv. Returns the options, or the exit code to leave with (0 after --help/--version, 2 for a

@@ -34,6 +34,43 @@ std::optional<ColorQuantity> colorQuantityFromName(std::string_view name) {
     return std::nullopt;
 }
 
+std::string_view renderModeName(RenderMode m) {
+    switch (m) {
+        case RenderMode::Points: return "points";
+        case RenderMode::Surface: return "surface";
+        case RenderMode::PointsAndSurface: return "points+surface";
+    }
+    return "?";
+}
+
+std::optional<RenderMode> renderModeFromName(std::string_view name) {
+    for (RenderMode m : {RenderMode::Points, RenderMode::Surface, RenderMode::PointsAndSurface}) {
+        if (renderModeName(m) == name) return m;
+    }
+    return std::nullopt;
+}
+
+surface::SurfaceParams SurfaceSettings::resolve(const SolverParams& p) const {
+    surface::SurfaceParams sp;
+    sp.step_m = step_m > 0.0f ? step_m : 0.5f * p.h;
+    sp.iso = iso;
+    sp.smoothing_m = smoothing_m > 0.0f ? smoothing_m : p.spacing;
+    sp.particleVolume_m3 = p.spacing * p.spacing * p.spacing;  // m / rho0 of the lattice the scene started from
+    return sp;
+}
+
+void computeSurface(const Solver& solver, const SurfaceSettings& settings, surface::ScalarGrid& grid, Snapshot& s) {
+    s.hasSurface = settings.enabled;
+    if (!settings.enabled) {
+        s.mesh.clear();
+        s.surfaceTimings = {};
+        return;
+    }
+    const surface::SurfaceParams sp = settings.resolve(solver.params());
+    s.surfaceStep_m = sp.step_m;
+    surface::reconstructSurface(solver.state().position, sp, grid, s.mesh, &s.surfaceTimings);
+}
+
 render::Colormap colormapFor(ColorQuantity q) {
     return q == ColorQuantity::Density ? render::Colormap::CoolWarm : render::Colormap::Viridis;
 }

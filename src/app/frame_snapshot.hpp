@@ -15,6 +15,7 @@
 #include "sim/effects.hpp"
 #include "sim/frame_stats.hpp"
 #include "sim/solver.hpp"
+#include "surface/color_field.hpp"
 
 namespace sph::app {
 
@@ -27,6 +28,22 @@ inline constexpr std::array<ColorQuantity, 4> kAllColorQuantities{ColorQuantity:
 [[nodiscard]] std::optional<ColorQuantity> colorQuantityFromName(std::string_view name);
 /// Speed and pressure use viridis; density uses the diverging map centred on rho0.
 [[nodiscard]] render::Colormap colormapFor(ColorQuantity q);
+
+/// What is drawn: particles, the marching-cubes surface, or both.
+enum class RenderMode { Points, Surface, PointsAndSurface };
+[[nodiscard]] std::string_view renderModeName(RenderMode m);  ///< "points", "surface", "points+surface"
+[[nodiscard]] std::optional<RenderMode> renderModeFromName(std::string_view name);
+[[nodiscard]] inline bool showsSurface(RenderMode m) { return m != RenderMode::Points; }
+
+/// The surface's knobs, in the units the panel shows. A step or smoothing of 0 means "from the scene":
+/// step h/2 (the finer of the lecture's two), smoothing one particle spacing.
+struct SurfaceSettings {
+    bool enabled = false;      ///< computed only when shown or exported
+    float step_m = 0.0f;
+    float iso = 0.5f;
+    float smoothing_m = 0.0f;
+    [[nodiscard]] surface::SurfaceParams resolve(const SolverParams& p) const;
+};
 
 struct Snapshot {
     std::uint64_t generation = 0;  ///< bumps at every reset or scene change
@@ -44,7 +61,15 @@ struct Snapshot {
     std::uint64_t clamps = 0;
     SolverParams params;
     std::vector<Effect> effects;
+    // The surface, when SurfaceSettings::enabled
+    bool hasSurface = false;
+    surface::Mesh mesh;
+    surface::SurfaceTimings surfaceTimings;
+    float surfaceStep_m = 0.0f;
 };
+
+/// Reconstructs the surface of the solver's particles into s.mesh (reusing `grid` and the mesh buffers).
+void computeSurface(const Solver& solver, const SurfaceSettings& settings, surface::ScalarGrid& grid, Snapshot& s);
 
 /// Copies what the drawing side needs from `solver` into `out` (reusing its buffers). `steps` is the
 /// number of steps of the frame just simulated (timers cover exactly those).

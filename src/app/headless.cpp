@@ -45,12 +45,18 @@ std::string plyName(int frame) {
 class StatsCsv {
 public:
     /// `color`: frames are drawn, so each row also names the colour quantity and the legend's range.
-    StatsCsv(std::FILE* f, const Solver& solver, bool color) : f_(f), color_(color) {
+    StatsCsv(std::FILE* f, const Solver& solver, bool color, bool surface) : f_(f), color_(color), surface_(surface) {
         std::fprintf(f_, "frame,time_s,steps,dt_s,particles,neighbors_avg,density_err_avg_pct,density_err_max_pct,"
                          "kinetic_energy_J,max_speed_mps,mean_height_m,clamps,ms_step");
         for (Stage s : solver.stages()) std::fprintf(f_, ",ms_%s", std::string(stageName(s)).c_str());
         if (color_) std::fprintf(f_, ",color,color_min,color_max");
+        if (surface_) std::fprintf(f_, ",triangles,ms_surface_field,ms_surface_mesh");
         std::fprintf(f_, "\n");
+    }
+    void setSurface(const Snapshot& s) {
+        char b[96];
+        std::snprintf(b, sizeof b, ",%zu,%.4f,%.4f", s.mesh.triangleCount(), s.surfaceTimings.fieldMs, s.surfaceTimings.meshMs);
+        surfaceCells_ = b;
     }
     void setColor(const Snapshot& s) {
         char b[96];
@@ -69,6 +75,7 @@ public:
                      static_cast<unsigned long long>(solver.clampCount()), steps > 0 ? solver.stepMs() / n : 0.0);
         for (Stage s : solver.stages()) std::fprintf(f_, ",%.4f", steps > 0 ? solver.stageMs(s) / n : 0.0);
         if (color_) std::fputs(colorCells_.c_str(), f_);
+        if (surface_) std::fputs(surfaceCells_.c_str(), f_);
         std::fprintf(f_, "\n");
         lastTime_ = time;
         return std::fflush(f_) == 0 && !std::ferror(f_);
@@ -76,8 +83,8 @@ public:
 
 private:
     std::FILE* f_;
-    bool color_;
-    std::string colorCells_;
+    bool color_, surface_;
+    std::string colorCells_, surfaceCells_;
     double lastTime_ = 0.0;
 };
 
@@ -91,6 +98,7 @@ struct HeadlessGraphics {
     ViewSettings view;
     bool ui = false;
     float viewShift = 0.0f;
+    double uploadMs = 0.0;
     std::vector<std::string> scenes;  // for the panel's picker, listed once
     PanelHistory history;
     std::vector<std::uint8_t> rgb;
@@ -117,6 +125,7 @@ struct HeadlessGraphics {
         camera = sceneCamera(scene);
         view.quantity = colorQuantityFromName(o.color).value_or(ColorQuantity::Speed);
         view.positions = o.halfPositions ? render::PositionFormat::Half16 : render::PositionFormat::Float32;
+        view.mode = renderModeFromName(o.render).value_or(RenderMode::Points);
         if (o.ui) {
             IMGUI_CHECKVERSION();
             ImGui::CreateContext();
@@ -131,7 +140,7 @@ struct HeadlessGraphics {
     /// Draws `s` and reads it back into rgb (upright).
     void frame(const Options& o, const Scene& scene, const Snapshot& s, double wallFps) {
         target->bind();
-        uploadSnapshot(*renderer, s, view);
+        uploadMs = uploadSnapshot(*renderer, s, view);
         const float fontScale = std::max(1.0f, o.height / 720.0f);
         // With the panel, the scene centres in the part of the frame the panel leaves free.
         const float shift = ui ? (viewShift != 0.0f ? viewShift : viewShiftEstimate(fontScale)) : 0.0f;
@@ -148,6 +157,7 @@ struct HeadlessGraphics {
             in.fps = wallFps;
             in.frameSeconds = 1.0 / o.fps;
             in.realTimeRatio = wallFps / o.fps;
+            in.surfaceUploadMs = uploadMs;
             SolverParams params = s.params;
             std::vector<Effect> effects = s.effects;
             ViewSettings view2 = view;
@@ -173,7 +183,11 @@ struct HeadlessGraphics {
 
 int runHeadless(const Options& o, const Scene& scene) {
     namespace fs = std::filesystem;
-    const bool drawing = o.render == "points";
+    const bool drawing = o.render != "none";
+    const RenderMode mode = renderModeFromName(o.render).value_or(RenderMode::Points);
+    // The surface is computed only when it is drawn or exported.
+    SurfaceSettings surfaceSettings{(drawing && showsSurface(mode)) || o.exportMeshEvery > 0, o.surfaceStep, o.iso,
+                                    o.surfaceSmoothing};
     HeadlessGraphics gfx;
     if (drawing) {
         const std::string err = gfx.init(o, scene);
@@ -216,7 +230,8 @@ int runHeadless(const Options& o, const Scene& scene) {
 
     Solver solver(scene.setup());
     solver.prime();
-    StatsCsv stats(csv, solver, drawing);
+    StatsCsv stats(csv, solver, drawing, surfaceSettings.enabled);
+    surface::ScalarGrid surfaceGrid;
     const bool tty = isatty(STDOUT_FILENO) != 0;
     int exportCount = 0;
     const auto exportFrame = [&](int frame) {
@@ -237,9 +252,25 @@ int runHeadless(const Options& o, const Scene& scene) {
         return 1;
     };
     Snapshot snap;
+    std::string meshError;
+    int meshCount = 0;
     const auto start = std::chrono::steady_clock::now();
-    // Draws frame `frame` and queues it; false once a recording has failed.
+    // Draws frame `frame` and queues it (and exports its surface); false once a write has failed.
     const auto drawFrame = [&](int frame, int steps) {
+        if (surfaceSettings.enabled) {
+            computeSurface(solver, surfaceSettings, surfaceGrid, snap);
+            stats.setSurface(snap);
+            if (o.exportMeshEvery > 0 && frame % o.exportMeshEvery == 0) {
+                char name[32];
+                std::snprintf(name, sizeof name, "surface_%05d.ply", frame);
+                const std::string err = surface::writeMeshPly(dir / name, snap.mesh, solver.time());
+                if (!err.empty()) {
+                    meshError = err;
+                    return false;
+                }
+                ++meshCount;
+            }
+        }
         if (!drawing) return true;
         fillSnapshot(solver, gfx.view.quantity, frame, steps, 1, snap);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -256,6 +287,7 @@ int runHeadless(const Options& o, const Scene& scene) {
         return true;
     };
     const auto recorderError = [&] {
+        if (!meshError.empty()) return meshError;
         if (pngs && pngs->failed()) return pngs->error();
         if (video && video->failed()) return video->error();
         return std::string();
@@ -293,6 +325,7 @@ int runHeadless(const Options& o, const Scene& scene) {
     std::printf("sphdemo: %s: %d frames (%.3f s simulated, %zu particles) -> %s", scene.name.c_str(), o.frames,
                 o.frames / o.fps, solver.state().size(), csvPath.string().c_str());
     if (exportCount) std::printf(" and %d PLY file(s)", exportCount);
+    if (meshCount) std::printf(", %d surface mesh(es)", meshCount);
     if (pngs) std::printf(", %d PNG frame(s) %dx%d", pngs->framesWritten(), o.width, o.height);
     if (video) std::printf(", video %s", o.video.c_str());
     std::printf("\n");

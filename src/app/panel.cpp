@@ -204,6 +204,26 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("A new particle set: resets the scene (h keeps its ratio to the spacing)");
 
     sectionHeader("View");
+    int mode = static_cast<int>(view.mode);
+    const char* const modes[] = {"points", "surface (marching cubes)", "points + surface"};
+    if (ImGui::Combo("draw", &mode, modes, 3)) view.mode = static_cast<RenderMode>(mode);
+    view.surface.enabled = showsSurface(view.mode);
+    if (view.surface.enabled) {
+        // The lecture's two grid steps, h and h/2, and anything between h/8 and 2h.
+        const float h = params.h;
+        float stepMm = 1e3f * (view.surface.step_m > 0.0f ? view.surface.step_m : 0.5f * h);
+        if (ImGui::Button("h")) stepMm = 1e3f * h;
+        ImGui::SameLine();
+        if (ImGui::Button("h/2")) stepMm = 0.5e3f * h;
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("grid step").x - 8);
+        ImGui::SliderFloat("grid step", &stepMm, 0.125e3f * h, 2e3f * h, "%.2f mm", ImGuiSliderFlags_Logarithmic);
+        view.surface.step_m = 1e-3f * stepMm;
+        ImGui::SliderFloat("iso", &view.surface.iso, 0.1f, 0.9f, "%.2f of the colour field");
+        float smoothing = (view.surface.smoothing_m > 0.0f ? view.surface.smoothing_m : spacing) / spacing;
+        ImGui::SliderFloat("smoothing", &smoothing, 0.6f, 2.0f, "%.2f spacings");
+        view.surface.smoothing_m = smoothing * spacing;
+    }
     int q = static_cast<int>(view.quantity);
     const char* const quantities[] = {"water", "speed", "density", "pressure"};
     if (ImGui::Combo("colour", &q, quantities, 4)) view.quantity = static_cast<ColorQuantity>(q);
@@ -235,6 +255,11 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
         ImGui::Text("density error %.3f %% avg, %.3f %% max", *s.stats.densityErrAvgPct, *s.stats.densityErrMaxPct);
     }
     ImGui::Text("max speed %.3f m/s   KE %.4g J", s.stats.maxSpeedMps, s.stats.kineticEnergyJ);
+    if (s.hasSurface) {
+        ImGui::Text("surface %zu triangles (step %.1f mm)", s.mesh.triangleCount(), 1e3 * s.surfaceStep_m);
+        ImGui::TextDisabled("field %.2f ms  mesh %.2f ms  upload %.2f ms", s.surfaceTimings.fieldMs, s.surfaceTimings.meshMs,
+                            in.surfaceUploadMs);
+    }
     // ms per step of each stage that runs (two per row), then the whole step.
     if (ImGui::BeginTable("stages", 4, ImGuiTableFlags_SizingStretchProp)) {
         for (Stage st : s.stages) {

@@ -19,6 +19,8 @@ struct ViewSettings {
     ColorQuantity quantity = ColorQuantity::Speed;
     float radiusSpacings = 0.5f;  ///< sphere radius in particle spacings (0.5: neighbours just touch)
     render::PositionFormat positions = render::PositionFormat::Float32;
+    RenderMode mode = RenderMode::Points;
+    SurfaceSettings surface;  ///< enabled follows the mode
 };
 
 /// The last few hundred frames of the panel's plots.
@@ -48,6 +50,7 @@ struct PanelInput {
     bool paused = false;
     std::string recording;            ///< "" or what is being recorded, where
     std::string message;              ///< last notice (screenshot saved, error, ...)
+    double surfaceUploadMs = 0.0;     ///< last mesh upload to the GPU
 };
 
 /// What the user asked for in this frame.

@@ -13,8 +13,9 @@ namespace sph::app {
 /// The scene file's camera as an orbit camera.
 [[nodiscard]] render::OrbitCamera sceneCamera(const Scene& scene);
 
-/// Sends `s` to the GPU (positions in the chosen format and the colour scalar).
-void uploadSnapshot(render::Renderer& r, const Snapshot& s, const ViewSettings& view);
+/// Sends `s` to the GPU (positions in the chosen format, the colour scalar, and the surface mesh if it
+/// has one). Returns the ms the mesh upload took (0 without a mesh).
+double uploadSnapshot(render::Renderer& r, const Snapshot& s, const ViewSettings& view);
 
 /// Draws the uploaded particles into the bound framebuffer (width x height pixels).
 void drawSnapshot(render::Renderer& r, const render::OrbitCamera& camera, const Snapshot& s, const ViewSettings& view,

@@ -38,11 +38,14 @@ void SimRunner::restart(Scene scene) {
 
 void SimRunner::publish(int steps) {
     ColorQuantity q;
+    SurfaceSettings surface;
     {
         std::lock_guard lock(mutex_);
         q = quantity_;
+        surface = surface_;
     }
     fillSnapshot(*solver_, q, frame_, steps, generation_, *work_);
+    computeSurface(*solver_, surface, surfaceGrid_, *work_);
     std::unique_lock lock(mutex_);
     // In lockstep the previous frame must have been taken first: no frame is ever overwritten unseen.
     cv_.wait(lock, [&] { return !lockstep_ || !readyNew_ || quit_; });
@@ -189,6 +192,15 @@ void SimRunner::setQuantity(ColorQuantity q) {
     {
         std::lock_guard lock(mutex_);
         quantity_ = q;
+        republish_ = true;
+    }
+    cv_.notify_all();
+}
+
+void SimRunner::setSurface(const SurfaceSettings& s) {
+    {
+        std::lock_guard lock(mutex_);
+        surface_ = s;
         republish_ = true;
     }
     cv_.notify_all();

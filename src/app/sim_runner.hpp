@@ -35,6 +35,8 @@ public:
     void setParams(const SolverParams& p);     ///< at the next step, no reset (spacing excluded)
     void setEffects(std::vector<Effect> effects);
     void setQuantity(ColorQuantity q);
+    /// Whether (and how) each published frame carries the fluid surface; only computed when enabled.
+    void setSurface(const SurfaceSettings& s);
     void setLockstep(bool on);
 
     /// Swaps the newest unseen frame into `into`. Returns false (and leaves `into` alone) if none is new.
@@ -64,6 +66,7 @@ private:
     bool lockstep_ = false;
     bool quit_ = false;
     ColorQuantity quantity_;
+    SurfaceSettings surface_;
     std::string error_;
     // published frames, under mutex_
     std::unique_ptr<Snapshot> ready_;
@@ -75,6 +78,7 @@ private:
     Scene scene_;
     std::unique_ptr<Solver> solver_;
     std::unique_ptr<Snapshot> work_;
+    surface::ScalarGrid surfaceGrid_;
     std::uint64_t generation_ = 0;
     int frame_ = 0;
     std::thread thread_;

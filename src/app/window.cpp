@@ -67,6 +67,7 @@ struct Demo {
     PanelHistory history;
     std::uint64_t generation = 0;
     bool showPanel = true;
+    double surfaceUploadMs = 0.0;
     float viewShift = viewShiftEstimate(1.0f);  // window coordinates
     std::vector<Key> keys;       // pressed this frame, handled in the loop
     std::string message;
@@ -252,6 +253,8 @@ int runWindow(const Options& o, const Scene& startScene) {
         d.effects = startScene.effects;
         d.view.quantity = colorQuantityFromName(o.color).value_or(ColorQuantity::Speed);
         d.view.positions = o.halfPositions ? render::PositionFormat::Half16 : render::PositionFormat::Float32;
+        d.view.mode = renderModeFromName(o.render).value_or(RenderMode::Points);
+        d.view.surface = {showsSurface(d.view.mode), o.surfaceStep, o.iso, o.surfaceSmoothing};
         d.camera = sceneCamera(startScene);
         try {
             d.renderer = std::make_unique<render::Renderer>(startScene.domain.min, startScene.domain.max,
@@ -263,6 +266,7 @@ int runWindow(const Options& o, const Scene& startScene) {
             return 1;
         }
         d.runner = std::make_unique<SimRunner>(startScene, 1.0 / o.fps, d.view.quantity, o.paused);
+        d.runner->setSurface(d.view.surface);
         glfwSetWindowUserPointer(window, &d);
         // Ours first: ImGui's GLFW backend chains to the callbacks installed before it.
         glfwSetKeyCallback(window, onKey);
@@ -320,7 +324,7 @@ int runWindow(const Options& o, const Scene& startScene) {
                     d.history.clear();
                 }
                 d.history.push(d.snap);
-                uploadSnapshot(*d.renderer, d.snap, d.view);
+                d.surfaceUploadMs = uploadSnapshot(*d.renderer, d.snap, d.view);
                 d.uploadedView = d.view;
             } else if (d.view.positions != d.uploadedView.positions) {
                 uploadSnapshot(*d.renderer, d.snap, d.view);
@@ -381,9 +385,14 @@ int runWindow(const Options& o, const Scene& startScene) {
                 if (d.recorder) in.recording = d.recorder->target().string() + " (" + std::to_string(d.recorder->framesWritten()) + ")";
                 if (d.video) in.recording += (in.recording.empty() ? "" : ", ") + o.video;
                 in.message = d.runner->error().empty() ? d.message : "solver stopped: " + d.runner->error();
-                const ColorQuantity before = d.view.quantity;
+                in.surfaceUploadMs = d.surfaceUploadMs;
+                const ViewSettings before = d.view;
                 drawPanel(in, d.params, d.effects, d.view, actions);
-                if (d.view.quantity != before) d.runner->setQuantity(d.view.quantity);
+                if (d.view.quantity != before.quantity) d.runner->setQuantity(d.view.quantity);
+                const SurfaceSettings &a = d.view.surface, &b = before.surface;
+                if (a.enabled != b.enabled || a.step_m != b.step_m || a.iso != b.iso || a.smoothing_m != b.smoothing_m) {
+                    d.runner->setSurface(a);
+                }
             }
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

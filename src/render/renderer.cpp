@@ -41,7 +41,8 @@ Renderer::Renderer(glm::vec3 domainMin, glm::vec3 domainMax, std::size_t capacit
     : particles_("particles", shaders::particles_vert, shaders::particles_frag),
       lines_("lines", shaders::lines_vert, shaders::lines_frag),
       floor_("floor", shaders::floor_vert, shaders::floor_frag),
-      background_("background", shaders::background_vert, shaders::background_frag) {
+      background_("background", shaders::background_vert, shaders::background_frag),
+      surface_("surface", shaders::surface_vert, shaders::surface_frag) {
     GLfloat range[2] = {1.0f, 64.0f};
     glGetFloatv(GL_POINT_SIZE_RANGE, range);
     maxPointSize_ = range[1];
@@ -54,6 +55,10 @@ Renderer::Renderer(glm::vec3 domainMin, glm::vec3 domainMax, std::size_t capacit
     glGenVertexArrays(1, &floorVao_);
     glGenBuffers(1, &floorVbo_);
     glGenVertexArrays(1, &emptyVao_);
+    glGenVertexArrays(1, &meshVao_);
+    glGenBuffers(1, &meshPositionVbo_);
+    glGenBuffers(1, &meshNormalVbo_);
+    glGenBuffers(1, &meshIbo_);
     colormapTex_[0] = makeColormapTexture(Colormap::Viridis);
     colormapTex_[1] = makeColormapTexture(Colormap::CoolWarm);
 
@@ -67,8 +72,9 @@ Renderer::~Renderer() {
     glDeleteVertexArrays(1, &lineVao_);
     glDeleteVertexArrays(1, &floorVao_);
     glDeleteVertexArrays(1, &emptyVao_);
-    const GLuint buffers[] = {positionVbo_, scalarVbo_, lineVbo_, floorVbo_};
-    glDeleteBuffers(4, buffers);
+    glDeleteVertexArrays(1, &meshVao_);
+    const GLuint buffers[] = {positionVbo_, scalarVbo_, lineVbo_, floorVbo_, meshPositionVbo_, meshNormalVbo_, meshIbo_};
+    glDeleteBuffers(7, buffers);
     glDeleteTextures(2, colormapTex_);
 }
 
@@ -158,7 +164,37 @@ void Renderer::uploadParticles(std::span<const glm::vec3> positions, std::span<c
     }
 }
 
-void Renderer::draw(const FrameView& frame, const ParticleStyle& style) {
+void Renderer::uploadMesh(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
+                          std::span<const std::uint32_t> indices) {
+    glBindVertexArray(meshVao_);
+    if (positions.size() > meshVertexCap_) {
+        meshVertexCap_ = std::max(positions.size() + positions.size() / 2, std::size_t{4096});
+        glBindBuffer(GL_ARRAY_BUFFER, meshPositionVbo_);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(meshVertexCap_ * sizeof(glm::vec3)), nullptr, GL_STREAM_DRAW);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        glEnableVertexAttribArray(0);
+        glBindBuffer(GL_ARRAY_BUFFER, meshNormalVbo_);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(meshVertexCap_ * sizeof(glm::vec3)), nullptr, GL_STREAM_DRAW);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        glEnableVertexAttribArray(1);
+    }
+    if (indices.size() > meshIndexCap_) {
+        meshIndexCap_ = std::max(indices.size() + indices.size() / 2, std::size_t{3 * 8192});
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, meshIbo_);  // recorded in the VAO
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(meshIndexCap_ * sizeof(std::uint32_t)), nullptr,
+                     GL_STREAM_DRAW);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, meshPositionVbo_);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(positions.size_bytes()), positions.data());
+    glBindBuffer(GL_ARRAY_BUFFER, meshNormalVbo_);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(normals.size_bytes()), normals.data());
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, meshIbo_);
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(indices.size_bytes()), indices.data());
+    glBindVertexArray(0);
+    meshIndices_ = indices.size();
+}
+
+void Renderer::draw(const FrameView& frame, const ParticleStyle& style, const FrameContent& content) {
     FrameView v = frame;
     if (v.centreShift_px != 0.0f) {
         glm::mat4 shift(1.0f);
@@ -195,7 +231,17 @@ void Renderer::draw(const FrameView& frame, const ParticleStyle& style) {
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     glDisable(GL_BLEND);
 
-    if (count_ > 0) {
+    const bool mesh = content.surface && meshIndices_ > 0;
+    const auto drawMesh = [&](float alpha) {
+        glUseProgram(surface_.id());
+        glUniformMatrix4fv(surface_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
+        glUniformMatrix4fv(surface_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
+        glUniform1f(surface_.uniform("uAlpha"), alpha);
+        glBindVertexArray(meshVao_);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(meshIndices_), GL_UNSIGNED_INT, nullptr);
+    };
+    if (mesh && !content.particles) drawMesh(1.0f);
+    if (content.particles && count_ > 0) {
         glEnable(GL_PROGRAM_POINT_SIZE);
         glUseProgram(particles_.id());
         glUniformMatrix4fv(particles_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
@@ -213,6 +259,15 @@ void Renderer::draw(const FrameView& frame, const ParticleStyle& style) {
         glUniform1i(particles_.uniform("uColormap"), 0);
         glBindVertexArray(particleVao_);
         glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count_));
+    }
+    if (mesh && content.particles) {
+        // Translucent over the particles: blended, depth-tested against them, not writing depth.
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+        drawMesh(0.45f);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
     }
 
     glUseProgram(lines_.id());

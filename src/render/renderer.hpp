@@ -21,6 +21,12 @@ namespace sph::render {
 /// domain's centre: about 0.25 mm resolution in a 1 m box).
 enum class PositionFormat { Float32, Half16 };
 
+/// What a frame shows.
+struct FrameContent {
+    bool particles = true;
+    bool surface = false;  ///< the uploaded mesh; translucent over the particles when both are shown
+};
+
 struct ParticleStyle {
     bool water = false;                  ///< plain water colour instead of the colour map
     Colormap colormap = Colormap::Viridis;
@@ -57,14 +63,24 @@ public:
     void uploadParticles(std::span<const glm::vec3> positions, std::span<const float> scalars);
     [[nodiscard]] std::size_t particleCount() const { return count_; }
 
+    /// Sends a triangle mesh (positions m, unit normals, three indices per triangle). Buffers start at a
+    /// capacity and grow by half again when a mesh does not fit: re-allocation is rare, uploads are
+    /// glBufferSubData of the used part.
+    void uploadMesh(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
+                    std::span<const std::uint32_t> indices);
+    [[nodiscard]] std::size_t meshTriangles() const { return meshIndices_ / 3; }
+    [[nodiscard]] std::size_t meshVertexCapacity() const { return meshVertexCap_; }
+
     /// Draws into the bound framebuffer (viewport set from `v`).
-    void draw(const FrameView& v, const ParticleStyle& style);
+    void draw(const FrameView& v, const ParticleStyle& style, const FrameContent& content = {});
 
 private:
     void buildStatic();
     void bindPositionFormat();
 
-    GlProgram particles_, lines_, floor_, background_;
+    GlProgram particles_, lines_, floor_, background_, surface_;
+    GLuint meshVao_ = 0, meshPositionVbo_ = 0, meshNormalVbo_ = 0, meshIbo_ = 0;
+    std::size_t meshVertexCap_ = 0, meshIndexCap_ = 0, meshIndices_ = 0;
     GLuint particleVao_ = 0, positionVbo_ = 0, scalarVbo_ = 0;
     GLuint lineVao_ = 0, lineVbo_ = 0, floorVao_ = 0, floorVbo_ = 0, emptyVao_ = 0;
     GLuint colormapTex_[2] = {0, 0};

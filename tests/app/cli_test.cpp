@@ -285,3 +285,39 @@ TEST(Cli, ALaterOptionOverridesAnEarlierOne) {
     EXPECT_THAT(csv, HasSubstr(",17,0.00098"));  // dt = 0.001: 17 steps of 0.98 ms per frame
     fs::remove_all(dir);
 }
+
+// --export-mesh-every K writes the marching-cubes surface as binary little-endian PLY (vertices with
+// normals, faces as index lists), with the triangle count stats.csv reports for that frame.
+TEST(Cli, MeshExportIsBinaryPlyWithNormalsAndTheReportedTriangles) {
+    const fs::path dir = tempDir("mesh");
+    const Result r = run("--headless dam_break --frames 2 --export-mesh-every 2 --out " + dir.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("2 surface mesh(es)"));
+    EXPECT_FALSE(fs::exists(dir / "frame_00000.png")) << "exporting meshes draws nothing";
+    const std::string ply = slurp(dir / "surface_00002.ply");
+    const auto end = ply.find("end_header\n");
+    ASSERT_NE(end, std::string::npos);
+    const std::string header = ply.substr(0, end);
+    EXPECT_THAT(header, HasSubstr("format binary_little_endian 1.0"));
+    EXPECT_THAT(header, HasSubstr("property float nx"));
+    EXPECT_THAT(header, HasSubstr("property list uchar uint vertex_indices"));
+    std::size_t vertices = 0, faces = 0;
+    std::sscanf(header.substr(header.find("element vertex")).c_str(), "element vertex %zu", &vertices);
+    std::sscanf(header.substr(header.find("element face")).c_str(), "element face %zu", &faces);
+    ASSERT_GT(faces, 1000u);
+    EXPECT_EQ(ply.size() - end - 11, vertices * 24 + faces * 13) << "body size";
+    // The same triangle count in stats.csv (last column group: triangles, ms_surface_field, ms_surface_mesh).
+    const std::string csv = slurp(dir / "stats.csv");
+    EXPECT_THAT(csv.substr(0, csv.find('\n')), HasSubstr(",triangles,ms_surface_field,ms_surface_mesh"));
+    EXPECT_THAT(csv, HasSubstr("," + std::to_string(faces) + ","));
+    fs::remove_all(dir);
+}
+
+// The surface costs nothing unless it is drawn or exported: no columns, no mesh.
+TEST(Cli, PointsRenderingNeverComputesTheSurface) {
+    const fs::path dir = tempDir("nosurface");
+    const Result r = run("--headless free_fall --render points --frames 1 --size 64x48 --out " + dir.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_THAT(slurp(dir / "stats.csv"), Not(HasSubstr("triangles")));
+    fs::remove_all(dir);
+}

@@ -134,3 +134,20 @@ TEST(Panel, KeepDtStableLowersDtToTheTightestLimitAndSaysWhy) {
     EXPECT_NE(keepDtStable(p).find("viscosity"), std::string::npos);
     EXPECT_NEAR(p.dt, 0.125f * 0.03f * 0.03f * 1000.0f / 1000.0f, 1e-9f);
 }
+
+TEST(SimRunner, SurfaceIsComputedOnlyWhenEnabled) {
+    SimRunner r(hydrostatic(), 1.0 / 60.0, ColorQuantity::Speed, true);
+    Snapshot s;
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot&) { return true; }));
+    EXPECT_FALSE(s.hasSurface);
+    EXPECT_EQ(s.mesh.triangleCount(), 0u);
+    SurfaceSettings on;
+    on.enabled = true;
+    r.setSurface(on);
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return x.hasSurface; }));
+    EXPECT_GT(s.mesh.triangleCount(), 100u);
+    EXPECT_NEAR(s.surfaceStep_m, 0.5f * s.params.h, 1e-7f) << "default step h/2";
+    r.setSurface(SurfaceSettings{});
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return !x.hasSurface; }));
+    EXPECT_EQ(s.mesh.triangleCount(), 0u);
+}

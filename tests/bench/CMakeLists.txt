@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(sphbench sphbench.cpp)
-target_link_libraries(sphbench PRIVATE sphsim benchmark::benchmark)
+target_link_libraries(sphbench PRIVATE sphsim sphsurface benchmark::benchmark)
 target_compile_definitions(sphbench PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
 set_target_properties(sphbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # Smoke run in ctest (that it builds and runs); the figures come from a full run (README).

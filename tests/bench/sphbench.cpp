@@ -17,6 +17,7 @@
 #include <nanoflann.hpp>
 
 #include "sim/scene.hpp"
+#include "surface/color_field.hpp"
 #include "sim/spatial_hash.hpp"
 
 using namespace sph;
@@ -162,6 +163,35 @@ void step(benchmark::State& state, const std::vector<std::string>& overrides, in
     state.counters["particles"] = static_cast<double>(solver.state().size());
 }
 
+// The lecture's 64,000 particles at rest (its initial lattice), surface at grid step h / divisor.
+void marchingCubes(benchmark::State& state, float divisor, int threads) {
+    omp_set_num_threads(threads);
+    const Scene scene = loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/lecture.toml");
+    const SolverSetup setup = scene.setup();
+    surface::SurfaceParams sp;
+    sp.step_m = scene.params.h / divisor;
+    sp.smoothing_m = scene.params.spacing;
+    const float s = scene.params.spacing;
+    sp.particleVolume_m3 = s * s * s;
+    surface::ScalarGrid grid;
+    surface::Mesh mesh;
+    surface::SurfaceTimings t;
+    surface::reconstructSurface(setup.positions, sp, grid, mesh, &t);  // warm: buffers at size
+    double field = 0.0, tri = 0.0;
+    for (auto _ : state) {
+        surface::reconstructSurface(setup.positions, sp, grid, mesh, &t);
+        field += t.fieldMs;
+        tri += t.meshMs;
+    }
+    const double n = static_cast<double>(state.iterations());
+    const double fluid = static_cast<double>(setup.positions.size()) * s * s * s;
+    state.counters["triangles"] = static_cast<double>(mesh.triangleCount());
+    state.counters["volume_err_pct"] = 100.0 * (surface::enclosedVolume(mesh) - fluid) / fluid;
+    state.counters["ms_field"] = field / n;
+    state.counters["ms_mesh"] = tri / n;
+    state.counters["step_mm"] = 1e3 * sp.step_m;
+}
+
 void registerAll() {
     const float h = 0.055f;
     for (int threads : {1, 2}) {
@@ -177,6 +207,10 @@ void registerAll() {
         }
         benchmark::RegisterBenchmark(("Step/Lecture" + t).c_str(), step, std::vector<std::string>{}, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
         benchmark::RegisterBenchmark(("Step/LectureMuller" + t).c_str(), step, std::vector<std::string>{"kernel=muller"}, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+        for (const auto& [name, divisor] : {std::pair<const char*, float>{"h", 1.0f}, {"h/2", 2.0f}, {"h/4", 4.0f}, {"h/8", 8.0f}}) {
+            benchmark::RegisterBenchmark(("Surface/MarchingCubes/step:" + std::string(name) + t).c_str(), marchingCubes, divisor, threads)
+                ->Unit(benchmark::kMillisecond)->UseRealTime();
+        }
     }
 }
 

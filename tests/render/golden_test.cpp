@@ -47,7 +47,7 @@ bool glMissing(const std::string& output) {
 }
 
 struct GoldenCase {
-    std::string name, scene, color;
+    std::string name, scene, color, render = "points";
     int frames = 0;
 };
 
@@ -58,7 +58,10 @@ std::vector<GoldenCase> goldenCases() {
         if (line.empty() || line[0] == '#') continue;
         std::istringstream ss(line);
         GoldenCase c;
-        if (ss >> c.name >> c.scene >> c.frames >> c.color) cases.push_back(c);
+        if (ss >> c.name >> c.scene >> c.frames >> c.color) {
+            ss >> c.render;  // optional
+            cases.push_back(c);
+        }
     }
     return cases;
 }
@@ -99,7 +102,7 @@ TEST_P(Golden, FrameMatchesGoldenImage) {
     const GoldenCase& c = GetParam();
     const fs::path dir = tempDir(c.name);
     std::string out;
-    const int rc = runQuiet("--headless " + c.scene + " --render points --size 320x240 --frames " +
+    const int rc = runQuiet("--headless " + c.scene + " --render " + c.render + " --size 320x240 --frames " +
                                 std::to_string(c.frames) + " --color " + c.color + " --out " + dir.string(),
                             &out);
     if (glMissing(out)) GTEST_SKIP() << "no EGL context on this machine: " << out;
