@@ -97,7 +97,7 @@ struct HeadlessGraphics {
     render::OrbitCamera camera;
     ViewSettings view;
     bool ui = false;
-    float viewShift = 0.0f;
+    float panelRight = 0.0f;
     double uploadMs = 0.0;
     std::vector<std::string> scenes;  // for the panel's picker, listed once
     PanelHistory history;
@@ -143,8 +143,9 @@ struct HeadlessGraphics {
         uploadMs = uploadSnapshot(*renderer, s, view);
         const float fontScale = std::max(1.0f, o.height / 720.0f);
         // With the panel, the scene centres in the part of the frame the panel leaves free.
-        const float shift = ui ? (viewShift != 0.0f ? viewShift : viewShiftEstimate(fontScale)) : 0.0f;
-        drawSnapshot(*renderer, camera, s, view, scene.params.spacing, o.width, o.height, shift);
+        // With the panel, the 3D view takes the part of the frame right of it.
+        const float left = ui ? (panelRight > 0.0f ? panelRight : panelRightEstimate(fontScale)) : 0.0f;
+        drawSnapshot(*renderer, camera, s, view, scene.params.spacing, o.width, o.height, static_cast<int>(left));
         if (ui) {
             history.push(s);
             PanelInput in;
@@ -173,7 +174,7 @@ struct HeadlessGraphics {
                 ImGui::Render();
             }
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-            viewShift = actions.viewShift_px();
+            panelRight = actions.panelRight_px;
         }
         render::readPixelsUpright(o.width, o.height, rgb);
     }

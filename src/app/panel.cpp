@@ -79,7 +79,6 @@ void PanelHistory::clear() {
 }
 
 float panelRightEstimate(float fontScale) { return 8.0f + kPanelWidth * fontScale; }
-float viewShiftEstimate(float fontScale) { return 0.5f * (panelRightEstimate(fontScale) - (8.0f + 290.0f * fontScale)); }
 
 std::string keepDtStable(SolverParams& p) {
     const DtLimits l = dtLimits(p);
@@ -242,10 +241,9 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     out.panelRight_px = ImGui::GetWindowPos().x + ImGui::GetWindowWidth();
     ImGui::End();
 
-    // Measurements of the frame on screen, top right.
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, 8), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+    // Measurements of the frame on screen, bottom right (over the floor, not the splash).
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 8, io.DisplaySize.y - 8), ImGuiCond_Always, ImVec2(1.0f, 1.0f));
     ImGui::Begin("frame", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-    out.statsWidth_px = ImGui::GetWindowWidth();
     if (s.stats.neighborsAvg) {
         ImGui::Text("%zu particles, %.1f neighbours avg", s.stats.particles, *s.stats.neighborsAvg);
     } else {

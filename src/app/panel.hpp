@@ -62,15 +62,10 @@ struct PanelActions {
     std::optional<float> spacing_m;       ///< a new particle set at this spacing (resets)
     std::string notice;                   ///< e.g. "dt lowered to 0.21 ms to keep c dt / h <= 0.4"
     float panelRight_px = 0.0f;           ///< right edge of the controls window
-    float statsWidth_px = 0.0f;           ///< width of the measurements window at the top right
-    /// How far to shift the 3D view right so it centres between the two windows.
-    [[nodiscard]] float viewShift_px() const { return 0.5f * (panelRight_px - statsWidth_px); }
 };
 
 /// Where the controls window will end before it has been drawn once (font scale 1 = 15 px).
 [[nodiscard]] float panelRightEstimate(float fontScale);
-/// PanelActions::viewShift_px before the windows have been drawn once.
-[[nodiscard]] float viewShiftEstimate(float fontScale);
 
 /// Draws the panel (between ImGui::NewFrame and ImGui::Render). `params`/`effects` are the user's
 /// working copy, edited in place.

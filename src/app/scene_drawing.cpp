@@ -21,14 +21,14 @@ double uploadSnapshot(render::Renderer& r, const Snapshot& s, const ViewSettings
 }
 
 void drawSnapshot(render::Renderer& r, const render::OrbitCamera& camera, const Snapshot& s, const ViewSettings& view,
-                  float spacing_m, int width, int height, float centreShift_px) {
+                  float spacing_m, int width, int height, int sceneLeft) {
     render::FrameView v;
     v.width = width;
     v.height = height;
-    v.centreShift_px = centreShift_px;
+    v.sceneLeft = sceneLeft;
     v.fovDeg = camera.fovDeg();
     v.view = camera.view();
-    v.projection = camera.projection(static_cast<float>(width) / static_cast<float>(height));
+    v.projection = camera.projection(static_cast<float>(width - sceneLeft) / static_cast<float>(height));
     render::ParticleStyle style;
     style.water = s.quantity == ColorQuantity::Water;
     style.colormap = colormapFor(s.quantity);

@@ -19,6 +19,6 @@ double uploadSnapshot(render::Renderer& r, const Snapshot& s, const ViewSettings
 
 /// Draws the uploaded particles into the bound framebuffer (width x height pixels).
 void drawSnapshot(render::Renderer& r, const render::OrbitCamera& camera, const Snapshot& s, const ViewSettings& view,
-                  float spacing_m, int width, int height, float centreShift_px = 0.0f);
+                  float spacing_m, int width, int height, int sceneLeft = 0);
 
 }  // namespace sph::app

@@ -7,8 +7,8 @@
 
 namespace sph::app {
 
-SimRunner::SimRunner(Scene scene, double frameSeconds, ColorQuantity quantity, bool startPaused)
-    : frameSeconds_(frameSeconds), quantity_(quantity), ready_(std::make_unique<Snapshot>()), paused_(startPaused),
+SimRunner::SimRunner(Scene scene, double frameSeconds, ColorQuantity quantity, bool startPaused, SurfaceSettings surface)
+    : frameSeconds_(frameSeconds), quantity_(quantity), surface_(surface), ready_(std::make_unique<Snapshot>()), paused_(startPaused),
       work_(std::make_unique<Snapshot>()) {
     restart(std::move(scene));
     publish(0);

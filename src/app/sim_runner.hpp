@@ -21,7 +21,7 @@ namespace sph::app {
 
 class SimRunner {
 public:
-    SimRunner(Scene scene, double frameSeconds, ColorQuantity quantity, bool startPaused);
+    SimRunner(Scene scene, double frameSeconds, ColorQuantity quantity, bool startPaused, SurfaceSettings surface = {});
     ~SimRunner();
     SimRunner(const SimRunner&) = delete;
     SimRunner& operator=(const SimRunner&) = delete;

@@ -68,7 +68,7 @@ struct Demo {
     std::uint64_t generation = 0;
     bool showPanel = true;
     double surfaceUploadMs = 0.0;
-    float viewShift = viewShiftEstimate(1.0f);  // window coordinates
+    float panelRight = panelRightEstimate(1.0f);  // window coordinates
     std::vector<Key> keys;       // pressed this frame, handled in the loop
     std::string message;
     // recording (V) and --video
@@ -265,8 +265,7 @@ int runWindow(const Options& o, const Scene& startScene) {
             glfwTerminate();
             return 1;
         }
-        d.runner = std::make_unique<SimRunner>(startScene, 1.0 / o.fps, d.view.quantity, o.paused);
-        d.runner->setSurface(d.view.surface);
+        d.runner = std::make_unique<SimRunner>(startScene, 1.0 / o.fps, d.view.quantity, o.paused, d.view.surface);
         glfwSetWindowUserPointer(window, &d);
         // Ours first: ImGui's GLFW backend chains to the callbacks installed before it.
         glfwSetKeyCallback(window, onKey);
@@ -336,8 +335,8 @@ int runWindow(const Options& o, const Scene& startScene) {
             glfwGetWindowSize(window, &ww, &wh);
             if (fw > 0 && fh > 0) {
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
-                const float shift = d.showPanel ? d.viewShift * static_cast<float>(fw) / std::max(1, ww) : 0.0f;
-                drawSnapshot(*d.renderer, d.camera, d.snap, d.view, d.scene.params.spacing, fw, fh, shift);
+                const int left = d.showPanel ? static_cast<int>(d.panelRight * static_cast<float>(fw) / std::max(1, ww)) : 0;
+                drawSnapshot(*d.renderer, d.camera, d.snap, d.view, d.scene.params.spacing, fw, fh, left);
                 // Recordings hold the 3D view without the panel, one image per simulated frame.
                 const bool newFrame = fresh && d.snap.steps > 0 && d.snap.frame != d.lastRecordedFrame;
                 if (newFrame && (d.recorder || d.video)) {
@@ -396,7 +395,7 @@ int runWindow(const Options& o, const Scene& startScene) {
             }
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-            if (d.showPanel) d.viewShift = actions.viewShift_px();
+            if (d.showPanel) d.panelRight = actions.panelRight_px;
             if (d.screenshotPending && fw > 0 && fh > 0) {
                 d.takeScreenshot(fw, fh);  // what the player sees, panel included
                 d.screenshotPending = false;

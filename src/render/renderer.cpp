@@ -194,13 +194,7 @@ void Renderer::uploadMesh(std::span<const glm::vec3> positions, std::span<const 
     meshIndices_ = indices.size();
 }
 
-void Renderer::draw(const FrameView& frame, const ParticleStyle& style, const FrameContent& content) {
-    FrameView v = frame;
-    if (v.centreShift_px != 0.0f) {
-        glm::mat4 shift(1.0f);
-        shift[3][0] = 2.0f * v.centreShift_px / static_cast<float>(v.width);
-        v.projection = shift * v.projection;
-    }
+void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameContent& content) {
     glViewport(0, 0, v.width, v.height);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
@@ -215,6 +209,8 @@ void Renderer::draw(const FrameView& frame, const ParticleStyle& style, const Fr
     glUniform3f(background_.uniform("uTop"), 0.22f, 0.225f, 0.235f);
     glBindVertexArray(emptyVao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    const int left = std::clamp(v.sceneLeft, 0, v.width - 1);
+    glViewport(left, 0, v.width - left, v.height);
 
     const glm::mat4 viewProj = v.projection * v.view;
     glEnable(GL_DEPTH_TEST);

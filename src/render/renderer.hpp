@@ -41,7 +41,7 @@ struct FrameView {
     float fovDeg = 45.0f;
     int width = 1;   ///< viewport, pixels
     int height = 1;
-    float centreShift_px = 0.0f;  ///< moves the image right (a lens shift), e.g. to centre it beside a panel
+    int sceneLeft = 0;  ///< the 3D view fills x in [sceneLeft, width) (e.g. right of a panel); the background all
 };
 
 class Renderer {

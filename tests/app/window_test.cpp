@@ -66,10 +66,16 @@ TEST(Window, OpensDrawsSixtyFramesWithPanelTakesScreenshotAndExitsZero) {
     ASSERT_EQ(img.width, 1280);
     ASSERT_EQ(img.height, 720);
     // The panel is in the screenshot: the controls' dark body at the left, the measurements window's
-    // title bar (ImGui's dark theme: blue when focused, the last window opened is) at the top right,
-    // and the scene's neutral grey background between them at the bottom.
-    const glm::ivec3 title = img.at(1180, 17), body = img.at(200, 300), scene = img.at(700, 690);
-    EXPECT_GT(title.z, title.x + 20) << "no measurements window at the top right";
+    // title bar (ImGui's dark theme: blue, (41, 74, 122), when focused, and the last window opened is)
+    // somewhere in the lower right, and the scene's neutral grey background at the bottom middle.
+    const glm::ivec3 body = img.at(200, 300), scene = img.at(700, 690);
+    int titlePixels = 0;
+    for (int y = 300; y < 716; ++y)
+        for (int x = 900; x < 1276; ++x) {
+            const glm::ivec3 c = img.at(x, y);
+            if (std::abs(c.x - 41) < 12 && std::abs(c.y - 74) < 12 && std::abs(c.z - 122) < 12) ++titlePixels;
+        }
+    EXPECT_GT(titlePixels, 2000) << "no measurements window at the lower right";
     EXPECT_LT(body.x, 30) << "no panel body at the left";
     EXPECT_LE(std::abs(scene.x - scene.z), 6) << "the scene's neutral background should show beside the panel";
     fs::remove_all(dir);
