@@ -1,5 +1,7 @@
 #include "app/frame_recorder.hpp"
 
+#include "sim/atomic_file.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -48,27 +50,14 @@ std::string frameFileName(int index) {
 }
 
 std::string writePng(const fs::path& file, int width, int height, const std::vector<std::uint8_t>& rgb) {
-    const fs::path tmp = fs::path(file).concat(".part");
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) return "cannot write " + file.string() + ": " + std::strerror(errno);
-    FileSink sink{f};
     // Level 5: within 5 % of the default's size at about half its time (1280x720, measured).
     stbi_write_png_compression_level = 5;
-    const int encoded = stbi_write_png_to_func(writeToFile, &sink, width, height, 3, rgb.data(), 3 * width);
-    const int savedErrno = errno;
-    const bool closed = std::fclose(f) == 0;
-    if (!encoded || !sink.ok || !closed) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        return "cannot write " + file.string() + ": " + (encoded ? std::strerror(savedErrno ? savedErrno : EIO) : "PNG encoding failed");
-    }
-    std::error_code ec;
-    fs::rename(tmp, file, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        return "cannot write " + file.string() + ": " + ec.message();
-    }
-    return "";
+    return writeFileAtomically(file, [&](std::FILE* f) {
+        FileSink sink{f};
+        const int encoded = stbi_write_png_to_func(writeToFile, &sink, width, height, 3, rgb.data(), 3 * width);
+        if (!encoded) errno = EINVAL;  // the encoder failed, not the disk
+        return encoded && sink.ok;
+    });
 }
 
 bool ffmpegAvailable() {

@@ -8,6 +8,7 @@ add_library(sphsim STATIC
   scene.cpp
   frame_stats.cpp
   particle_ply.cpp
+  atomic_file.cpp
 )
 target_include_directories(sphsim PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sphsim PUBLIC glm::glm OpenMP::OpenMP_CXX PRIVATE tomlplusplus::tomlplusplus)

@@ -1,5 +1,7 @@
 #include "sim/particle_ply.hpp"
 
+#include "sim/atomic_file.hpp"
+
 #include <bit>
 #include <cerrno>
 #include <cstdio>
@@ -35,24 +37,10 @@ std::string writeParticlesPly(const std::filesystem::path& file, const Solver& s
                                   "property float density\nproperty float pressure\nend_header\n",
                                   solver.time(), n);
 
-    const std::filesystem::path tmp = file.string() + ".part";
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) return "cannot write " + file.string() + ": " + std::strerror(errno);
-    bool ok = std::fwrite(header, 1, static_cast<std::size_t>(len), f) == static_cast<std::size_t>(len);
-    ok = ok && std::fwrite(rows.data(), sizeof(float), rows.size(), f) == rows.size();
-    const int err = errno;
-    ok = (std::fclose(f) == 0) && ok;
-    if (!ok) {
-        std::filesystem::remove(tmp);
-        return "cannot write " + file.string() + ": " + std::strerror(err ? err : EIO);
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, file, ec);
-    if (ec) {
-        std::filesystem::remove(tmp);
-        return "cannot write " + file.string() + ": " + ec.message();
-    }
-    return {};
+    return writeFileAtomically(file, [&](std::FILE* f) {
+        return std::fwrite(header, 1, static_cast<std::size_t>(len), f) == static_cast<std::size_t>(len) &&
+               std::fwrite(rows.data(), sizeof(float), rows.size(), f) == rows.size();
+    });
 }
 
 }  // namespace sph

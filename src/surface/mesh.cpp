@@ -1,5 +1,7 @@
 #include "surface/mesh.hpp"
 
+#include "sim/atomic_file.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <bit>
@@ -29,41 +31,30 @@ double surfaceArea(const Mesh& m) {
 }
 
 std::string writeMeshPly(const std::filesystem::path& file, const Mesh& m, double time_s) {
-    const std::filesystem::path tmp = std::filesystem::path(file).concat(".part");
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) return "cannot write " + file.string() + ": " + std::strerror(errno);
-    std::fprintf(f,
-                 "ply\nformat binary_little_endian 1.0\ncomment sphdemo fluid surface (marching cubes)\n"
-                 "comment time_s %.9g\nelement vertex %zu\nproperty float x\nproperty float y\nproperty float z\n"
-                 "property float nx\nproperty float ny\nproperty float nz\nelement face %zu\n"
-                 "property list uchar uint vertex_indices\nend_header\n",
-                 time_s, m.positions.size(), m.triangleCount());
     // x86-64 and the other targets are little-endian; the static_assert keeps it honest elsewhere.
     static_assert(std::endian::native == std::endian::little, "PLY writer assumes a little-endian host");
-    std::vector<float> row(6 * m.positions.size());
+    std::vector<float> rows(6 * m.positions.size());
     for (std::size_t i = 0; i < m.positions.size(); ++i) {
         for (int a = 0; a < 3; ++a) {
-            row[6 * i + a] = m.positions[i][a];
-            row[6 * i + 3 + a] = m.normals[i][a];
+            rows[6 * i + a] = m.positions[i][a];
+            rows[6 * i + 3 + a] = m.normals[i][a];
         }
     }
-    bool ok = std::fwrite(row.data(), sizeof(float), row.size(), f) == row.size();
     std::vector<unsigned char> faces(13 * m.triangleCount());
     for (std::size_t t = 0; t < m.triangleCount(); ++t) {
         faces[13 * t] = 3;
         std::memcpy(&faces[13 * t + 1], &m.indices[3 * t], 12);
     }
-    ok = ok && std::fwrite(faces.data(), 1, faces.size(), f) == faces.size();
-    const int savedErrno = errno;
-    ok = (std::fclose(f) == 0) && ok;
-    if (!ok) {
-        std::filesystem::remove(tmp);
-        return "cannot write " + file.string() + ": " + std::strerror(savedErrno ? savedErrno : EIO);
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, file, ec);
-    if (ec) return "cannot write " + file.string() + ": " + ec.message();
-    return "";
+    return writeFileAtomically(file, [&](std::FILE* f) {
+        std::fprintf(f,
+                     "ply\nformat binary_little_endian 1.0\ncomment sphdemo fluid surface (marching cubes)\n"
+                     "comment time_s %.9g\nelement vertex %zu\nproperty float x\nproperty float y\nproperty float z\n"
+                     "property float nx\nproperty float ny\nproperty float nz\nelement face %zu\n"
+                     "property list uchar uint vertex_indices\nend_header\n",
+                     time_s, m.positions.size(), m.triangleCount());
+        return std::fwrite(rows.data(), sizeof(float), rows.size(), f) == rows.size() &&
+               std::fwrite(faces.data(), 1, faces.size(), f) == faces.size();
+    });
 }
 
 }  // namespace sph::surface
