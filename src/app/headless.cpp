@@ -49,6 +49,7 @@ public:
         std::fprintf(f_, "frame,time_s,steps,dt_s,particles,neighbors_avg,density_err_avg_pct,density_err_max_pct,"
                          "kinetic_energy_J,max_speed_mps,mean_height_m,clamps,ms_step");
         for (Stage s : solver.stages()) std::fprintf(f_, ",ms_%s", std::string(stageName(s)).c_str());
+        std::fprintf(f_, ",dt_limit,dt_min_s,sound_speed_mps,cfl_number,retries");
         if (color_) std::fprintf(f_, ",color,color_min,color_max");
         if (surface_) std::fprintf(f_, ",triangles,ms_surface_field,ms_surface_mesh");
         std::fprintf(f_, "\n");
@@ -74,6 +75,10 @@ public:
                      optional(st.densityErrMaxPct).c_str(), st.kineticEnergyJ, st.maxSpeedMps, st.meanHeightM,
                      static_cast<unsigned long long>(solver.clampCount()), steps > 0 ? solver.stepMs() / n : 0.0);
         for (Stage s : solver.stages()) std::fprintf(f_, ",%.4f", steps > 0 ? solver.stageMs(s) / n : 0.0);
+        const StepReport& r = solver.report();
+        std::fprintf(f_, ",%s,%.6g,%.6g,%.4f,%llu", steps > 0 ? std::string(dtLimitName(r.limit)).c_str() : "",
+                     steps > 0 ? r.dtMin : 0.0, soundSpeed(solver.params()), steps > 0 ? r.cflNumber : 0.0,
+                     static_cast<unsigned long long>(solver.retryCount()));
         if (color_) std::fputs(colorCells_.c_str(), f_);
         if (surface_) std::fputs(surfaceCells_.c_str(), f_);
         std::fprintf(f_, "\n");
@@ -301,6 +306,16 @@ int runHeadless(const Options& o, const Scene& scene) {
     for (int frame = 1; frame <= o.frames; ++frame) {
         solver.resetTimers();
         const int steps = solver.advance(frameSeconds);
+        if (solver.failed()) {
+            // The blow-up guard gave up: the last good state is kept; say why and leave with code 3.
+            stats.row(frame, solver.time(), steps, solver);
+            std::fclose(csv);
+            if (pngs) pngs->finish();
+            if (video) video->finish();
+            std::fprintf(stderr, "%ssphdemo: the simulation blew up in frame %d (t = %.4f s): %s. Try a smaller solver.dt, a lower B or "
+                         "solver.adaptive_dt = true.\n", tty ? "\n" : "", frame, solver.time(), solver.failure().c_str());
+            return 3;
+        }
         const double t = frame / o.fps;
         if (!drawFrame(frame, steps)) return fail(recorderError());
         if (!stats.row(frame, t, steps, solver)) return fail("cannot write " + csvPath.string() + ": " + std::strerror(errno));

@@ -6,8 +6,9 @@
 
 namespace sph::app {
 
-/// Runs `scene` as `options` say. Returns the process exit code: 0, or 1 for a runtime failure
-/// (an unwritable folder, a failed write), after printing the reason.
+/// Runs `scene` as `options` say. Returns the process exit code: 0, 1 for a runtime failure (an
+/// unwritable folder, a failed write), or 3 when the simulation blew up beyond the guard's retries,
+/// after printing the reason.
 [[nodiscard]] int runHeadless(const Options& options, const Scene& scene);
 
 }  // namespace sph::app

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
         std::cerr << "sphdemo: " << e.what() << "\n";
         return 2;
     }
+    if (const std::string w = scene.setupWarning(); !w.empty()) std::cerr << "sphdemo: warning: " << scene.name << ": " << w << "\n";
     if (options->check) {
         std::cout << scene.describe();
         return 0;

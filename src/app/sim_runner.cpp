@@ -25,6 +25,10 @@ SimRunner::~SimRunner() {
 }
 
 void SimRunner::restart(Scene scene) {
+    {
+        std::lock_guard lock(mutex_);
+        error_.clear();
+    }
     auto solver = std::make_unique<Solver>(scene.setup());
     {
         std::lock_guard lock(mutex_);  // scene() reads it from the drawing side
@@ -104,6 +108,13 @@ void SimRunner::run() {
             if (doFrame) {
                 solver_->resetTimers();
                 const int steps = solver_->advance(frameSeconds_);
+                if (solver_->failed()) {
+                    // The guard gave up: keep the last good state on screen, paused, and say why.
+                    std::lock_guard lock(mutex_);
+                    error_ = "the simulation blew up at t = " + std::to_string(solver_->time()) + " s: " + solver_->failure() +
+                             ". Lower dt or B, or tick adaptive dt, then Reset.";
+                    paused_ = true;
+                }
                 ++frame_;
                 windowSim += frameSeconds_;
                 publish(steps);

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include <glm/common.hpp>
 #include <toml++/toml.h>
 
 namespace sph {
@@ -20,9 +21,9 @@ const std::map<std::string, std::vector<std::string>, std::less<>>& allowedKeys(
     static const std::map<std::string, std::vector<std::string>, std::less<>> keys = {
         {"", {"name", "description", "effects", "domain", "particles", "fluid", "solver", "boundary", "camera"}},
         {"domain", {"min", "max"}},
-        {"particles", {"spacing", "max_count"}},
-        {"fluid", {"min", "max", "velocity"}},
-        {"solver", {"h", "B", "gamma", "rho0", "mu", "dt", "kernel", "eos", "clamp_negative_pressure", "gravity"}},
+        {"particles", {"spacing", "max_count", "outside"}},
+        {"fluid", {"min", "max", "velocity", "lattice_scale"}},
+        {"solver", {"h", "B", "gamma", "rho0", "mu", "dt", "kernel", "eos", "clamp_negative_pressure", "gravity", "adaptive_dt", "cfl"}},
         {"boundary", {"method", "restitution", "layers"}},
         {"camera", {"eye", "target", "up", "fov_deg"}},
     };
@@ -311,6 +312,8 @@ Scene buildScene(toml::table& root, const std::string& label, const std::string&
         r.checkKeys(*t, "particles", "particles");
         p.spacing = static_cast<float>(r.number(*t, "particles", "spacing", p.spacing, 1e-4, 1.0, "m"));
         s.maxParticles = static_cast<std::size_t>(r.integer(*t, "particles", "max_count", static_cast<std::int64_t>(s.maxParticles), 1, kParticleLimit));
+        const std::string outside = r.choice(*t, "particles", "outside", "error", {"error", "drop", "clamp"});
+        s.outside = outside == "error" ? OutsidePolicy::Error : (outside == "drop" ? OutsidePolicy::Drop : OutsidePolicy::Clamp);
     }
 
     // solver
@@ -326,6 +329,8 @@ Scene buildScene(toml::table& root, const std::string& label, const std::string&
         p.eos = r.choice(*t, "solver", "eos", "tait", {"tait", "ideal_gas"}) == "tait" ? Eos::Tait : Eos::IdealGas;
         p.clampNegativePressure = r.boolean(*t, "solver", "clamp_negative_pressure", p.clampNegativePressure);
         p.gravity = r.vec3(*t, "solver", "gravity", p.gravity, 1e3f);
+        p.adaptiveDt = r.boolean(*t, "solver", "adaptive_dt", p.adaptiveDt);
+        p.cfl = static_cast<float>(r.number(*t, "solver", "cfl", p.cfl, 0.01, 1.0, ""));
     }
     {
         const toml::table* t = root.get_as<toml::table>("solver");
@@ -367,13 +372,15 @@ Scene buildScene(toml::table& root, const std::string& label, const std::string&
             b.min = r.vec3(bt, prefix, "min", {}, 1e3f, true);
             b.max = r.vec3(bt, prefix, "max", {}, 1e3f, true);
             b.velocity = r.vec3(bt, prefix, "velocity", {}, 1e3f);
+            b.latticeScale = static_cast<float>(r.number(bt, prefix, "lattice_scale", 1.0, 0.01, 10.0, ""));
             const glm::vec3 tol = 1e-5f * (s.domain.max - s.domain.min);
             for (int a = 0; a < 3; ++a) {
                 if (!(b.max[a] > b.min[a]))
                     r.fail(bt.get("max"), prefix + ".max", "must exceed " + prefix + ".min on every axis (min " + fmt(b.min) + ", max " + fmt(b.max) + ")");
-                if (b.min[a] < s.domain.min[a] - tol[a] || b.max[a] > s.domain.max[a] + tol[a])
+                if (s.outside == OutsidePolicy::Error && (b.min[a] < s.domain.min[a] - tol[a] || b.max[a] > s.domain.max[a] + tol[a]))
                     r.fail(&bt, prefix, "block " + fmt(b.min) + " .. " + fmt(b.max) + " lies outside the domain; allowed: inside " +
-                                            fmt(s.domain.min) + " .. " + fmt(s.domain.max));
+                                            fmt(s.domain.min) + " .. " + fmt(s.domain.max) +
+                                            " (or particles.outside = \"drop\" or \"clamp\")");
             }
             for (std::size_t k = 0; k < s.blocks.size(); ++k) {
                 const FluidBlock& o = s.blocks[k];
@@ -411,10 +418,31 @@ glm::ivec3 FluidBlock::counts(float spacing) const {
 std::size_t Scene::particleCount() const {
     std::size_t total = 0;
     for (const FluidBlock& b : blocks) {
-        const glm::ivec3 n = b.counts(params.spacing);
+        const glm::ivec3 n = b.counts(params.spacing * b.latticeScale);
         total += static_cast<std::size_t>(n.x) * static_cast<std::size_t>(n.y) * static_cast<std::size_t>(n.z);
     }
     return total;
+}
+
+std::string Scene::setupWarning() const {
+    const std::size_t kept = setup().positions.size(), all = particleCount();
+    std::size_t outsideCount = 0;
+    if (outside == OutsidePolicy::Drop) {
+        outsideCount = all - kept;
+    } else if (outside == OutsidePolicy::Clamp) {
+        for (const FluidBlock& b : blocks) {
+            const float s = params.spacing * b.latticeScale;
+            const glm::ivec3 n = b.counts(s);
+            for (int k = 0; k < n.z; ++k)
+                for (int j = 0; j < n.y; ++j)
+                    for (int i = 0; i < n.x; ++i)
+                        if (!domain.contains(b.min + s * (glm::vec3(i, j, k) + 0.5f))) ++outsideCount;
+        }
+    }
+    if (outsideCount == 0) return "";
+    return std::to_string(outsideCount) + " of " + std::to_string(all) + " fluid particles lie outside the domain " + fmt(domain.min) +
+           " .. " + fmt(domain.max) + (outside == OutsidePolicy::Drop ? ": dropped" : ": moved onto its walls") +
+           " (particles.outside)";
 }
 
 SolverSetup Scene::setup() const {
@@ -425,11 +453,17 @@ SolverSetup Scene::setup() const {
     const float s = params.spacing;
     su.positions.reserve(particleCount());
     for (const FluidBlock& b : blocks) {
-        const glm::ivec3 n = b.counts(s);
+        const float bs = s * b.latticeScale;
+        const glm::ivec3 n = b.counts(bs);
         for (int k = 0; k < n.z; ++k)
             for (int j = 0; j < n.y; ++j)
                 for (int i = 0; i < n.x; ++i) {
-                    su.positions.push_back(b.min + s * (glm::vec3(static_cast<float>(i), static_cast<float>(j), static_cast<float>(k)) + 0.5f));
+                    glm::vec3 x = b.min + bs * (glm::vec3(static_cast<float>(i), static_cast<float>(j), static_cast<float>(k)) + 0.5f);
+                    if (!domain.contains(x)) {
+                        if (outside == OutsidePolicy::Drop) continue;
+                        if (outside == OutsidePolicy::Clamp) x = glm::clamp(x, domain.min, domain.max);
+                    }
+                    su.positions.push_back(x);
                     su.velocities.push_back(b.velocity);
                 }
     }
@@ -454,7 +488,13 @@ std::string Scene::describe() const {
       << " kg/m^3, sound speed " << fmt(c) << " m/s, negative pressure " << (p.clampNegativePressure ? "clamped to 0" : "kept") << "\n";
     o << "viscosity   mu = " << fmt(p.mu) << " Pa s (nu = " << fmt(p.mu / p.rho0) << " m^2/s)\n";
     o << "gravity     " << fmt(p.gravity) << " m/s^2\n";
-    o << "time step   dt <= " << fmt(p.dt) << " s; CFL hint 0.25 h / c = " << fmt(0.25 * p.h / c) << " s\n";
+    if (p.adaptiveDt) {
+        const DtLimits l = dtLimits(p, p.cfl);
+        o << "time step   adaptive: dt = min(" << fmt(p.dt) << " s, " << fmt(p.cfl) << " h / (c + v_max) <= " << fmt(l.cfl)
+          << " s, 0.125 h^2 / nu = " << fmt(l.viscous) << " s, 0.25 sqrt(h / |a|_max))\n";
+    } else {
+        o << "time step   fixed dt <= " << fmt(p.dt) << " s; CFL hint 0.25 h / c = " << fmt(0.25 * p.h / c) << " s\n";
+    }
     o << "boundary    " << boundaryName(p.boundary);
     if (p.boundary == BoundaryMethod::Particles)
         o << ", " << (p.boundaryLayers > 0 ? p.boundaryLayers : defaultWallLayers(p.kernel, p.h, p.spacing)) << " sheet(s) of wall particles"

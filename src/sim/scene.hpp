@@ -29,6 +29,7 @@ struct FluidBlock {
     glm::vec3 min{0.0f};
     glm::vec3 max{0.0f};
     glm::vec3 velocity{0.0f};  ///< initial velocity, m/s
+    float latticeScale = 1.0f;  ///< lattice spacing / particles.spacing: < 1 packs the block (an over-compressed start)
     [[nodiscard]] glm::ivec3 counts(float spacing) const;
 };
 
@@ -40,6 +41,9 @@ struct Camera {
     float fovDeg = 45.0f;
 };
 
+/// What to do with fluid particles that a block puts outside the domain (particles.outside).
+enum class OutsidePolicy { Error, Drop, Clamp };
+
 struct Scene {
     std::string name;
     std::string description;
@@ -50,8 +54,12 @@ struct Scene {
     SolverParams params;
     Camera camera;
     std::vector<Effect> effects;
+    OutsidePolicy outside = OutsidePolicy::Error;
 
+    /// Lattice points of the blocks (before dropping any outside the domain).
     [[nodiscard]] std::size_t particleCount() const;
+    /// Why setup() dropped or moved particles ("" if it did not): the app prints it as a warning.
+    [[nodiscard]] std::string setupWarning() const;
     /// The solver's initial state: every block's lattice, in block order.
     [[nodiscard]] SolverSetup setup() const;
     /// Human-readable resolved parameters and stages (what `sphdemo --check` prints).

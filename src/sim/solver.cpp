@@ -5,6 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <string>
+
+#include <glm/geometric.hpp>
 
 namespace sph {
 
@@ -263,14 +266,144 @@ void Solver::resetTimers() {
     timedSteps_ = 0;
 }
 
+std::string_view dtLimitName(DtLimit l) {
+    switch (l) {
+        case DtLimit::User: return "user";
+        case DtLimit::Cfl: return "cfl";
+        case DtLimit::Viscous: return "viscous";
+        case DtLimit::Force: return "force";
+    }
+    return "?";
+}
+
+float Solver::speedBound() const {
+    const float H = domain_.max.z - domain_.min.z;
+    // Falling the domain's height, twice over, plus the start and a pressure wave's push (~ c).
+    return 2.0f * (std::sqrt(2.0f * glm::length(params_.gravity) * H) + initialMaxSpeed_) + soundSpeed(params_) + 1.0f;
+}
+
+float Solver::adaptiveDt(DtLimit& limit) const {
+    float vmax2 = 0.0f, amax2 = 0.0f;
+    const std::size_t n = state_.size();
+#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2)
+    for (std::size_t i = 0; i < n; ++i) {
+        vmax2 = std::max(vmax2, glm::dot(state_.velocity[i], state_.velocity[i]));
+        amax2 = std::max(amax2, glm::dot(state_.acceleration[i], state_.acceleration[i]));
+    }
+    const float h = params_.h, c = soundSpeed(params_);
+    float dt = params_.dt;
+    limit = DtLimit::User;
+    const auto tighten = [&](float candidate, DtLimit l) {
+        if (candidate < dt) {
+            dt = candidate;
+            limit = l;
+        }
+    };
+    if (runs(Stage::Pressure)) tighten(params_.cfl * h / (c + std::sqrt(vmax2)), DtLimit::Cfl);
+    if (runs(Stage::Viscosity) && params_.mu > 0.0f) tighten(0.125f * h * h * params_.rho0 / params_.mu, DtLimit::Viscous);
+    if (amax2 > 0.0f) tighten(0.25f * std::sqrt(h / std::sqrt(amax2)), DtLimit::Force);
+    return dt;
+}
+
+std::string Solver::checkHealth() const {
+    const float bound2 = speedBound() * speedBound();
+    const std::size_t n = state_.size();
+    int bad = 0;
+    float vmax2 = 0.0f;
+#pragma omp parallel for schedule(static) reduction(+ : bad) reduction(max : vmax2)
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 x = state_.position[i], v = state_.velocity[i];
+        const float v2 = glm::dot(v, v);
+        if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(v2))) ++bad;
+        else vmax2 = std::max(vmax2, v2);
+    }
+    char b[160];
+    if (bad) {
+        std::snprintf(b, sizeof b, "%d particle(s) got a non-finite position or velocity", bad);
+        return b;
+    }
+    if (vmax2 > bound2) {
+        std::snprintf(b, sizeof b, "a particle reached %.3g m/s, above the bound of %.3g m/s", std::sqrt(vmax2), speedBound());
+        return b;
+    }
+    return "";
+}
+
+void Solver::saveState() {
+    savedPosition_.assign(state_.position.begin(), state_.position.end());
+    savedVelocity_.assign(state_.velocity.begin(), state_.velocity.end());
+    savedId_.assign(state_.id.begin(), state_.id.end());
+}
+
+void Solver::restoreState() {
+    // Ids, positions and velocities are the state; the rest is derived at the next step (masses are equal).
+    state_.position.assign(savedPosition_.begin(), savedPosition_.end());
+    state_.velocity.assign(savedVelocity_.begin(), savedVelocity_.end());
+    state_.id.assign(savedId_.begin(), savedId_.end());
+}
+
 int Solver::advance(double seconds) {
-    if (seconds <= 0.0) return 0;
-    // 1e-9 keeps a frame that is an exact multiple of dt from taking an extra step to rounding.
-    const int steps = std::max(1, static_cast<int>(std::ceil(seconds / params_.dt - 1e-9)));
-    const float dt = static_cast<float>(seconds / steps);
-    for (int k = 0; k < steps; ++k) runStages(dt);
-    time_ += seconds;  // exactly: frame k ends at k / fps, whatever rounding the float steps had
-    return steps;
+    if (seconds <= 0.0 || failed()) return 0;
+    if (steps_ == 0) {
+        float v2 = 0.0f;
+        for (const glm::vec3& v : state_.velocity) v2 = std::max(v2, glm::dot(v, v));
+        initialMaxSpeed_ = std::sqrt(v2);
+    }
+    report_ = {};
+    report_.soundSpeed = soundSpeed(params_);
+    report_.dtMin = std::numeric_limits<float>::infinity();
+    // Fixed dt: the fewest equal steps no longer than dt (1e-9 keeps an exact multiple from taking an
+    // extra step to rounding); the plan holds unless the guard halves a step.
+    const int planned = std::max(1, static_cast<int>(std::ceil(seconds / params_.dt - 1e-9)));
+    const float plannedDt = static_cast<float>(seconds / planned);
+    double remaining = seconds;
+    float scale = 1.0f;  // the guard's cut of dt, recovering by x2 per good step
+    int inARow = 0;
+    bool onPlan = !params_.adaptiveDt;
+    // On the plan: exactly `planned` steps (float dt rounding must not add one). Off it: until the frame is done.
+    while (onPlan ? report_.steps < planned : remaining > 1e-9 * seconds) {
+        saveState();
+        computeForces();
+        DtLimit limit = DtLimit::User;
+        float dt = onPlan ? plannedDt : (params_.adaptiveDt ? adaptiveDt(limit) : params_.dt) * scale;
+        if (!onPlan) {
+            // Equal steps over what is left of the frame, so it ends exactly.
+            const int n = std::max(1, static_cast<int>(std::ceil(remaining / dt - 1e-9)));
+            dt = static_cast<float>(remaining / n);
+        }
+        finishStep(dt);
+        const std::string bad = checkHealth();
+        if (!bad.empty()) {
+            restoreState();
+            ++retries_;
+            ++report_.retries;
+            if (++inARow > kMaxRetries) {
+                char b[256];
+                std::snprintf(b, sizeof b, "%s; %d retries with half the step each, down to dt = %.3g s, did not help",
+                              bad.c_str(), kMaxRetries, dt);
+                failure_ = b;
+                break;
+            }
+            onPlan = false;
+            scale = (onPlan ? 1.0f : scale) * 0.5f;
+            if (!params_.adaptiveDt) scale = std::min(scale, dt / params_.dt * 0.5f);
+            continue;
+        }
+        inARow = 0;
+        scale = std::min(1.0f, scale * 2.0f);
+        remaining -= dt;
+        ++report_.steps;
+        report_.dtMin = std::min(report_.dtMin, dt);
+        report_.dtMax = std::max(report_.dtMax, dt);
+        report_.limit = limit;
+        float vmax2 = 0.0f;
+        for (const glm::vec3& v : state_.velocity) vmax2 = std::max(vmax2, glm::dot(v, v));
+        report_.cflNumber = dt * (report_.soundSpeed + std::sqrt(vmax2)) / params_.h;
+    }
+    if (report_.steps == 0) report_.dtMin = 0.0f;
+    // exactly: frame k ends at k / fps, whatever rounding the float steps had (or where the guard stopped)
+    time_ += failed() ? seconds - remaining : seconds;
+    return report_.steps;
 }
 
 void Solver::step(float dt) {
@@ -278,9 +411,10 @@ void Solver::step(float dt) {
     time_ += dt;
 }
 
-void Solver::runStages(float dt) {
+void Solver::computeForces() {
     std::fill(state_.acceleration.begin(), state_.acceleration.end(), glm::vec3(0.0f));
     for (Stage s : stages_) {
+        if (s == Stage::Integrate || s == Stage::Boundary) continue;
         ScopedTimer timer(stageMs_[static_cast<std::size_t>(s)]);
         switch (s) {
             case Stage::Neighbors: sortByCell(); break;
@@ -292,12 +426,27 @@ void Solver::runStages(float dt) {
                 for (glm::vec3& a : state_.acceleration) a += g;
                 break;
             }
-            case Stage::Integrate: integrate(dt); break;
-            case Stage::Boundary: clampToDomain(); break;
+            default: break;
         }
+    }
+}
+
+void Solver::finishStep(float dt) {
+    {
+        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Integrate)]);
+        integrate(dt);
+    }
+    {
+        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Boundary)]);
+        clampToDomain();
     }
     ++steps_;
     ++timedSteps_;
+}
+
+void Solver::runStages(float dt) {
+    computeForces();
+    finishStep(dt);
 }
 
 void Solver::prime() {
@@ -367,7 +516,7 @@ void Solver::densityPass(const K& k) {
         state_.density[i] = rho;
         state_.neighbors[i] = static_cast<std::uint16_t>(std::clamp(count - 1, 0, 65535));
         if (eos) {
-            const float ratio = rho / p.rho0;
+            const float ratio = std::min(rho / p.rho0, kMaxEosCompression);
             float pr = p.eos == Eos::Tait ? p.B * (std::pow(ratio, p.gamma) - 1.0f) : p.B * (ratio - 1.0f);
             if (p.clampNegativePressure) pr = std::max(pr, 0.0f);
             state_.pressure[i] = pr;

@@ -16,6 +16,8 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <string_view>
 #include <span>
 #include <vector>
 
@@ -51,13 +53,41 @@ struct SolverSetup {
     std::vector<glm::vec3> velocities;
 };
 
+/// Which limit set the time step (the stats.csv column dt_limit).
+enum class DtLimit { User, Cfl, Viscous, Force };
+[[nodiscard]] std::string_view dtLimitName(DtLimit l);  ///< "user", "cfl", "viscous", "force"
+
+/// What the steps of the last advance() did.
+struct StepReport {
+    int steps = 0;
+    float dtMin = 0.0f, dtMax = 0.0f;  ///< s
+    DtLimit limit = DtLimit::User;     ///< of the last step
+    float soundSpeed = 0.0f;           ///< c, m/s
+    float cflNumber = 0.0f;            ///< dt (c + v_max) / h of the last step
+    int retries = 0;                   ///< steps rolled back and retried with half the dt
+};
+
 class Solver {
 public:
     explicit Solver(SolverSetup setup);
 
-    /// Advances exactly `seconds` of simulated time in the fewest equal steps no longer than params().dt.
-    /// Returns the number of steps taken.
+    /// Advances exactly `seconds` of simulated time. With a fixed dt: the fewest equal steps no longer
+    /// than params().dt. With params().adaptiveDt: each step takes dt = min(dt, lambda h / (c + v_max),
+    /// 0.125 h^2 / nu, 0.25 sqrt(h / |a|_max)) (Monaghan 1992; Morris et al. 1997), the steps sized so
+    /// the frame ends exactly. Either way a step that leaves a non-finite value or a particle faster than
+    /// speedBound() is rolled back and retried with half the dt; after
+    /// kMaxRetries halvings in a row the solver stops (failed() and failure() say why) at the last good
+    /// state. Returns the number of steps taken.
     int advance(double seconds);
+    /// Retries in a row after which the solver gives up.
+    static constexpr int kMaxRetries = 12;
+    [[nodiscard]] const StepReport& report() const { return report_; }
+    [[nodiscard]] bool failed() const { return !failure_.empty(); }
+    [[nodiscard]] const std::string& failure() const { return failure_; }
+    /// Total steps rolled back since the start.
+    [[nodiscard]] std::uint64_t retryCount() const { return retries_; }
+    /// Speed above which a step counts as blown up, m/s: 2 (sqrt(2 |g| H) + the fastest start) + c + 1.
+    [[nodiscard]] float speedBound() const;
     /// One step of length dt (seconds).
     void step(float dt);
     /// Computes density and pressure of the current positions without moving anything (for the
@@ -100,6 +130,14 @@ public:
 
 private:
     void runStages(float dt);
+    void computeForces();
+    void finishStep(float dt);
+    /// dt of the next step from the limits, with the binding one; the forces of the step are known.
+    [[nodiscard]] float adaptiveDt(DtLimit& limit) const;
+    /// Checks the state after a step; "" if healthy, else why not.
+    [[nodiscard]] std::string checkHealth() const;
+    void saveState();
+    void restoreState();
     void configureGeometry();
     void sortByCell();
     template <class K> void densityPass(const K& k);
@@ -131,6 +169,13 @@ private:
     double time_ = 0.0;
     std::uint64_t steps_ = 0;
     std::uint64_t clamps_ = 0;
+    StepReport report_;
+    std::string failure_;
+    std::uint64_t retries_ = 0;
+    float initialMaxSpeed_ = 0.0f;
+    // the state before the current step, for the blow-up guard's roll-back
+    std::vector<glm::vec3> savedPosition_, savedVelocity_;
+    std::vector<std::uint32_t> savedId_;
     std::array<double, kStageCount> stageMs_{};
     int timedSteps_ = 0;
     // SoA copy of the sorted velocities for the vectorised viscosity loop (positions: grid_.sorted*)

@@ -48,6 +48,8 @@ struct SolverParams {
     float restitution = 0.0f;  ///< fraction of normal speed kept when a particle is clamped at a wall
     int boundaryLayers = 0;    ///< sheets of wall particles (boundary = particles); 0 = enough to cover the support
     float spacing = 0.018f;    ///< initial particle spacing, m (sets the mass and the wall sampling)
+    bool adaptiveDt = true;    ///< dt = min(dt, CFL, viscous, force limits) each step (see Solver::advance)
+    float cfl = 0.25f;         ///< lambda of the adaptive CFL limit lambda h / (c + v_max)
     bool operator==(const SolverParams&) const = default;
 };
 
@@ -66,7 +68,11 @@ struct DtLimits {
     float viscous = 0.0f;
     [[nodiscard]] float tightest() const { return cfl < viscous ? cfl : viscous; }
 };
-inline constexpr float kCflNumber = 0.4f;  ///< lambda of the panel's stability limit
+inline constexpr float kCflNumber = 0.4f;  ///< lambda of the panel's stability limit (fixed dt)
+/// The EOS sees at most this compression: p(rho) = p(1.5 rho0) above it. Flows that stay weakly
+/// compressible (|rho - rho0| of a few %) never reach it; an over-packed start (a cluster squeezed to a
+/// tenth of its spacing) would otherwise release p = B (1000^7 - 1) at once.
+inline constexpr float kMaxEosCompression = 1.5f;
 [[nodiscard]] DtLimits dtLimits(const SolverParams& p, float lambda = kCflNumber);
 
 }  // namespace sph
