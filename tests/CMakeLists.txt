@@ -10,6 +10,7 @@ add_executable(sim_tests
   sim/free_fall_test.cpp
   sim/hydrostatic_test.cpp
   sim/dam_break_test.cpp
+  sim/hard_cases_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE sphsim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE

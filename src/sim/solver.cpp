@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <cstdlib>
+#include <cstdio>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -278,8 +280,11 @@ std::string_view dtLimitName(DtLimit l) {
 
 float Solver::speedBound() const {
     const float H = domain_.max.z - domain_.min.z;
-    // Falling the domain's height, twice over, plus the start and a pressure wave's push (~ c).
-    return 2.0f * (std::sqrt(2.0f * glm::length(params_.gravity) * H) + initialMaxSpeed_) + soundSpeed(params_) + 1.0f;
+    // Falling the domain's height, twice over, plus the start, a pressure wave's push (~ c) and the
+    // speed the largest pressure the EOS allows can give, sqrt(2 p(1.5 rho0) / rho0).
+    const SolverParams& p = params_;
+    const float pmax = p.eos == Eos::Tait ? p.B * (std::pow(kMaxEosCompression, p.gamma) - 1.0f) : p.B * (kMaxEosCompression - 1.0f);
+    return 2.0f * (std::sqrt(2.0f * glm::length(p.gravity) * H) + initialMaxSpeed_ + std::sqrt(2.0f * pmax / p.rho0)) + soundSpeed(p) + 1.0f;
 }
 
 float Solver::adaptiveDt(DtLimit& limit) const {
@@ -299,6 +304,7 @@ float Solver::adaptiveDt(DtLimit& limit) const {
             limit = l;
         }
     };
+    if (!std::isfinite(vmax2) || !std::isfinite(amax2)) return 0.0f;  // the caller treats it as a failed step
     if (runs(Stage::Pressure)) tighten(params_.cfl * h / (c + std::sqrt(vmax2)), DtLimit::Cfl);
     if (runs(Stage::Viscosity) && params_.mu > 0.0f) tighten(0.125f * h * h * params_.rho0 / params_.mu, DtLimit::Viscous);
     if (amax2 > 0.0f) tighten(0.25f * std::sqrt(h / std::sqrt(amax2)), DtLimit::Force);
@@ -366,13 +372,33 @@ int Solver::advance(double seconds) {
         computeForces();
         DtLimit limit = DtLimit::User;
         float dt = onPlan ? plannedDt : (params_.adaptiveDt ? adaptiveDt(limit) : params_.dt) * scale;
-        if (!onPlan) {
-            // Equal steps over what is left of the frame, so it ends exactly.
-            const int n = std::max(1, static_cast<int>(std::ceil(remaining / dt - 1e-9)));
-            dt = static_cast<float>(remaining / n);
+        bool last = false;
+        if (!(dt > kMinDt)) {
+            failure_ = dt > 0.0f ? "the time step fell below 1e-9 s (forces too large for any step)"
+                                 : "the forces became non-finite (an acceleration of inf or NaN)";
+            restoreState();
+            break;
         }
-        finishStep(dt);
+        if (!onPlan) {
+            // Equal steps over what is left of the frame, so it ends exactly (the last one takes the
+            // float rounding of the others: no extra sliver of a step).
+            const int n = static_cast<int>(std::clamp(std::ceil(remaining / dt - 1e-9), 1.0, 1e9));
+            dt = static_cast<float>(remaining / n);
+            last = n == 1;
+        }
+        // The health check comes between integration and the wall clamp: the clamp would put a NaN
+        // position on a wall and hide it.
+        {
+            ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Integrate)]);
+            integrate(dt);
+        }
         const std::string bad = checkHealth();
+        if (bad.empty()) {
+            ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Boundary)]);
+            clampToDomain();
+            ++steps_;
+            ++timedSteps_;
+        }
         if (!bad.empty()) {
             restoreState();
             ++retries_;
@@ -391,7 +417,7 @@ int Solver::advance(double seconds) {
         }
         inARow = 0;
         scale = std::min(1.0f, scale * 2.0f);
-        remaining -= dt;
+        remaining = last ? 0.0 : remaining - dt;
         ++report_.steps;
         report_.dtMin = std::min(report_.dtMin, dt);
         report_.dtMax = std::max(report_.dtMax, dt);

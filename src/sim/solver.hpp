@@ -81,12 +81,15 @@ public:
     int advance(double seconds);
     /// Retries in a row after which the solver gives up.
     static constexpr int kMaxRetries = 12;
+    /// A step shorter than this, s, counts as a failure (the guard's halvings or the force limit).
+    static constexpr float kMinDt = 1e-9f;
     [[nodiscard]] const StepReport& report() const { return report_; }
     [[nodiscard]] bool failed() const { return !failure_.empty(); }
     [[nodiscard]] const std::string& failure() const { return failure_; }
     /// Total steps rolled back since the start.
     [[nodiscard]] std::uint64_t retryCount() const { return retries_; }
-    /// Speed above which a step counts as blown up, m/s: 2 (sqrt(2 |g| H) + the fastest start) + c + 1.
+    /// Speed above which a step counts as blown up, m/s: 2 (sqrt(2 |g| H) + the fastest start +
+    /// sqrt(2 p_max / rho0)) + c + 1, p_max the EOS pressure at its compression cap.
     [[nodiscard]] float speedBound() const;
     /// One step of length dt (seconds).
     void step(float dt);

@@ -70,8 +70,9 @@ struct DtLimits {
 };
 inline constexpr float kCflNumber = 0.4f;  ///< lambda of the panel's stability limit (fixed dt)
 /// The EOS sees at most this compression: p(rho) = p(1.5 rho0) above it. Flows that stay weakly
-/// compressible (|rho - rho0| of a few %) never reach it; an over-packed start (a cluster squeezed to a
-/// tenth of its spacing) would otherwise release p = B (1000^7 - 1) at once.
+/// compressible (|rho - rho0| of a few %) never reach it; an
+/// over-packed start (a cluster squeezed to a tenth of its spacing) would otherwise release
+/// p = B (1000^7 - 1) at once.
 inline constexpr float kMaxEosCompression = 1.5f;
 [[nodiscard]] DtLimits dtLimits(const SolverParams& p, float lambda = kCflNumber);
 
