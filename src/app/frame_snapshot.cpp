@@ -118,6 +118,8 @@ void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, s
     out.msPerStep = steps > 0 ? solver.stepMs() / timed : 0.0;
     out.steps = steps;
     out.clamps = solver.clampCount();
+    out.report = solver.report();
+    out.retries = solver.retryCount();
     out.params = solver.params();
     out.effects = solver.effects();
 }

@@ -59,6 +59,8 @@ struct Snapshot {
     double msPerStep = 0.0;
     int steps = 0;                 ///< steps in this frame
     std::uint64_t clamps = 0;
+    StepReport report;             ///< the frame's steps: the binding dt limit, CFL number, retries
+    std::uint64_t retries = 0;     ///< guard retries since the start
     SolverParams params;
     std::vector<Effect> effects;
     // The surface, when SurfaceSettings::enabled

@@ -157,7 +157,8 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     float mu = p.mu;
     if (ImGui::SliderFloat("mu", &mu, 0.0f, 1000.0f, "%.4g Pa s", ImGuiSliderFlags_Logarithmic)) p.mu = mu;
     const DtLimits lim = dtLimits(p);
-    const float dtMax = std::max(kMinDt_s, std::min({lim.tightest(), kMaxDt_s}));
+    // With the adaptive step, dt is only the largest step allowed; a fixed dt must respect the limits itself.
+    const float dtMax = p.adaptiveDt ? kMaxDt_s : std::max(kMinDt_s, std::min({lim.tightest(), kMaxDt_s}));
     float dtMs = p.dt * 1e3f;
     if (ImGui::SliderFloat("dt", &dtMs, 1e3f * kMinDt_s, 1e3f * dtMax, "%.4g ms", ImGuiSliderFlags_Logarithmic)) {
         p.dt = std::clamp(dtMs * 1e-3f, kMinDt_s, dtMax);
@@ -172,16 +173,35 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     if (ImGui::Combo("EOS", &eos, kEosLabels, 2)) p.eos = static_cast<Eos>(eos);
     int boundary = static_cast<int>(p.boundary);
     if (ImGui::Combo("walls", &boundary, kBoundaryLabels, 2)) p.boundary = static_cast<BoundaryMethod>(boundary);
-    const std::string notice = keepDtStable(p);
-    if (!notice.empty()) out.notice = notice;
+    bool adaptive = p.adaptiveDt;
+    if (ImGui::Checkbox("adaptive dt", &adaptive)) p.adaptiveDt = adaptive;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("dt = min(dt, %.2f h/(c+v), h^2/(8 nu), 0.25 sqrt(h/|a|)) each step", p.cfl);
+    if (!p.adaptiveDt) {
+        const std::string notice = keepDtStable(p);  // a fixed dt must respect the limits itself
+        if (!notice.empty()) out.notice = notice;
+    }
     if (!(p == params)) {
         params = p;
         out.paramsChanged = true;
     }
     const float c = soundSpeed(params);
-    const int stepsPerFrame = static_cast<int>(std::ceil(in.frameSeconds / params.dt - 1e-9));
-    ImGui::TextDisabled("c = %.3g m/s, c dt/h = %.2f: %d steps/frame", c, c * params.dt / params.h, stepsPerFrame);
-    ImGui::TextDisabled("= %.1f ms of solver per frame (%.2f ms/step)", stepsPerFrame * s.msPerStep, s.msPerStep);
+    if (params.adaptiveDt) {
+        // What the setting costs: the step the limits allow and the steps a frame needs for it.
+        const DtLimits lim2 = dtLimits(params, params.cfl);
+        const float need = std::min({params.dt, lim2.tightest()});
+        const int perFrame = static_cast<int>(std::ceil(in.frameSeconds / need - 1e-9));
+        ImGui::TextDisabled("c = %.3g m/s: dt <= %.3g ms, %d steps/frame at rest", c, 1e3 * need, perFrame);
+        if (s.steps > 0) {
+            ImGui::TextDisabled("last frame: %d steps, limit %s, CFL %.2f, %llu retries", s.steps,
+                                std::string(dtLimitName(s.report.limit)).c_str(), s.report.cflNumber,
+                                static_cast<unsigned long long>(s.retries));
+        }
+        ImGui::TextDisabled("= %.1f ms of solver per frame (%.2f ms/step)", std::max(perFrame, s.steps) * s.msPerStep, s.msPerStep);
+    } else {
+        const int stepsPerFrame = static_cast<int>(std::ceil(in.frameSeconds / params.dt - 1e-9));
+        ImGui::TextDisabled("c = %.3g m/s, c dt/h = %.2f: %d steps/frame", c, c * params.dt / params.h, stepsPerFrame);
+        ImGui::TextDisabled("= %.1f ms of solver per frame (%.2f ms/step)", stepsPerFrame * s.msPerStep, s.msPerStep);
+    }
 
     ImGui::Text("effects");
     for (Effect e : kAllEffects) {

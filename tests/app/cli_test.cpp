@@ -321,3 +321,17 @@ TEST(Cli, PointsRenderingNeverComputesTheSurface) {
     EXPECT_THAT(slurp(dir / "stats.csv"), Not(HasSubstr("triangles")));
     fs::remove_all(dir);
 }
+
+// When the blow-up guard gives up, a headless run stops with exit code 3 and says why; the frames
+// before stay in stats.csv.
+TEST(Cli, ABlowUpTheGuardCannotStopExitsThreeWithTheReason) {
+    const fs::path dir = tempDir("blowup");
+    const Result r = run("--headless " + std::string(SPHDEMO_ASSET_DIR) + "/scenes/hard/compressed.toml --frames 30 --out " + dir.string());
+    EXPECT_EQ(r.code, 3) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("the simulation blew up in frame"));
+    EXPECT_THAT(r.output, HasSubstr("adaptive_dt"));
+    const std::string csv = slurp(dir / "stats.csv");
+    EXPECT_GE(std::count(csv.begin(), csv.end(), '\n'), 3) << "the header, frame 0 and the frames before the stop";
+    EXPECT_THAT(csv.substr(0, csv.find('\n')), HasSubstr(",dt_limit,dt_min_s,sound_speed_mps,cfl_number,retries"));
+    fs::remove_all(dir);
+}

@@ -67,6 +67,7 @@ TEST(SimRunner, LiveParametersApplyAtTheNextStepWithoutReset) {
     p.mu = 1.0f;
     p.dt *= 0.5f;
     p.h *= 1.1f;
+    p.adaptiveDt = false;  // so the step count is the fixed dt's (the adaptive one may cut it during sloshing)
     r.setParams(p);
     ASSERT_TRUE(waitFor(r, s, [&](const Snapshot& x) { return x.params == p && x.steps > 0; }));
     EXPECT_EQ(s.generation, generation) << "no reset";
