@@ -410,8 +410,8 @@ int Solver::advance(double seconds) {
                 failure_ = b;
                 break;
             }
-            onPlan = false;
-            scale = (onPlan ? 1.0f : scale) * 0.5f;
+            onPlan = false;  // the rest of the frame is sized from what is left
+            scale *= 0.5f;
             if (!params_.adaptiveDt) scale = std::min(scale, dt / params_.dt * 0.5f);
             continue;
         }
