@@ -66,8 +66,9 @@ public:
         colorCells_ = b;
     }
     /// Returns false when the write failed (e.g. a full disk).
-    bool row(int frame, double time, int steps, const Solver& solver) {
-        const FrameStats st = measure(solver);
+    /// `known`: the frame's measurements if they were taken already (for the drawn frame).
+    bool row(int frame, double time, int steps, const Solver& solver, const FrameStats* known = nullptr) {
+        const FrameStats st = known ? *known : measure(solver);
         const int n = std::max(1, solver.timedSteps());
         const double dt = steps > 0 ? (time - lastTime_) / steps : 0.0;
         std::fprintf(f_, "%d,%.6f,%d,%.6g,%zu,%s,%s,%s,%.6g,%.6g,%.6g,%llu,%.4f", frame, time, steps, dt, st.particles,
@@ -300,7 +301,7 @@ int runHeadless(const Options& o, const Scene& scene) {
     };
 
     if (!drawFrame(0, 0)) return fail(recorderError());
-    if (!stats.row(0, 0.0, 0, solver)) return fail("cannot write " + csvPath.string() + ": " + std::strerror(errno));
+    if (!stats.row(0, 0.0, 0, solver, drawing ? &snap.stats : nullptr)) return fail("cannot write " + csvPath.string() + ": " + std::strerror(errno));
     if (!exportFrame(0)) return fail("");
     const double frameSeconds = 1.0 / o.fps;
     for (int frame = 1; frame <= o.frames; ++frame) {
@@ -318,7 +319,7 @@ int runHeadless(const Options& o, const Scene& scene) {
         }
         const double t = frame / o.fps;
         if (!drawFrame(frame, steps)) return fail(recorderError());
-        if (!stats.row(frame, t, steps, solver)) return fail("cannot write " + csvPath.string() + ": " + std::strerror(errno));
+        if (!stats.row(frame, t, steps, solver, drawing ? &snap.stats : nullptr)) return fail("cannot write " + csvPath.string() + ": " + std::strerror(errno));
         if (!exportFrame(frame)) return fail("");
         if (tty) {
             std::printf("\rframe %d/%d  t = %.3f s  %d steps/frame  %.2f ms/step   ", frame, o.frames, t, steps,

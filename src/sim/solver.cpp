@@ -311,11 +311,11 @@ float Solver::adaptiveDt(DtLimit& limit) const {
     return dt;
 }
 
-std::string Solver::checkHealth() const {
-    const float bound2 = speedBound() * speedBound();
+std::string Solver::checkHealth(float& vmax2) const {
+    const float bound = speedBound(), bound2 = bound * bound;
     const std::size_t n = state_.size();
     int bad = 0;
-    float vmax2 = 0.0f;
+    vmax2 = 0.0f;
 #pragma omp parallel for schedule(static) reduction(+ : bad) reduction(max : vmax2)
     for (std::size_t i = 0; i < n; ++i) {
         const glm::vec3 x = state_.position[i], v = state_.velocity[i];
@@ -329,7 +329,7 @@ std::string Solver::checkHealth() const {
         return b;
     }
     if (vmax2 > bound2) {
-        std::snprintf(b, sizeof b, "a particle reached %.3g m/s, above the bound of %.3g m/s", std::sqrt(vmax2), speedBound());
+        std::snprintf(b, sizeof b, "a particle reached %.3g m/s, above the bound of %.3g m/s", std::sqrt(vmax2), bound);
         return b;
     }
     return "";
@@ -392,7 +392,8 @@ int Solver::advance(double seconds) {
             ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Integrate)]);
             integrate(dt);
         }
-        const std::string bad = checkHealth();
+        float vmax2 = 0.0f;  // of the new state: for the report's CFL number
+        const std::string bad = checkHealth(vmax2);
         if (bad.empty()) {
             ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Boundary)]);
             clampToDomain();
@@ -422,8 +423,6 @@ int Solver::advance(double seconds) {
         report_.dtMin = std::min(report_.dtMin, dt);
         report_.dtMax = std::max(report_.dtMax, dt);
         report_.limit = limit;
-        float vmax2 = 0.0f;
-        for (const glm::vec3& v : state_.velocity) vmax2 = std::max(vmax2, glm::dot(v, v));
         report_.cflNumber = dt * (report_.soundSpeed + std::sqrt(vmax2)) / params_.h;
     }
     if (report_.steps == 0) report_.dtMin = 0.0f;

@@ -137,8 +137,8 @@ private:
     void finishStep(float dt);
     /// dt of the next step from the limits, with the binding one; the forces of the step are known.
     [[nodiscard]] float adaptiveDt(DtLimit& limit) const;
-    /// Checks the state after a step; "" if healthy, else why not.
-    [[nodiscard]] std::string checkHealth() const;
+    /// Checks the state after a step; "" if healthy, else why not. Sets vmax2 to the largest |v|^2.
+    [[nodiscard]] std::string checkHealth(float& vmax2) const;
     void saveState();
     void restoreState();
     void configureGeometry();
