@@ -67,6 +67,15 @@ void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::ve
 /// F_ij = -F_ji still holds and the pair is pushed apart with a finite force.
 constexpr float kCoincident = 1e-5f;
 
+/// The wall repulsion stops growing closer to a wall than this fraction of its range r0. Its potential
+/// D ((r0/d)^4 / 4 - (r0/d)^2 / 2) is unbounded as d -> 0, so a particle the clamp puts on a wall plane
+/// (or a fast one that got that deep in one step) would be shot back out with almost any speed
+/// (about 1,300 m/s at d = r0 / 20, the former floor; the corner-crash hard case died of it). With
+/// the floor at 0.7 r0 the potential at the wall plane is 2.4 D per unit mass (D ~ 5 g H): a bounce at
+/// a few m/s, not an explosion. Deeper floors overshoot (0.5: the crash's corner jet at 27 m/s against
+/// 17 m/s for a run converged in dt); at 0.7 the crash matches that run.
+constexpr float kRepulsionFloor = 0.7f;
+
 // The inner loops over one contiguous candidate range, as free functions taking everything by value:
 // inside an OpenMP-outlined body GCC reloads shared pointers from memory in every iteration and gives
 // up vectorising; here all inputs are locals, so the `omp simd` reductions become vector code.
@@ -672,7 +681,7 @@ glm::vec3 Solver::wallRepulsion(glm::vec3 x, float D) const {
     // point met less resistance the deeper it went. D (m^2/s^2): see wallRepulsionStrength.
     const float r0 = 0.5f * params_.spacing;
     const auto push = [&](float d) {
-        d = std::max(d, 0.05f * r0);  // on the plane itself (clamped there) the push stays finite
+        d = std::max(d, kRepulsionFloor * r0);  // bounded below the floor: see kRepulsionFloor
         const float q2 = (r0 / d) * (r0 / d);
         return D * (q2 * q2 - q2) / d;
     };

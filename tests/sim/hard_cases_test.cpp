@@ -1,8 +1,6 @@
 // The hard-case suite (assets/scenes/hard/): violent scenes and extreme settings, run headless. Each
 // asserts what "stable" means here: every value finite, every particle inside the domain, speeds under
-// a physical bound, densities in a band, and how often the blow-up guard had to step in. Two cases
-// (compressed, corner_crash) do not yet run to the end: for them the test pins down the guard's
-// contract instead -- it stops with a reason, at a finite state inside the domain.
+// a physical bound, densities in a band, and how often the blow-up guard had to step in.
 #include <cmath>
 #include <string>
 
@@ -143,21 +141,52 @@ TEST(HardCases, ParticlesOutsideTheDomainAreDroppedWithAWarning) {
     for (const glm::vec3& x : clamped.setup().positions) EXPECT_TRUE(clamped.domain.contains(x));
 }
 
-// Not yet stable to the end (measured: compressed stops at t = 0.034 s, corner_crash at 0.070 s, both on
-// particles pushed past the speed bound by the release of pressure). What holds: the guard stops them
-// with a reason, and the state it keeps is finite and inside the domain.
-TEST(HardCases, CompressedClusterAndCornerCrashAreStoppedByTheGuardAtAGoodState) {
-    for (const char* name : {"compressed", "corner_crash"}) {
-        Solver s(hardScene(name).setup());
-        const Outcome o = run(s, 30);
-        EXPECT_TRUE(o.finite) << name;
-        EXPECT_TRUE(o.inside) << name;
-        if (s.failed()) {
-            EXPECT_FALSE(s.failure().empty());
-            EXPECT_GT(s.retryCount(), 0u) << name;
-        }
-        EXPECT_LE(o.maxSpeed, s.speedBound()) << name << ": the kept state never exceeds the guard's bound";
+// 1,000 particles packed at a tenth of their spacing (about 100 rho0 in the kernel sum) released at
+// once. The EOS caps compression at 1.5 rho0, so what the cluster can release is bounded: per unit mass
+// u_cap = int_rho0^inf p / rho^2 drho = B / rho0 (int_1^1.5 (x^g - 1) / x^2 dx + (1.5^g - 1) / 1.5),
+// 241 J/kg here, i.e. a speed of sqrt(2 u_cap) = 22 m/s if all of it went into motion evenly. Bound:
+// the fall speed plus that speed with a 50 % margin (energy gathers in the outermost particles). After
+// the release (from 0.17 s) no particle is denser than the cap.
+TEST(HardCases, CompressedClusterExpandsWithTheEnergyTheEosCanStore) {
+    Solver s(hardScene("compressed").setup());
+    const SolverParams& p = s.params();
+    double u = 0.0;
+    const int n = 10000;
+    for (int k = 0; k < n; ++k) {  // midpoint rule on [1, 1.5]
+        const double x = 1.0 + 0.5 * (k + 0.5) / n;
+        u += (std::pow(x, p.gamma) - 1.0) / (x * x) * 0.5 / n;
     }
+    u = p.B / p.rho0 * (u + (std::pow(1.5, p.gamma) - 1.0) / 1.5);
+    EXPECT_NEAR(u, 241.0, 2.0) << "J/kg";
+    const Outcome release = run(s, 10);
+    const Outcome after = run(s, 50);
+    std::printf("compressed: max speed %.3g m/s (bound %.3g), after the release max density %.3g rho0\n",
+                std::max(release.maxSpeed, after.maxSpeed), fallSpeed(s) + 1.5 * std::sqrt(2.0 * u), after.maxDensityRatio);
+    EXPECT_FALSE(s.failed()) << s.failure();
+    EXPECT_TRUE(release.finite && after.finite);
+    EXPECT_TRUE(release.inside && after.inside);
+    EXPECT_LT(std::max(release.maxSpeed, after.maxSpeed), fallSpeed(s) + 1.5 * std::sqrt(2.0 * u));
+    EXPECT_GT(release.maxDensityRatio, 1.5) << "the test starts over-packed";
+    EXPECT_LE(after.maxDensityRatio, kMaxEosCompression);
+    EXPECT_EQ(s.retryCount(), 0u);
+}
+
+// A block thrown at 5 m/s along x and y (7.1 m/s) into a corner: water-hammer pressure rho c v
+// (8e4 Pa, 1.26 rho0 on the Tait curve), a jet up the corner. Bound: 2.5 times the impact plus the fall
+// speed (a corner jet runs faster than the impact; a run with a tenth of the CFL step peaks at 17.3 m/s);
+// no particle denser than the EOS cap; nothing retried. This case exploded (kicks of ~1,000 m/s off the
+// wall plane) until the wall repulsion was bounded (kRepulsionFloor in solver.cpp).
+TEST(HardCases, CornerCrashAtFiveMetresPerSecondSplashesWithoutBlowingUp) {
+    Solver s(hardScene("corner_crash").setup());
+    const Outcome o = run(s, 60);
+    const double v0 = std::sqrt(50.0);
+    std::printf("corner_crash: max speed %.3g m/s, max density %.3g rho0\n", o.maxSpeed, o.maxDensityRatio);
+    EXPECT_FALSE(s.failed()) << s.failure();
+    EXPECT_TRUE(o.finite);
+    EXPECT_TRUE(o.inside);
+    EXPECT_LT(o.maxSpeed, 2.5 * (v0 + fallSpeed(s)));
+    EXPECT_LE(o.maxDensityRatio, kMaxEosCompression);
+    EXPECT_EQ(s.retryCount(), 0u);
 }
 
 // 20,000 steps of the (narrowed) hydrostatic tank: the start-up sloshing decays and stays down -- fluid
