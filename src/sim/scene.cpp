@@ -23,7 +23,7 @@ const std::map<std::string, std::vector<std::string>, std::less<>>& allowedKeys(
         {"domain", {"min", "max"}},
         {"particles", {"spacing", "max_count", "outside"}},
         {"fluid", {"min", "max", "velocity", "lattice_scale"}},
-        {"solver", {"h", "B", "gamma", "rho0", "mu", "dt", "kernel", "eos", "clamp_negative_pressure", "gravity", "adaptive_dt", "cfl"}},
+        {"solver", {"h", "B", "gamma", "rho0", "mu", "dt", "kernel", "eos", "clamp_negative_pressure", "gravity", "adaptive_dt", "cfl", "max_retries"}},
         {"boundary", {"method", "restitution", "layers"}},
         {"camera", {"eye", "target", "up", "fov_deg"}},
     };
@@ -331,6 +331,7 @@ Scene buildScene(toml::table& root, const std::string& label, const std::string&
         p.gravity = r.vec3(*t, "solver", "gravity", p.gravity, 1e3f);
         p.adaptiveDt = r.boolean(*t, "solver", "adaptive_dt", p.adaptiveDt);
         p.cfl = static_cast<float>(r.number(*t, "solver", "cfl", p.cfl, 0.01, 1.0, ""));
+        p.maxRetries = static_cast<int>(r.integer(*t, "solver", "max_retries", p.maxRetries, 0, 30));
     }
     {
         const toml::table* t = root.get_as<toml::table>("solver");
@@ -495,6 +496,8 @@ std::string Scene::describe() const {
     } else {
         o << "time step   fixed dt <= " << fmt(p.dt) << " s; CFL hint 0.25 h / c = " << fmt(0.25 * p.h / c) << " s\n";
     }
+    o << "guard       a step that goes non-finite or faster than the speed bound is retried with half the dt, up to "
+      << p.maxRetries << " times in a row\n";
     o << "boundary    " << boundaryName(p.boundary);
     if (p.boundary == BoundaryMethod::Particles)
         o << ", " << (p.boundaryLayers > 0 ? p.boundaryLayers : defaultWallLayers(p.kernel, p.h, p.spacing)) << " sheet(s) of wall particles"

@@ -21,6 +21,27 @@ float soundSpeed(const SolverParams& p) {
     return std::sqrt(k * p.B / p.rho0);
 }
 
+float eosPressure(const SolverParams& p, float x) {
+    return p.eos == Eos::Tait ? p.B * (std::pow(x, p.gamma) - 1.0f) : p.B * (x - 1.0f);
+}
+
+float eosCapRatio(const SolverParams& p, float heightM) {
+    const float hydro = 2.0f * p.rho0 * glm::length(p.gravity) * heightM;
+    if (!(p.B > 0.0f) || eosPressure(p, kMaxEosCompression) >= hydro) return kMaxEosCompression;
+    return p.eos == Eos::Tait ? std::pow(hydro / p.B + 1.0f, 1.0f / p.gamma) : hydro / p.B + 1.0f;
+}
+
+double eosCapEnergy(const SolverParams& p, float heightM) {
+    const double cap = eosCapRatio(p, heightM);
+    const int n = 4096;  // midpoint rule on [1, cap] (the integrand is smooth), then the flat tail exactly
+    double u = 0.0;
+    for (int k = 0; k < n; ++k) {
+        const double x = 1.0 + (cap - 1.0) * (k + 0.5) / n;
+        u += eosPressure(p, static_cast<float>(x)) / (x * x) * (cap - 1.0) / n;
+    }
+    return (u + eosPressure(p, static_cast<float>(cap)) / cap) / p.rho0;
+}
+
 DtLimits dtLimits(const SolverParams& p, float lambda) {
     DtLimits l;
     const float c = soundSpeed(p);
@@ -267,6 +288,8 @@ void Solver::setParams(const SolverParams& p) {
     const float spacing = params_.spacing;
     params_ = p;
     params_.spacing = spacing;
+    guardScale_ = 1.0f;  // new settings: the guard's earlier cut no longer applies
+    goodInARow_ = 0;
     if (geometry) configureGeometry();
 }
 
@@ -292,7 +315,7 @@ float Solver::speedBound() const {
     // Falling the domain's height, twice over, plus the start, a pressure wave's push (~ c) and the
     // speed the largest pressure the EOS allows can give, sqrt(2 p(1.5 rho0) / rho0).
     const SolverParams& p = params_;
-    const float pmax = p.eos == Eos::Tait ? p.B * (std::pow(kMaxEosCompression, p.gamma) - 1.0f) : p.B * (kMaxEosCompression - 1.0f);
+    const float pmax = eosPressure(p, eosCapRatio(p, H));
     return 2.0f * (std::sqrt(2.0f * glm::length(p.gravity) * H) + initialMaxSpeed_ + std::sqrt(2.0f * pmax / p.rho0)) + soundSpeed(p) + 1.0f;
 }
 
@@ -372,9 +395,10 @@ int Solver::advance(double seconds) {
     const int planned = std::max(1, static_cast<int>(std::ceil(seconds / params_.dt - 1e-9)));
     const float plannedDt = static_cast<float>(seconds / planned);
     double remaining = seconds;
-    float scale = 1.0f;  // the guard's cut of dt, recovering by x2 per good step
+    float& scale = guardScale_;  // the guard's cut of dt (kept across frames), recovering slowly
     int inARow = 0;
-    bool onPlan = !params_.adaptiveDt;
+    int& goodInARow = goodInARow_;
+    bool onPlan = !params_.adaptiveDt && scale == 1.0f;
     // On the plan: exactly `planned` steps (float dt rounding must not add one). Off it: until the frame is done.
     while (onPlan ? report_.steps < planned : remaining > 1e-9 * seconds) {
         saveState();
@@ -413,20 +437,29 @@ int Solver::advance(double seconds) {
             restoreState();
             ++retries_;
             ++report_.retries;
-            if (++inARow > kMaxRetries) {
+            if (++inARow > params_.maxRetries) {
                 char b[256];
-                std::snprintf(b, sizeof b, "%s; %d retries with half the step each, down to dt = %.3g s, did not help",
-                              bad.c_str(), kMaxRetries, dt);
+                if (params_.maxRetries == 0)
+                    std::snprintf(b, sizeof b, "%s at dt = %.3g s (solver.max_retries = 0: no retry)", bad.c_str(), dt);
+                else
+                    std::snprintf(b, sizeof b, "%s; %d retries with half the step each, down to dt = %.3g s, did not help",
+                                  bad.c_str(), params_.maxRetries, dt);
                 failure_ = b;
                 break;
             }
             onPlan = false;  // the rest of the frame is sized from what is left
+            goodInARow = 0;
             scale *= 0.5f;
             if (!params_.adaptiveDt) scale = std::min(scale, dt / params_.dt * 0.5f);
             continue;
         }
         inARow = 0;
-        scale = std::min(1.0f, scale * 2.0f);
+        // A cut step grows back slowly: doubling after every good step made a too-long fixed dt fail
+        // every other step (half the work thrown away, speeds riding just under the bound).
+        if (scale < 1.0f && ++goodInARow >= kRecoverAfter) {
+            scale = std::min(1.0f, scale * 2.0f);
+            goodInARow = 0;
+        }
         remaining = last ? 0.0 : remaining - dt;
         ++report_.steps;
         report_.dtMin = std::min(report_.dtMin, dt);
@@ -529,6 +562,7 @@ void Solver::densityPass(const K& k) {
     const bool eos = runs(Stage::Pressure);
     const bool visc = runs(Stage::Viscosity);
     const SolverParams p = params_;
+    const float cap = eosCapRatio(p, domain_.max.z - domain_.min.z);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         const float xi = px[i], yi = py[i], zi = pz[i];
@@ -550,8 +584,7 @@ void Solver::densityPass(const K& k) {
         state_.density[i] = rho;
         state_.neighbors[i] = static_cast<std::uint16_t>(std::clamp(count - 1, 0, 65535));
         if (eos) {
-            const float ratio = std::min(rho / p.rho0, kMaxEosCompression);
-            float pr = p.eos == Eos::Tait ? p.B * (std::pow(ratio, p.gamma) - 1.0f) : p.B * (ratio - 1.0f);
+            float pr = eosPressure(p, std::min(rho / p.rho0, cap));
             if (p.clampNegativePressure) pr = std::max(pr, 0.0f);
             state_.pressure[i] = pr;
             pOverRho2_[i] = pr / (rho * rho);
@@ -634,12 +667,13 @@ void Solver::pressurePass(const K& k) {
         }
         if (coincident > 1) {
             // Rare: the direction x_ij / r is meaningless, so push along a fixed axis with a sign set by
-            // the ids. F_ij = -F_ji still holds and the force is finite.
+            // the ids. F_ij = -F_ji still holds and the force is finite. Its size is the gradient's peak
+            // (the cubic spline's gradient vanishes at r = 0: the pair would otherwise never separate).
             for (int r = 0; r < fluidRanges_.count(i); ++r)
                 for (std::size_t j = fluidRanges_.begin(i)[r]; j < fluidRanges_.end(i)[r]; ++j) {
                     const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
                     if (dx * dx + dy * dy + dz * dz > eps2 || j == i) continue;
-                    const float f = -m[j] * (qi + q[j]) * k.gradient(0.0f) * (id[i] < id[j] ? axis : -axis);
+                    const float f = -m[j] * (qi + q[j]) * k.gradient(k.gradientPeak()) * (id[i] < id[j] ? axis : -axis);
                     ax += f;
                     ay += f;
                     az += f;

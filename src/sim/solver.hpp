@@ -76,11 +76,11 @@ public:
     /// 0.125 h^2 / nu, 0.25 sqrt(h / |a|_max)) (Monaghan 1992; Morris et al. 1997), the steps sized so
     /// the frame ends exactly. Either way a step that leaves a non-finite value or a particle faster than
     /// speedBound() is rolled back and retried with half the dt; after
-    /// kMaxRetries halvings in a row the solver stops (failed() and failure() say why) at the last good
+    /// params().maxRetries halvings in a row the solver stops (failed() and failure() say why) at the last good
     /// state. Returns the number of steps taken.
     int advance(double seconds);
-    /// Retries in a row after which the solver gives up.
-    static constexpr int kMaxRetries = 12;
+    /// Good steps in a row after which a step cut by the guard doubles again (up to the limits' dt).
+    static constexpr int kRecoverAfter = 8;
     /// A step shorter than this, s, counts as a failure (the guard's halvings or the force limit).
     static constexpr float kMinDt = 1e-9f;
     [[nodiscard]] const StepReport& report() const { return report_; }
@@ -89,7 +89,7 @@ public:
     /// Total steps rolled back since the start.
     [[nodiscard]] std::uint64_t retryCount() const { return retries_; }
     /// Speed above which a step counts as blown up, m/s: 2 (sqrt(2 |g| H) + the fastest start +
-    /// sqrt(2 p_max / rho0)) + c + 1, p_max the EOS pressure at its compression cap.
+    /// sqrt(2 p_max / rho0)) + c + 1, p_max the EOS pressure at its compression cap (eosCapRatio).
     [[nodiscard]] float speedBound() const;
     /// One step of length dt (seconds).
     void step(float dt);
@@ -176,6 +176,8 @@ private:
     std::string failure_;
     std::uint64_t retries_ = 0;
     float initialMaxSpeed_ = 0.0f;
+    float guardScale_ = 1.0f;  // dt factor after the guard's halvings; doubles after kRecoverAfter good steps
+    int goodInARow_ = 0;
     // the state before the current step, for the blow-up guard's roll-back
     std::vector<glm::vec3> savedPosition_, savedVelocity_;
     std::vector<std::uint32_t> savedId_;

@@ -50,6 +50,7 @@ struct SolverParams {
     float spacing = 0.018f;    ///< initial particle spacing, m (sets the mass and the wall sampling)
     bool adaptiveDt = true;    ///< dt = min(dt, CFL, viscous, force limits) each step (see Solver::advance)
     float cfl = 0.25f;         ///< lambda of the adaptive CFL limit lambda h / (c + v_max)
+    int maxRetries = 12;       ///< the blow-up guard's halvings in a row before it gives up (0: stop at the first bad step)
     bool operator==(const SolverParams&) const = default;
 };
 
@@ -69,11 +70,18 @@ struct DtLimits {
     [[nodiscard]] float tightest() const { return cfl < viscous ? cfl : viscous; }
 };
 inline constexpr float kCflNumber = 0.4f;  ///< lambda of the panel's stability limit (fixed dt)
-/// The EOS sees at most this compression: p(rho) = p(1.5 rho0) above it. Flows that stay weakly
-/// compressible (|rho - rho0| of a few %) never reach it; an
-/// over-packed start (a cluster squeezed to a tenth of its spacing) would otherwise release
-/// p = B (1000^7 - 1) at once.
+/// The EOS stops stiffening at a compression cap: p(rho) = p(cap rho0) above it. The cap is 1.5 rho0,
+/// or, for a fluid so soft that its own weight compresses it more (the lecture's B = 3 Pa: about 3 rho0
+/// at the bottom of its column), the density whose pressure is twice the deepest hydrostatic pressure
+/// the box can hold, 2 rho0 |g| H. Flows that stay weakly compressible never reach it; an over-packed
+/// start (a cluster squeezed to a tenth of its spacing) would otherwise release p = B (1000^7 - 1) at
+/// once. Above the cap the fluid's stored energy per unit mass is bounded (see eosCapEnergy).
 inline constexpr float kMaxEosCompression = 1.5f;
+[[nodiscard]] float eosPressure(const SolverParams& p, float densityRatio);  ///< Pa, no cap, no clamp
+/// The cap as a density ratio for a domain of height `heightM`.
+[[nodiscard]] float eosCapRatio(const SolverParams& p, float heightM);
+/// int_rho0^inf p_capped(rho) / rho^2 drho, J/kg: the most energy per unit mass compression can store.
+[[nodiscard]] double eosCapEnergy(const SolverParams& p, float heightM);
 [[nodiscard]] DtLimits dtLimits(const SolverParams& p, float lambda = kCflNumber);
 
 }  // namespace sph

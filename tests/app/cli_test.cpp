@@ -326,12 +326,63 @@ TEST(Cli, PointsRenderingNeverComputesTheSurface) {
 // before stay in stats.csv.
 TEST(Cli, ABlowUpTheGuardCannotStopExitsThreeWithTheReason) {
     const fs::path dir = tempDir("blowup");
-    const Result r = run("--headless " + std::string(SPHDEMO_ASSET_DIR) + "/scenes/hard/compressed.toml --frames 30 --out " + dir.string());
+    // mu = 1e4 Pa s with a fixed 16.7 ms step (2,000 times the viscous limit) and no retries allowed:
+    // the explicit viscosity diverges in frame 3 and the guard has to give up there.
+    const Result r = run("--headless " + std::string(SPHDEMO_ASSET_DIR) +
+                         "/scenes/hard/corner_crash.toml --frames 5 --set mu=10000 --set solver.adaptive_dt=false --set dt=0.05"
+                         " --set solver.max_retries=0 --out " + dir.string());
     EXPECT_EQ(r.code, 3) << r.output;
-    EXPECT_THAT(r.output, HasSubstr("the simulation blew up in frame"));
+    EXPECT_THAT(r.output, HasSubstr("the simulation blew up in frame 3"));
+    EXPECT_THAT(r.output, HasSubstr("solver.max_retries = 0: no retry"));
     EXPECT_THAT(r.output, HasSubstr("adaptive_dt"));
     const std::string csv = slurp(dir / "stats.csv");
     EXPECT_GE(std::count(csv.begin(), csv.end(), '\n'), 3) << "the header, frame 0 and the frames before the stop";
     EXPECT_THAT(csv.substr(0, csv.find('\n')), HasSubstr(",dt_limit,dt_min_s,sound_speed_mps,cfl_number,retries"));
+    fs::remove_all(dir);
+}
+
+// `sphdemo study accuracy`: what is wrong is said before the first (minutes-long) run.
+TEST(Cli, StudyWithoutGnuplotSaysHowToGetItAndWritesNothing) {
+    const fs::path dir = tempDir("study_nognuplot");
+    const Result r = sph::test::runCommand("env PATH=/nonexistent " + std::string(SPHDEMO_BIN) + " study accuracy --tiny --out " + dir.string());
+    EXPECT_EQ(r.code, 1);
+    EXPECT_THAT(r.output, HasSubstr("apt-get install gnuplot-nox"));
+    EXPECT_THAT(r.output, HasSubstr("--no-plots"));
+    EXPECT_FALSE(fs::exists(dir)) << "nothing may be written";
+}
+
+TEST(Cli, StudyIntoAnUnwritableFolderExitsOneAtOnce) {
+    const fs::path dir = tempDir("study_unwritable");
+    fs::create_directories(dir);
+    std::ofstream(dir / "a_file") << "x";
+    const Result r = run("study accuracy --tiny --no-plots --out " + (dir / "a_file" / "sub").string());
+    EXPECT_EQ(r.code, 1);
+    EXPECT_THAT(r.output, HasSubstr("cannot create the output folder"));
+    EXPECT_THAT(r.output, Not(HasSubstr("stiffness"))) << "no sweep ran";
+    fs::remove_all(dir);
+}
+
+TEST(Cli, StudyNamesTheStudiesItKnows) {
+    const Result r = run("study precision");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.output, HasSubstr("accuracy"));
+    EXPECT_EQ(run("study accuracy --quick --tiny").code, 2);
+}
+
+// The whole command on the tiny plan: CSV, summary and the plots, and no part files.
+TEST(Cli, TinyStudyWritesCsvSummaryAndPlots) {
+    const fs::path dir = tempDir("study_tiny");
+    const Result r = run("study accuracy --tiny --out " + dir.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const std::string csv = slurp(dir / "study.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13) << "header + 12 runs";
+    EXPECT_THAT(slurp(dir / "summary.txt"), HasSubstr("halving the error costs"));
+    for (const char* png : {"study.png", "study_stiffness.png", "study_dt.png", "study_spacing.png", "study_kernel.png",
+                            "study_boundary.png", "study_surface_step.png"}) {
+        const std::string bytes = slurp(dir / png);
+        ASSERT_GT(bytes.size(), 1000u) << png;
+        EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
+    }
+    for (const auto& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".part");
     fs::remove_all(dir);
 }

@@ -68,13 +68,14 @@ void expectMomentumConserved(const std::vector<std::string>& overrides) {
 TEST(Conservation, PressureAndViscosityConserveMomentumOver1000StepsCubicSpline) { expectMomentumConserved({}); }
 TEST(Conservation, PressureAndViscosityConserveMomentumOver1000StepsMuller) { expectMomentumConserved({"kernel=muller", "h=0.05"}); }
 
-TEST(Conservation, CoincidentParticlesGetFiniteOppositeForces) {
+namespace {
+void expectCoincidentPairSeparates(KernelKind kernel) {
     // A compressed 3x3x3 cluster (positive pressure) with a second particle exactly on its centre:
     // that pair's direction is undefined; all forces must still be finite and sum to zero.
     SolverSetup su;
     su.params.gravity = glm::vec3(0.0f);
-    su.params.kernel = KernelKind::Muller;  // the spiky gradient does not vanish at r = 0
-    su.params.h = 0.05f;
+    su.params.kernel = kernel;
+    su.params.h = kernel == KernelKind::Muller ? 0.05f : 0.025f;
     su.params.spacing = 0.02f;
     su.params.B = 1000.0f;
     su.domain = Box{{-1, -1, -1}, {1, 1, 1}};
@@ -102,8 +103,13 @@ TEST(Conservation, CoincidentParticlesGetFiniteOppositeForces) {
         if (s.state().id[i] == 13) a = s.state().position[i];
         if (s.state().id[i] == 27) b = s.state().position[i];
     }
-    EXPECT_GT(glm::length(a - b), 0.0f);
+    EXPECT_GT(glm::length(a - b), 1e-7f) << "the coincident pair is pushed apart";
 }
+}  // namespace
+
+TEST(Conservation, CoincidentParticlesGetFiniteOppositeForcesMuller) { expectCoincidentPairSeparates(KernelKind::Muller); }
+// The cubic spline's gradient is 0 at r = 0: the pair is pushed with the gradient's peak instead.
+TEST(Conservation, CoincidentParticlesGetFiniteOppositeForcesCubicSpline) { expectCoincidentPairSeparates(KernelKind::CubicSpline); }
 
 TEST(LiveParameters, ChangingHRebuildsTheGridAndBTakesEffectAtTheNextStep) {
     // The panel changes h, B, mu and dt between steps without a reset (the demo issue relies on it).

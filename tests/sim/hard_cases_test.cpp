@@ -158,6 +158,7 @@ TEST(HardCases, CompressedClusterExpandsWithTheEnergyTheEosCanStore) {
     }
     u = p.B / p.rho0 * (u + (std::pow(1.5, p.gamma) - 1.0) / 1.5);
     EXPECT_NEAR(u, 241.0, 2.0) << "J/kg";
+    EXPECT_NEAR(eosCapEnergy(p, 0.4f), u, 0.5) << "the solver's own figure";
     const Outcome release = run(s, 10);
     const Outcome after = run(s, 50);
     std::printf("compressed: max speed %.3g m/s (bound %.3g), after the release max density %.3g rho0\n",
@@ -167,7 +168,7 @@ TEST(HardCases, CompressedClusterExpandsWithTheEnergyTheEosCanStore) {
     EXPECT_TRUE(release.inside && after.inside);
     EXPECT_LT(std::max(release.maxSpeed, after.maxSpeed), fallSpeed(s) + 1.5 * std::sqrt(2.0 * u));
     EXPECT_GT(release.maxDensityRatio, 1.5) << "the test starts over-packed";
-    EXPECT_LE(after.maxDensityRatio, kMaxEosCompression);
+    EXPECT_LE(after.maxDensityRatio, eosCapRatio(p, 0.4f));
     EXPECT_EQ(s.retryCount(), 0u);
 }
 
@@ -185,7 +186,7 @@ TEST(HardCases, CornerCrashAtFiveMetresPerSecondSplashesWithoutBlowingUp) {
     EXPECT_TRUE(o.finite);
     EXPECT_TRUE(o.inside);
     EXPECT_LT(o.maxSpeed, 2.5 * (v0 + fallSpeed(s)));
-    EXPECT_LE(o.maxDensityRatio, kMaxEosCompression);
+    EXPECT_LE(o.maxDensityRatio, eosCapRatio(s.params(), 0.4f));
     EXPECT_EQ(s.retryCount(), 0u);
 }
 
@@ -208,4 +209,36 @@ TEST(HardCases, HydrostaticTankSettlesOverTwentyThousandStepsWithoutJitter) {
     EXPECT_LT(lateMax, 0.02 * peak) << "the last 5,000 steps keep below 2 % of the start-up peak";
     EXPECT_LT(o.maxSpeed, 0.05) << "m/s: at rest";
     EXPECT_EQ(s.retryCount(), 0u);
+}
+
+// The compression cap: 1.5 rho0 for any fluid stiff enough to hold its own weight; for the lecture's
+// soft B = 3 Pa (its own weight compresses it about 3x) the density whose pressure is twice the
+// deepest hydrostatic pressure of the box, so the cap never crushes a soft fluid flat.
+TEST(HardCases, EosCapIsOneAndAHalfOrWhatASoftFluidsWeightNeeds) {
+    SolverParams stiff;
+    stiff.B = 20000.0f;
+    EXPECT_FLOAT_EQ(eosCapRatio(stiff, 0.4f), 1.5f);
+    SolverParams lecture;  // the defaults are the lecture's
+    const double expected = std::pow(2.0 * 1000.0 * 9.81 * 1.0 / 3.0 + 1.0, 1.0 / 7.0);
+    EXPECT_NEAR(eosCapRatio(lecture, 1.0f), expected, 1e-4);
+    EXPECT_GT(expected, 3.4);
+    EXPECT_NEAR(eosPressure(lecture, eosCapRatio(lecture, 1.0f)), 2.0 * 1000.0 * 9.81, 1.0);
+    lecture.eos = Eos::IdealGas;
+    EXPECT_NEAR(eosCapRatio(lecture, 1.0f), 1.0 + 19620.0 / 3.0, 0.01);
+}
+
+// The EOS energy the panel's energy drift counts: du/dx = p(x) / (rho0 x^2) below the cap, flat-pressure
+// above it, zero for stretched fluid when negative pressure is clamped.
+TEST(HardCases, EosInternalEnergyIsTheIntegralOfPOverRhoSquared) {
+    SolverParams p;
+    p.B = 20000.0f;
+    const double cap = eosCapRatio(p, 0.4f);
+    for (double x : {1.01, 1.2, 1.45, 2.0, 10.0}) {
+        const double dx = 1e-5;
+        const double dudx = (eosInternalEnergy(p, x + dx, cap) - eosInternalEnergy(p, x - dx, cap)) / (2 * dx);
+        const double pr = eosPressure(p, static_cast<float>(std::min(x, cap)));
+        EXPECT_NEAR(dudx, pr / (p.rho0 * x * x), 1e-3 * pr / (p.rho0 * x * x)) << "x = " << x;
+    }
+    EXPECT_DOUBLE_EQ(eosInternalEnergy(p, 0.8, cap), 0.0);
+    EXPECT_NEAR(eosInternalEnergy(p, 1e9, cap), eosCapEnergy(p, 0.4f), 1e-2 * eosCapEnergy(p, 0.4f));
 }

@@ -138,6 +138,7 @@ TEST(Scenes, UnknownOverrideKeyIsBadInput) {
 
 TEST(Scenes, OverrideValuesAreRangeCheckedLikeFileValues) {
     EXPECT_THAT(errorOf(kMinimal, {"B=-5"}), HasSubstr("--set B=-5: solver.B: -5 is out of range; allowed: 0.001 .. 1e+09 Pa"));
+    EXPECT_THAT(errorOf(kMinimal, {"solver.max_retries=31"}), HasSubstr("solver.max_retries: 31 is out of range; allowed: 0 .. 30"));
 }
 
 TEST(Scenes, SmoothingLengthMustSpanSeveralSpacings) {
