@@ -3,7 +3,23 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 namespace sph {
+
+double eosInternalEnergy(const SolverParams& p, double x, double cap) {
+    const auto u = [&](double y) {  // int_1^y p(z) / z^2 dz * B / rho0 for the uncapped EOS
+        if (p.eos == Eos::Tait) {
+            const double g = p.gamma;
+            const double powTerm = g == 1.0 ? std::log(y) : (std::pow(y, g - 1.0) - 1.0) / (g - 1.0);
+            return p.B / p.rho0 * (powTerm + 1.0 / y - 1.0);
+        }
+        return p.B / p.rho0 * (std::log(y) + 1.0 / y - 1.0);
+    };
+    if (x < 1.0) return p.clampNegativePressure ? 0.0 : u(x);
+    if (x <= cap) return u(x);
+    return u(cap) + eosPressure(p, static_cast<float>(cap)) / p.rho0 * (1.0 / cap - 1.0 / x);
+}
 
 FrameStats measure(const Solver& solver) {
     const ParticleState& s = solver.state();
@@ -21,6 +37,19 @@ FrameStats measure(const Solver& solver) {
     f.kineticEnergyJ = ke;
     f.maxSpeedMps = std::sqrt(vmax2);
     f.meanHeightM = z / static_cast<double>(s.size());
+    if (solver.has(Effect::Gravity)) {
+        const double g = glm::length(solver.params().gravity), floor = solver.domain().min.z;
+        double pe = 0.0;
+        for (std::size_t i = 0; i < s.size(); ++i) pe += s.mass[i] * g * (s.position[i].z - floor);
+        f.potentialEnergyJ = pe;
+    }
+    if (!s.pressure.empty()) {
+        const SolverParams& p = solver.params();
+        const double cap = eosCapRatio(p, solver.domain().max.z - solver.domain().min.z);
+        double ie = 0.0;
+        for (std::size_t i = 0; i < s.size(); ++i) ie += s.mass[i] * eosInternalEnergy(p, s.density[i] / p.rho0, cap);
+        f.internalEnergyJ = ie;
+    }
     if (!s.density.empty()) {
         const double rho0 = solver.params().rho0;
         double sum = 0.0, mx = 0.0, nb = 0.0;

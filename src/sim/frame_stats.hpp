@@ -15,7 +15,16 @@ struct FrameStats {
     double kineticEnergyJ = 0.0;               ///< sum 1/2 m |v|^2
     double maxSpeedMps = 0.0;
     double meanHeightM = 0.0;                  ///< mean z of the fluid
+    double potentialEnergyJ = 0.0;             ///< sum m |g| (z - floor), with the gravity effect
+    double internalEnergyJ = 0.0;              ///< sum m u(rho_i), u = int_rho0^rho p / rho^2 (the EOS's stored energy)
+    /// KE + gravity PE + EOS energy: conserved by inviscid SPH, lowered by viscosity and the wall clamp;
+    /// a rise means the time integration adds energy.
+    [[nodiscard]] double totalEnergyJ() const { return kineticEnergyJ + potentialEnergyJ + internalEnergyJ; }
 };
+
+/// Internal energy per unit mass the EOS stores at density ratio x = rho / rho0 (capped and clamped as
+/// the solver's EOS is), J/kg.
+[[nodiscard]] double eosInternalEnergy(const SolverParams& p, double x, double capRatio);
 
 /// Measures the solver's current state. Serial, in double, in a fixed order: reproducible.
 /// Density figures are absent when no stage computes density (e.g. a gravity-only scene).
