@@ -15,7 +15,7 @@ add_executable(sim_tests
 target_link_libraries(sim_tests PRIVATE sphsim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE
   SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}"
-  SPHDEMO_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/tests/reference")
+  SPHDEMO_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/assets/reference")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Command-line tests: run the real sphdemo binary.
@@ -39,8 +39,8 @@ add_dependencies(render_tests sphdemo)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The app room's pieces in-process (solver thread, panel rules).
-add_executable(app_unit_tests app/sim_runner_test.cpp)
-target_link_libraries(app_unit_tests PRIVATE sphapp GTest::gtest_main)
+add_executable(app_unit_tests app/sim_runner_test.cpp app/study_test.cpp)
+target_link_libraries(app_unit_tests PRIVATE sphapp GTest::gmock GTest::gtest_main)
 target_compile_definitions(app_unit_tests PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
 gtest_discover_tests(app_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
