@@ -9,6 +9,7 @@ add_library(sphapp STATIC
   panel.cpp
   scene_drawing.cpp
   sim_runner.cpp
+  study.cpp
   window.cpp
 )
 target_include_directories(sphapp PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -60,15 +60,17 @@ std::string writePng(const fs::path& file, int width, int height, const std::vec
     });
 }
 
-bool ffmpegAvailable() {
+bool programOnPath(const std::string& name) {
     const char* path = std::getenv("PATH");
     std::stringstream dirs(path ? path : "/usr/bin:/bin");
     std::string dir;
     while (std::getline(dirs, dir, ':')) {
-        if (!dir.empty() && access((fs::path(dir) / "ffmpeg").c_str(), X_OK) == 0) return true;
+        if (!dir.empty() && access((fs::path(dir) / name).c_str(), X_OK) == 0) return true;
     }
     return false;
 }
+
+bool ffmpegAvailable() { return programOnPath("ffmpeg"); }
 
 std::string ffmpegMissingMessage() {
     return "MP4 recording needs ffmpeg, which is not installed: `apt-get install ffmpeg` (Debian), "

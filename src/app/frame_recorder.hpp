@@ -26,6 +26,8 @@ namespace sph::app {
 
 /// Whether an `ffmpeg` executable is on PATH, and the one-line advice when it is not.
 [[nodiscard]] bool ffmpegAvailable();
+/// An executable called `name` in one of $PATH's folders.
+[[nodiscard]] bool programOnPath(const std::string& name);
 [[nodiscard]] std::string ffmpegMissingMessage();
 
 class FrameRecorder {

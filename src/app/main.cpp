@@ -1,17 +1,20 @@
 // sphdemo's entry point: parse the command line, load the scene, run the requested mode.
 #include <csignal>
 #include <iostream>
+#include <string_view>
 
 #include <omp.h>
 
 #include "app/assets.hpp"
 #include "app/cli.hpp"
 #include "app/headless.hpp"
+#include "app/study.hpp"
 #include "app/window.hpp"
 #include "sim/scene.hpp"
 
 int main(int argc, char** argv) {
     using namespace sph;
+    if (argc >= 2 && std::string_view(argv[1]) == "study") return app::runStudyCommand(argc - 1, argv + 1);
     int exitCode = 0;
     const auto options = app::parseCommandLine(argc, argv, exitCode);
     if (!options) return exitCode;

@@ -1,0 +1,65 @@
+#pragma once
+// `sphdemo study accuracy`: what each bit of accuracy costs in time. Sweeps one knob at a time on a
+// reference scene, measures an error against an analytic or published value and the wall time per
+// simulated second, and writes DIR/study.csv, DIR/summary.txt and PNG plots (gnuplot) of error
+// against cost.
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sph::app {
+
+/// One run of a sweep: a row of study.csv.
+struct StudyRow {
+    std::string study;       ///< stiffness, dt, spacing, kernel, boundary, surface_step
+    std::string scene;       ///< the reference scene (and how it was narrowed)
+    std::string parameter;   ///< the knob swept: solver.B, solver.dt, ...
+    std::string value;       ///< its value in this run, as text ("1e+05", "muller", ...)
+    double x = 0.0;          ///< the value as a number where it is one (the plot's label order)
+    std::string errorName;   ///< what `error` measures
+    double error = 0.0;      ///< percent
+    double msPerSimS = 0.0;  ///< wall ms per simulated second (surface: per second of frames at 60 fps)
+    long long steps = 0;     ///< solver steps (surface: reconstructions)
+    std::size_t particles = 0;
+    int threads = 1;
+    bool stable = true;      ///< no guard retry, no failure
+    unsigned long long retries = 0;
+};
+
+/// How much of each sweep to run.
+struct StudyPlan {
+    double settleS = 0.5;                  ///< hydrostatic runs: simulated seconds
+    double averageS = 0.1;                 ///< ... the error is averaged over the last this many
+    std::vector<std::string> tankOverrides;  ///< narrows the shipped hydrostatic tank
+    double tankDepthM = 0.2;               ///< fluid depth of that tank
+    std::vector<double> stiffness;         ///< B, Pa (adaptive dt)
+    std::vector<double> dts;               ///< fixed dt, s (at the scene's B)
+    std::vector<double> spacings;          ///< dam break, m (h = 1.2 spacings)
+    double damBreakTMax = 3.0;             ///< Martin & Moyce's T up to which the front is compared
+    std::vector<double> surfaceSteps;      ///< marching-cubes steps as fractions of h
+    float ballRadiusM = 0.1f;              ///< the lattice ball the surface sweep reconstructs
+    bool kernels = true, boundaries = true;
+};
+
+/// The plans: "tiny" (the test's, seconds), "quick" (the README's figures, < 10 min on 2 cores),
+/// "full" (more values, longer settling).
+[[nodiscard]] StudyPlan studyPlan(const std::string& size);
+
+/// Runs every sweep of the plan, calling `progress` after each run. `assets` holds scenes/ and
+/// reference/. Throws std::runtime_error if a reference file is missing.
+[[nodiscard]] std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const std::filesystem::path& assets,
+                                                     const std::function<void(const StudyRow&)>& progress = {});
+
+/// study.csv's text: a header and one line per row.
+[[nodiscard]] std::string studyCsv(const std::vector<StudyRow>& rows);
+/// Sentences a student can follow ("halving the density error costs x2.1 in time"), one per sweep.
+[[nodiscard]] std::string studySummary(const std::vector<StudyRow>& rows);
+/// A gnuplot script that draws DIR/study_<study>.png for every sweep from DIR/study.csv.
+[[nodiscard]] std::string studyGnuplot(const std::vector<StudyRow>& rows);
+
+/// `sphdemo study accuracy [--quick|--full] [--out DIR] [--threads T] [--no-plots]`; argv[0] is "study".
+int runStudyCommand(int argc, char** argv);
+
+}  // namespace sph::app

@@ -1,0 +1,105 @@
+// The accuracy study, reduced ("tiny": seconds): each sweep's trade goes the expected way. Directions
+// only, never absolute times (those depend on the machine; the README quotes the quick study's).
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "app/study.hpp"
+
+using namespace sph::app;
+using ::testing::HasSubstr;
+
+namespace {
+
+const std::vector<StudyRow>& tinyStudy() {
+    static const std::vector<StudyRow> rows = runAccuracyStudy(studyPlan("tiny"), SPHDEMO_ASSET_DIR);
+    return rows;
+}
+
+std::vector<StudyRow> sweep(const std::string& study) {
+    std::vector<StudyRow> out;
+    for (const StudyRow& r : tinyStudy())
+        if (r.study == study) out.push_back(r);
+    return out;
+}
+
+}  // namespace
+
+TEST(Study, EverySweepRunsAndEveryRowIsFinite) {
+    for (const char* s : {"stiffness", "dt", "spacing", "kernel", "boundary", "surface_step"}) EXPECT_EQ(sweep(s).size(), 2u) << s;
+    for (const StudyRow& r : tinyStudy()) {
+        EXPECT_TRUE(std::isfinite(r.error) && r.error >= 0.0) << r.study << " " << r.value;
+        EXPECT_GT(r.msPerSimS, 0.0) << r.study << " " << r.value;
+        EXPECT_GT(r.particles, 0u);
+        EXPECT_GE(r.threads, 1);
+    }
+}
+
+// B 1e3 -> 1e5 Pa: the bottom compresses ~rho0 g H / (gamma B), 14 % -> 0.14 % here; the adaptive step
+// shrinks with c = sqrt(gamma B / rho0), so the steps (and the time) rise ~10x.
+TEST(Study, StiffnessBuysDensityAccuracyWithSteps) {
+    const auto r = sweep("stiffness");
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_LT(r[1].error, 0.2 * r[0].error) << "error falls as B rises";
+    EXPECT_GT(r[1].steps, 4 * r[0].steps) << "the CFL step shrinks as c rises";
+    EXPECT_GT(r[1].msPerSimS, r[0].msPerSimS) << "cost rises as B rises";
+    EXPECT_NEAR(r[0].error, 100.0 * 1000.0 * 9.81 * 0.1 / (7.0 * 1e3), 0.5 * 14.0) << "about rho0 g H / (gamma B)";
+}
+
+// dt 2e-4 -> 5e-5 s at B = 1e5 (both inside the stability limit): 4x the steps, 4x the time, and no
+// better density.
+TEST(Study, ShorterFixedStepCostsTimeAndBuysNoDensityAccuracy) {
+    const auto r = sweep("dt");
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_GE(r[1].steps, 3.9 * static_cast<double>(r[0].steps)) << "ceil(frame / dt) steps a frame: 334 against 84";
+    EXPECT_GT(r[1].msPerSimS, 1.5 * r[0].msPerSimS) << "cost rises as dt falls";
+    EXPECT_TRUE(r[0].stable && r[1].stable);
+    EXPECT_GT(r[1].error, 0.5 * r[0].error) << "no real gain below the limit";
+}
+
+TEST(Study, FinerSpacingCostsMoreOnTheDamBreak) {
+    const auto r = sweep("spacing");
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_GT(r[1].particles, 2 * r[0].particles);
+    EXPECT_GT(r[1].msPerSimS, r[0].msPerSimS);
+    EXPECT_LT(r[1].error, 25.0) << "the front stays within 25 % of Martin & Moyce";
+}
+
+// Equal h: the Mueller set reaches h, the cubic spline 2h, so it is cheaper and less accurate.
+TEST(Study, MullerAtEqualHIsCheaperAndLessAccurateThanTheCubicSpline) {
+    const auto r = sweep("kernel");
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_EQ(r[0].value, "cubic_spline");
+    EXPECT_LT(r[1].msPerSimS, r[0].msPerSimS);
+    EXPECT_GT(r[1].error, r[0].error);
+}
+
+// Wall particles cost neighbour work and buy the hydrostatic pressure near the walls.
+TEST(Study, WallParticlesBuyPressureAccuracyOverTheClamp) {
+    const auto r = sweep("boundary");
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_EQ(r[0].value, "clamp");
+    EXPECT_LT(r[1].error, r[0].error);
+    EXPECT_GT(r[1].msPerSimS, r[0].msPerSimS);
+}
+
+TEST(Study, FinerSurfaceStepBuysVolumeAccuracyWithTime) {
+    const auto r = sweep("surface_step");
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_LT(r[1].error, r[0].error);
+    EXPECT_GT(r[1].msPerSimS, r[0].msPerSimS);
+}
+
+TEST(Study, CsvHasOneLinePerRunAndTheIssuesColumns) {
+    const std::string csv = studyCsv(tinyStudy());
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), static_cast<long>(tinyStudy().size()) + 1);
+    EXPECT_THAT(csv.substr(0, csv.find('\n')),
+                HasSubstr("study,scene,parameter,value,error_measure,error_pct,wall_ms_per_sim_s,steps,particles,threads"));
+    const std::string summary = studySummary(tinyStudy());
+    EXPECT_THAT(summary, HasSubstr("halving the error costs x"));
+    EXPECT_THAT(studyGnuplot(tinyStudy()), HasSubstr("set output 'study_stiffness.png'"));
+}
