@@ -153,7 +153,7 @@ struct HeadlessGraphics {
         const float left = ui ? (panelRight > 0.0f ? panelRight : panelRightEstimate(fontScale)) : 0.0f;
         drawSnapshot(*renderer, camera, s, view, scene.params.spacing, o.width, o.height, static_cast<int>(left));
         if (ui) {
-            history.push(s);
+            history.push(s, scene.name, 1.0 / o.fps);
             PanelInput in;
             in.snapshot = &s;
             in.history = &history;

@@ -63,7 +63,7 @@ bool has(const std::vector<Effect>& effects, Effect e) {
 
 }  // namespace
 
-void PanelHistory::push(const Snapshot& s) {
+void PanelHistory::push(const Snapshot& s, const std::string& scene, double frameSeconds) {
     const auto add = [](std::vector<float>& v, float x) {
         if (v.size() == kLength) v.erase(v.begin());
         v.push_back(x);
@@ -71,12 +71,136 @@ void PanelHistory::push(const Snapshot& s) {
     if (s.steps == 0) return;  // a republished frame (paused, edited) adds no point in time
     add(densityErr_, static_cast<float>(s.stats.densityErrAvgPct.value_or(0.0)));
     add(msPerStep_, static_cast<float>(s.msPerStep));
+    msPerSimS_ = frameSeconds > 0.0 ? s.msPerStep * s.steps / frameSeconds : 0.0;
+    // The setting this frame ran with: a known one gets the frame, a new one is appended (the oldest
+    // dropped beyond kMaxTried).
+    int k = -1;
+    for (std::size_t i = 0; i < tried_.size(); ++i)
+        if (tried_[i].scene == scene && tried_[i].params == s.params) k = static_cast<int>(i);
+    if (k < 0) {
+        if (tried_.size() == kMaxTried) tried_.erase(tried_.begin());
+        tried_.push_back({scene, s.params});
+        k = static_cast<int>(tried_.size()) - 1;
+    }
+    if (k != current_) haveEnergy0_ = false;
+    current_ = k;
+    TriedSetting& t = tried_[static_cast<std::size_t>(k)];
+    t.errorSum += s.stats.densityErrAvgPct.value_or(0.0);
+    t.costSum += msPerSimS_;
+    ++t.frames;
+    energy_ = s.stats.totalEnergyJ();
+    time_ = s.time_s;
+    if (!haveEnergy0_) {
+        energy0_ = energy_;
+        time0_ = time_;
+        haveEnergy0_ = true;
+    }
 }
 
 void PanelHistory::clear() {
     densityErr_.clear();
     msPerStep_.clear();
+    haveEnergy0_ = false;
 }
+
+std::optional<double> PanelHistory::energyDriftPctPerS() const {
+    if (!haveEnergy0_ || time_ - time0_ < 1e-6 || !(energy0_ > 0.0)) return std::nullopt;
+    return 100.0 * (energy_ - energy0_) / energy0_ / (time_ - time0_);
+}
+
+std::string TriedSetting::label() const {
+    char b[256];
+    std::snprintf(b, sizeof b, "%s: h %.3g mm, B %.3g Pa, mu %.3g Pa s, dt %s %.3g ms, %s, %s walls, spacing %.3g mm", scene.c_str(),
+                  1e3 * params.h, params.B, params.mu, params.adaptiveDt ? "<=" : "=", 1e3 * params.dt,
+                  std::string(kernelName(params.kernel)).c_str(), std::string(boundaryName(params.boundary)).c_str(), 1e3 * params.spacing);
+    return b;
+}
+
+std::string costOfSetting(const SolverParams& p, double frameSeconds) {
+    const DtLimits l = dtLimits(p, p.adaptiveDt ? p.cfl : kCflNumber);
+    const float need = p.adaptiveDt ? std::min(p.dt, l.tightest()) : p.dt;
+    const int perFrame = static_cast<int>(std::ceil(frameSeconds / need - 1e-9));
+    char b[160];
+    if (p.adaptiveDt && l.cfl <= l.viscous && l.cfl < p.dt)
+        std::snprintf(b, sizeof b, "B = %.3g Pa needs dt <= %.3g ms: %d steps per frame", p.B, 1e3 * need, perFrame);
+    else if (p.adaptiveDt && l.viscous < p.dt)
+        std::snprintf(b, sizeof b, "mu = %.3g Pa s needs dt <= %.3g ms: %d steps per frame", p.mu, 1e3 * need, perFrame);
+    else
+        std::snprintf(b, sizeof b, "dt = %.3g ms: %d steps per frame", 1e3 * need, perFrame);
+    return b;
+}
+
+namespace {
+
+/// Log-log scatter of density error against cost for the settings tried; the current one highlighted.
+void drawTradeoffPlot(const PanelHistory& h, float fontScale) {
+    const std::vector<TriedSetting>& t = h.tried();
+    if (t.empty()) return;
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const TriedSetting& s : t) {
+        if (s.frames == 0 || !(s.cost() > 0.0) || !(s.error() > 0.0)) continue;
+        x0 = std::min(x0, std::log10(s.cost()));
+        x1 = std::max(x1, std::log10(s.cost()));
+        y0 = std::min(y0, std::log10(s.error()));
+        y1 = std::max(y1, std::log10(s.error()));
+    }
+    if (x0 > x1 || y0 > y1) return;
+    const auto widen = [](double& a, double& b) {
+        const double pad = std::max(0.25, 0.12 * (b - a));
+        a = std::floor((a - pad) * 2.0) / 2.0;
+        b = std::ceil((b + pad) * 2.0) / 2.0;
+    };
+    widen(x0, x1);
+    widen(y0, y1);
+    ImGui::TextDisabled("density error vs cost, settings tried (%zu)", t.size());
+    const float w = ImGui::GetContentRegionAvail().x, hgt = 130.0f * fontScale;
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("tradeoff", ImVec2(w, hgt));
+    const bool hovered = ImGui::IsItemHovered();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const float left = p0.x + 44.0f * fontScale, right = p0.x + w - 6.0f, top = p0.y + 4.0f, bottom = p0.y + hgt - 16.0f * fontScale;
+    const auto X = [&](double v) { return left + static_cast<float>((std::log10(v) - x0) / (x1 - x0)) * (right - left); };
+    const auto Y = [&](double v) { return bottom - static_cast<float>((std::log10(v) - y0) / (y1 - y0)) * (bottom - top); };
+    dl->AddRectFilled(ImVec2(left, top), ImVec2(right, bottom), IM_COL32(20, 24, 32, 255));
+    const ImU32 grid = IM_COL32(70, 78, 92, 255), text = IM_COL32(150, 160, 175, 255);
+    char b[32];
+    for (double d = std::ceil(x0); d <= x1; d += 1.0) {
+        const float x = X(std::pow(10.0, d));
+        dl->AddLine(ImVec2(x, top), ImVec2(x, bottom), grid);
+        std::snprintf(b, sizeof b, d >= 3 ? "%.0f s" : "%.0f ms", d >= 3 ? std::pow(10.0, d - 3) : std::pow(10.0, d));
+        dl->AddText(ImVec2(x - 10.0f, bottom + 1.0f), text, b);
+    }
+    for (double d = std::ceil(y0); d <= y1; d += 1.0) {
+        const float y = Y(std::pow(10.0, d));
+        dl->AddLine(ImVec2(left, y), ImVec2(right, y), grid);
+        std::snprintf(b, sizeof b, "%g %%", std::pow(10.0, d));
+        dl->AddText(ImVec2(p0.x, y - 7.0f * fontScale), text, b);
+    }
+    dl->AddRect(ImVec2(left, top), ImVec2(right, bottom), grid);
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    int nearest = -1;
+    float best = 1e30f;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const TriedSetting& s = t[i];
+        if (s.frames == 0 || !(s.cost() > 0.0) || !(s.error() > 0.0)) continue;
+        const ImVec2 c(X(s.cost()), Y(s.error()));
+        const bool cur = static_cast<int>(i) == h.current();
+        dl->AddCircleFilled(c, (cur ? 5.0f : 3.5f) * fontScale, cur ? IM_COL32(255, 200, 60, 255) : IM_COL32(90, 160, 230, 220));
+        if (cur) dl->AddCircle(c, 7.5f * fontScale, IM_COL32(255, 200, 60, 160));
+        const float d2 = (c.x - mouse.x) * (c.x - mouse.x) + (c.y - mouse.y) * (c.y - mouse.y);
+        if (d2 < best) {
+            best = d2;
+            nearest = static_cast<int>(i);
+        }
+    }
+    if (hovered && nearest >= 0 && best < 400.0f * fontScale * fontScale) {
+        const TriedSetting& s = t[static_cast<std::size_t>(nearest)];
+        ImGui::SetTooltip("%s\ndensity error %.3g %% avg, %.4g ms of solver per simulated s (%d frames)", s.label().c_str(), s.error(), s.cost(), s.frames);
+    }
+    ImGui::TextDisabled("x: ms of solver per simulated s   y: density error avg");
+}
+
+}  // namespace
 
 float panelRightEstimate(float fontScale) { return 8.0f + kPanelWidth * fontScale; }
 
@@ -190,7 +314,12 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
         const DtLimits lim2 = dtLimits(params, params.cfl);
         const float need = std::min({params.dt, lim2.tightest()});
         const int perFrame = static_cast<int>(std::ceil(in.frameSeconds / need - 1e-9));
-        ImGui::TextDisabled("c = %.3g m/s: dt <= %.3g ms, %d steps/frame at rest", c, 1e3 * need, perFrame);
+        const std::string costLine = costOfSetting(params, in.frameSeconds);
+        if (perFrame > 100)  // more than a frame's worth of solver time on any machine: say it loudly
+            ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f), "%s", costLine.c_str());
+        else
+            ImGui::TextDisabled("%s", costLine.c_str());
+        ImGui::TextDisabled("c = %.3g m/s", c);
         if (s.steps > 0) {
             ImGui::TextDisabled("last frame: %d steps, limit %s, CFL %.2f, %llu retries", s.steps,
                                 std::string(dtLimitName(s.report.limit)).c_str(), s.report.cflNumber,
@@ -201,6 +330,19 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
         const int stepsPerFrame = static_cast<int>(std::ceil(in.frameSeconds / params.dt - 1e-9));
         ImGui::TextDisabled("c = %.3g m/s, c dt/h = %.2f: %d steps/frame", c, c * params.dt / params.h, stepsPerFrame);
         ImGui::TextDisabled("= %.1f ms of solver per frame (%.2f ms/step)", stepsPerFrame * s.msPerStep, s.msPerStep);
+    }
+    // What the setting costs and what it buys, live.
+    if (in.history && s.steps > 0) {
+        const double ms = in.history->msPerSimSecond();
+        ImGui::Text("costs %.3g %s per simulated s, %d steps/frame", ms >= 1000.0 ? ms / 1000.0 : ms, ms >= 1000.0 ? "s" : "ms", s.steps);
+        if (s.stats.densityErrAvgPct) {
+            ImGui::Text("buys density error %.2f %% avg, %.1f %% max", *s.stats.densityErrAvgPct, *s.stats.densityErrMaxPct);
+            if (const std::optional<double> drift = in.history->energyDriftPctPerS())
+                ImGui::Text("     energy drift %+.2f %% per simulated s", *drift);
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("energy: KE + gravity PE + EOS energy, change since this setting started, per simulated second.\n"
+                                  "Viscosity lowers it; a rise means the time step adds energy.");
+        }
     }
 
     ImGui::Text("effects");
@@ -302,6 +444,7 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     };
     plot("density err", in.history->densityErrorPct(), "%");
     plot("ms/step", in.history->msPerStep(), "ms");
+    drawTradeoffPlot(*in.history, ImGui::GetFontSize() / 15.0f);
     ImGui::End();
 }
 

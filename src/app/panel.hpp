@@ -23,18 +23,46 @@ struct ViewSettings {
     SurfaceSettings surface;  ///< enabled follows the mode
 };
 
-/// The last few hundred frames of the panel's plots.
+/// A parameter set the user ran this session, with what it cost and bought (averaged over its frames).
+struct TriedSetting {
+    std::string scene;
+    SolverParams params;
+    double errorSum = 0.0, costSum = 0.0;  ///< density error avg (%) and ms of solver per simulated second
+    int frames = 0;
+    [[nodiscard]] double error() const { return frames ? errorSum / frames : 0.0; }
+    [[nodiscard]] double cost() const { return frames ? costSum / frames : 0.0; }
+    [[nodiscard]] std::string label() const;  ///< "splash: h 32.5 mm, B 2e+04 Pa, ..."
+};
+
+/// The last few hundred frames of the panel's plots, and the settings tried this session.
 class PanelHistory {
 public:
     static constexpr std::size_t kLength = 300;
-    void push(const Snapshot& s);
+    static constexpr std::size_t kMaxTried = 24;
+    /// Adds a simulated frame (republished frames, steps == 0, are ignored). `frameSeconds` turns the
+    /// frame's solver time into ms per simulated second.
+    void push(const Snapshot& s, const std::string& scene = "", double frameSeconds = 1.0 / 60.0);
+    /// Forgets the plots and the energy reference (a reset); the tried settings stay.
     void clear();
     [[nodiscard]] const std::vector<float>& densityErrorPct() const { return densityErr_; }
     [[nodiscard]] const std::vector<float>& msPerStep() const { return msPerStep_; }
+    [[nodiscard]] const std::vector<TriedSetting>& tried() const { return tried_; }
+    [[nodiscard]] int current() const { return current_; }  ///< index into tried(), -1 before the first frame
+    /// Total energy change since the current setting started, % of its energy then per simulated second.
+    [[nodiscard]] std::optional<double> energyDriftPctPerS() const;
+    [[nodiscard]] double msPerSimSecond() const { return msPerSimS_; }
 
 private:
     std::vector<float> densityErr_, msPerStep_;
+    std::vector<TriedSetting> tried_;
+    int current_ = -1;
+    double energy0_ = 0.0, time0_ = 0.0, energy_ = 0.0, time_ = 0.0;
+    bool haveEnergy0_ = false;
+    double msPerSimS_ = 0.0;
 };
+
+/// The panel's cost line for a parameter set: "B = 1e+06 Pa needs dt <= 0.08 ms: 210 steps per frame".
+[[nodiscard]] std::string costOfSetting(const SolverParams& p, double frameSeconds);
 
 /// What the panel shows and does not edit.
 struct PanelInput {

@@ -322,7 +322,7 @@ int runWindow(const Options& o, const Scene& startScene) {
                     d.generation = d.snap.generation;
                     d.history.clear();
                 }
-                d.history.push(d.snap);
+                d.history.push(d.snap, d.scene.name, 1.0 / o.fps);
                 d.surfaceUploadMs = uploadSnapshot(*d.renderer, d.snap, d.view);
                 d.uploadedView = d.view;
             } else if (d.view.positions != d.uploadedView.positions) {
