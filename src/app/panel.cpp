@@ -152,11 +152,12 @@ void drawTradeoffPlot(const PanelHistory& h, float fontScale) {
     };
     widen(x0, x1);
     widen(y0, y1);
-    ImGui::TextDisabled("density error vs cost, settings tried (%zu)", t.size());
-    const float w = ImGui::GetContentRegionAvail().x, hgt = 130.0f * fontScale;
+    ImGui::TextDisabled("error vs cost, %zu setting(s) tried", t.size());
+    const float w = ImGui::GetContentRegionAvail().x, hgt = 84.0f * fontScale;
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("tradeoff", ImVec2(w, hgt));
     const bool hovered = ImGui::IsItemHovered();
+    if (hovered) ImGui::SetTooltip("x: ms of solver per simulated second, y: density error avg (log-log)");
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const float left = p0.x + 44.0f * fontScale, right = p0.x + w - 6.0f, top = p0.y + 4.0f, bottom = p0.y + hgt - 16.0f * fontScale;
     const auto X = [&](double v) { return left + static_cast<float>((std::log10(v) - x0) / (x1 - x0)) * (right - left); };
@@ -168,7 +169,8 @@ void drawTradeoffPlot(const PanelHistory& h, float fontScale) {
         const float x = X(std::pow(10.0, d));
         dl->AddLine(ImVec2(x, top), ImVec2(x, bottom), grid);
         std::snprintf(b, sizeof b, d >= 3 ? "%.0f s" : "%.0f ms", d >= 3 ? std::pow(10.0, d - 3) : std::pow(10.0, d));
-        dl->AddText(ImVec2(x - 10.0f, bottom + 1.0f), text, b);
+        const float tw = ImGui::CalcTextSize(b).x;
+        dl->AddText(ImVec2(std::min(x - 0.5f * tw, right - tw), bottom + 1.0f), text, b);
     }
     for (double d = std::ceil(y0); d <= y1; d += 1.0) {
         const float y = Y(std::pow(10.0, d));
@@ -197,7 +199,6 @@ void drawTradeoffPlot(const PanelHistory& h, float fontScale) {
         const TriedSetting& s = t[static_cast<std::size_t>(nearest)];
         ImGui::SetTooltip("%s\ndensity error %.3g %% avg, %.4g ms of solver per simulated s (%d frames)", s.label().c_str(), s.error(), s.cost(), s.frames);
     }
-    ImGui::TextDisabled("x: ms of solver per simulated s   y: density error avg");
 }
 
 }  // namespace
