@@ -316,10 +316,10 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
         const float need = std::min({params.dt, lim2.tightest()});
         const int perFrame = static_cast<int>(std::ceil(in.frameSeconds / need - 1e-9));
         const std::string costLine = costOfSetting(params, in.frameSeconds);
-        if (perFrame > 100)  // more than a frame's worth of solver time on any machine: say it loudly
-            ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f), "%s", costLine.c_str());
-        else
-            ImGui::TextDisabled("%s", costLine.c_str());
+        // More than a frame's worth of solver time on any machine: say it loudly.
+        ImGui::PushStyleColor(ImGuiCol_Text, perFrame > 100 ? ImVec4(1.0f, 0.7f, 0.3f, 1.0f) : ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+        ImGui::TextWrapped("%s", costLine.c_str());
+        ImGui::PopStyleColor();
         ImGui::TextDisabled("c = %.3g m/s", c);
         if (s.steps > 0) {
             ImGui::TextDisabled("last frame: %d steps, limit %s, CFL %.2f, %llu retries", s.steps,
