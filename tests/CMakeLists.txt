@@ -39,10 +39,18 @@ add_dependencies(render_tests sphdemo)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The app room's pieces in-process (solver thread, panel rules).
-add_executable(app_unit_tests app/sim_runner_test.cpp app/study_test.cpp)
-target_link_libraries(app_unit_tests PRIVATE sphapp GTest::gmock GTest::gtest_main)
+add_executable(app_unit_tests app/sim_runner_test.cpp)
+target_link_libraries(app_unit_tests PRIVATE sphapp GTest::gtest_main)
 target_compile_definitions(app_unit_tests PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
 gtest_discover_tests(app_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The accuracy study's directions: one process for all its cases, so the (11 s) tiny study runs once
+# instead of once per discovered test.
+add_executable(study_tests app/study_test.cpp)
+target_link_libraries(study_tests PRIVATE sphapp GTest::gmock GTest::gtest_main)
+target_compile_definitions(study_tests PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
+add_test(NAME Study.TinyStudyTradesGoTheExpectedWay COMMAND study_tests)
+set_tests_properties(Study.TinyStudyTradesGoTheExpectedWay PROPERTIES TIMEOUT 600)
 
 # The window under Xvfb.
 add_executable(window_tests app/window_test.cpp render/image_support.cpp)

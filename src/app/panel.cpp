@@ -116,18 +116,20 @@ std::string TriedSetting::label() const {
     return b;
 }
 
-std::string costOfSetting(const SolverParams& p, double frameSeconds) {
+SettingCost costOfSetting(const SolverParams& p, double frameSeconds) {
     const DtLimits l = dtLimits(p, p.adaptiveDt ? p.cfl : kCflNumber);
-    const float need = p.adaptiveDt ? std::min(p.dt, l.tightest()) : p.dt;
-    const int perFrame = static_cast<int>(std::ceil(frameSeconds / need - 1e-9));
+    SettingCost c;
+    c.dt = p.adaptiveDt ? std::min(p.dt, l.tightest()) : p.dt;
+    c.stepsPerFrame = static_cast<int>(std::ceil(frameSeconds / c.dt - 1e-9));
     char b[160];
     if (p.adaptiveDt && l.cfl <= l.viscous && l.cfl < p.dt)
-        std::snprintf(b, sizeof b, "B = %.3g Pa needs dt <= %.3g ms: %d steps per frame", p.B, 1e3 * need, perFrame);
+        std::snprintf(b, sizeof b, "B = %.3g Pa needs dt <= %.3g ms: %d steps per frame", p.B, 1e3 * c.dt, c.stepsPerFrame);
     else if (p.adaptiveDt && l.viscous < p.dt)
-        std::snprintf(b, sizeof b, "mu = %.3g Pa s needs dt <= %.3g ms: %d steps per frame", p.mu, 1e3 * need, perFrame);
+        std::snprintf(b, sizeof b, "mu = %.3g Pa s needs dt <= %.3g ms: %d steps per frame", p.mu, 1e3 * c.dt, c.stepsPerFrame);
     else
-        std::snprintf(b, sizeof b, "dt = %.3g ms: %d steps per frame", 1e3 * need, perFrame);
-    return b;
+        std::snprintf(b, sizeof b, "dt = %.3g ms: %d steps per frame", 1e3 * c.dt, c.stepsPerFrame);
+    c.text = b;
+    return c;
 }
 
 namespace {
@@ -312,13 +314,11 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     const float c = soundSpeed(params);
     if (params.adaptiveDt) {
         // What the setting costs: the step the limits allow and the steps a frame needs for it.
-        const DtLimits lim2 = dtLimits(params, params.cfl);
-        const float need = std::min({params.dt, lim2.tightest()});
-        const int perFrame = static_cast<int>(std::ceil(in.frameSeconds / need - 1e-9));
-        const std::string costLine = costOfSetting(params, in.frameSeconds);
+        const SettingCost cost = costOfSetting(params, in.frameSeconds);
+        const int perFrame = cost.stepsPerFrame;
         // More than a frame's worth of solver time on any machine: say it loudly.
         ImGui::PushStyleColor(ImGuiCol_Text, perFrame > 100 ? ImVec4(1.0f, 0.7f, 0.3f, 1.0f) : ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-        ImGui::TextWrapped("%s", costLine.c_str());
+        ImGui::TextWrapped("%s", cost.text.c_str());
         ImGui::PopStyleColor();
         ImGui::TextDisabled("c = %.3g m/s", c);
         if (s.steps > 0) {

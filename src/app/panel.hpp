@@ -61,8 +61,14 @@ private:
     double msPerSimS_ = 0.0;
 };
 
-/// The panel's cost line for a parameter set: "B = 1e+06 Pa needs dt <= 0.08 ms: 210 steps per frame".
-[[nodiscard]] std::string costOfSetting(const SolverParams& p, double frameSeconds);
+/// What a parameter set costs before it runs: the step the limits allow, the steps a frame needs for it
+/// and the panel's line for it, "B = 1e+06 Pa needs dt <= 0.0971 ms: 172 steps per frame".
+struct SettingCost {
+    float dt = 0.0f;  ///< s
+    int stepsPerFrame = 0;
+    std::string text;
+};
+[[nodiscard]] SettingCost costOfSetting(const SolverParams& p, double frameSeconds);
 
 /// What the panel shows and does not edit.
 struct PanelInput {

@@ -109,14 +109,13 @@ TankResult runTank(const StudyPlan& plan, const fs::path& assets, const std::vec
     return r;
 }
 
-StudyRow tankRow(const std::string& study, const std::string& parameter, const std::string& value, double x,
-                 const TankResult& t, bool pressureError) {
+StudyRow tankRow(const std::string& study, const std::string& parameter, const std::string& value, const TankResult& t,
+                 bool pressureError) {
     StudyRow row;
     row.study = study;
     row.scene = "hydrostatic (narrowed tank)";
     row.parameter = parameter;
     row.value = value;
-    row.x = x;
     row.errorName = pressureError ? "pressure error" : "bottom density error";
     row.error = pressureError ? t.pressureErrPct : t.bottomErrPct;
     row.msPerSimS = t.msPerSimS;
@@ -192,18 +191,18 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
     // Stiffness with the step it implies: B buys density accuracy (compression ~ rho0 g H / (gamma B)),
     // the CFL limit lambda h / c with c = sqrt(gamma B / rho0) charges for it.
     for (double B : plan.stiffness)
-        add(tankRow("stiffness", "solver.B", num(B), B, runTank(plan, assets, {"B=" + num(B), "dt=0.01", "solver.adaptive_dt=true"}), false));
+        add(tankRow("stiffness", "solver.B", num(B), runTank(plan, assets, {"B=" + num(B), "dt=0.01", "solver.adaptive_dt=true"}), false));
     // Fixed dt at the scene's B: below the stability limit a shorter step buys nothing.
     for (double dt : plan.dts)
-        add(tankRow("dt", "solver.dt", num(dt), dt, runTank(plan, assets, {"dt=" + num(dt), "solver.adaptive_dt=false"}), false));
+        add(tankRow("dt", "solver.dt", num(dt), runTank(plan, assets, {"dt=" + num(dt), "solver.adaptive_dt=false"}), false));
     // Kernel at equal h (the Mueller set reaches h, the cubic spline 2h: an eighth of the neighbours).
     if (plan.kernels)
         for (const char* k : {"cubic_spline", "muller"})
-            add(tankRow("kernel", "solver.kernel", k, k[0] == 'c' ? 0.0 : 1.0, runTank(plan, assets, {std::string("kernel=") + k}), true));
+            add(tankRow("kernel", "solver.kernel", k, runTank(plan, assets, {std::string("kernel=") + k}), true));
     // Boundary: the lecture's clamp against wall particles (Akinci mass + Adami pressure).
     if (plan.boundaries)
         for (const char* b : {"clamp", "particles"})
-            add(tankRow("boundary", "boundary.method", b, b[0] == 'c' ? 0.0 : 1.0, runTank(plan, assets, {std::string("boundary=") + b}), true));
+            add(tankRow("boundary", "boundary.method", b, runTank(plan, assets, {std::string("boundary=") + b}), true));
     // Resolution on the dam break against Martin & Moyce.
     if (!plan.spacings.empty()) {
         const std::vector<SurgePoint> measured = readSurgeFront(assets / "reference" / "martin_moyce_1952_surge_front.csv");
@@ -218,7 +217,6 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
             row.scene = "dam_break";
             row.parameter = "particles.spacing";
             row.value = num(sp);
-            row.x = sp;
             row.errorName = "surge-front error";
             row.error = 100.0 * c.rmsRelError;
             row.msPerSimS = s.time() > 0.0 ? ms / s.time() : 0.0;
@@ -253,7 +251,6 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
             row.scene = "lattice ball, R = " + num(plan.ballRadiusM) + " m";
             row.parameter = "surface step / h";
             row.value = num(f);
-            row.x = f;
             row.errorName = "volume error";
             row.error = 100.0 * std::abs(enclosedVolume(mesh) / exact - 1.0);
             row.msPerSimS = 60.0 * ms[ms.size() / 2];
@@ -452,22 +449,19 @@ int runStudyCommand(int argc, char** argv) {
         std::cerr << "sphdemo study: " << e.what() << "\n";
         return 1;
     }
-    const std::string csv = studyCsv(rows), summary = studySummary(rows);
-    for (const auto& [name, text] : {std::pair{"study.csv", &csv}, std::pair{"summary.txt", &summary}}) {
-        if (const std::string err = writeFileAtomically(dir / name, [&](std::FILE* f) { return std::fwrite(text->data(), 1, text->size(), f) == text->size(); });
-            !err.empty()) {
+    const std::string summary = studySummary(rows);
+    std::vector<std::pair<std::string, std::string>> files = {{"study.csv", studyCsv(rows)}, {"summary.txt", summary}};
+    if (!noPlots) files.emplace_back("study.gp", studyGnuplot(rows));
+    for (const auto& [name, text] : files) {
+        const std::string err =
+            writeFileAtomically(dir / name, [&](std::FILE* f) { return std::fwrite(text.data(), 1, text.size(), f) == text.size(); });
+        if (!err.empty()) {
             std::cerr << "sphdemo study: " << err << "\n";
             return 1;
         }
     }
     std::cout << "\n" << summary;
     if (!noPlots) {
-        const std::string gp = studyGnuplot(rows);
-        if (const std::string err = writeFileAtomically(dir / "study.gp", [&](std::FILE* f) { return std::fwrite(gp.data(), 1, gp.size(), f) == gp.size(); });
-            !err.empty()) {
-            std::cerr << "sphdemo study: " << err << "\n";
-            return 1;
-        }
         const std::string cmd = "cd '" + fs::absolute(dir).string() + "' && gnuplot study.gp 2>&1";
         if (std::system(cmd.c_str()) != 0) {
             std::cerr << "sphdemo study: gnuplot failed on " << (dir / "study.gp").string() << " (study.csv and summary.txt are written)\n";

@@ -17,7 +17,6 @@ struct StudyRow {
     std::string scene;       ///< the reference scene (and how it was narrowed)
     std::string parameter;   ///< the knob swept: solver.B, solver.dt, ...
     std::string value;       ///< its value in this run, as text ("1e+05", "muller", ...)
-    double x = 0.0;          ///< the value as a number where it is one (the plot's label order)
     std::string errorName;   ///< what `error` measures
     double error = 0.0;      ///< percent
     double msPerSimS = 0.0;  ///< wall ms per simulated second (surface: per second of frames at 60 fps)

@@ -7,20 +7,6 @@
 
 namespace sph {
 
-double eosInternalEnergy(const SolverParams& p, double x, double cap) {
-    const auto u = [&](double y) {  // int_1^y p(z) / z^2 dz * B / rho0 for the uncapped EOS
-        if (p.eos == Eos::Tait) {
-            const double g = p.gamma;
-            const double powTerm = g == 1.0 ? std::log(y) : (std::pow(y, g - 1.0) - 1.0) / (g - 1.0);
-            return p.B / p.rho0 * (powTerm + 1.0 / y - 1.0);
-        }
-        return p.B / p.rho0 * (std::log(y) + 1.0 / y - 1.0);
-    };
-    if (x < 1.0) return p.clampNegativePressure ? 0.0 : u(x);
-    if (x <= cap) return u(x);
-    return u(cap) + eosPressure(p, static_cast<float>(cap)) / p.rho0 * (1.0 / cap - 1.0 / x);
-}
-
 FrameStats measure(const Solver& solver) {
     const ParticleState& s = solver.state();
     FrameStats f;

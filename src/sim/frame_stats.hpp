@@ -22,9 +22,6 @@ struct FrameStats {
     [[nodiscard]] double totalEnergyJ() const { return kineticEnergyJ + potentialEnergyJ + internalEnergyJ; }
 };
 
-/// Internal energy per unit mass the EOS stores at density ratio x = rho / rho0 (capped and clamped as
-/// the solver's EOS is), J/kg.
-[[nodiscard]] double eosInternalEnergy(const SolverParams& p, double x, double capRatio);
 
 /// Measures the solver's current state. Serial, in double, in a fixed order: reproducible.
 /// Density figures are absent when no stage computes density (e.g. a gravity-only scene).

@@ -25,21 +25,33 @@ float eosPressure(const SolverParams& p, float x) {
     return p.eos == Eos::Tait ? p.B * (std::pow(x, p.gamma) - 1.0f) : p.B * (x - 1.0f);
 }
 
+float eosDensityRatio(const SolverParams& p, float pressure) {
+    return p.eos == Eos::Tait ? std::pow(pressure / p.B + 1.0f, 1.0f / p.gamma) : pressure / p.B + 1.0f;
+}
+
 float eosCapRatio(const SolverParams& p, float heightM) {
     const float hydro = 2.0f * p.rho0 * glm::length(p.gravity) * heightM;
     if (!(p.B > 0.0f) || eosPressure(p, kMaxEosCompression) >= hydro) return kMaxEosCompression;
-    return p.eos == Eos::Tait ? std::pow(hydro / p.B + 1.0f, 1.0f / p.gamma) : hydro / p.B + 1.0f;
+    return eosDensityRatio(p, hydro);
+}
+
+double eosInternalEnergy(const SolverParams& p, double x, double cap) {
+    const auto u = [&](double y) {  // int_1^y p(z) / z^2 dz / rho0 for the uncapped EOS, closed form
+        if (p.eos == Eos::Tait) {
+            const double g = p.gamma;
+            const double powTerm = g == 1.0 ? std::log(y) : (std::pow(y, g - 1.0) - 1.0) / (g - 1.0);
+            return p.B / p.rho0 * (powTerm + 1.0 / y - 1.0);
+        }
+        return p.B / p.rho0 * (std::log(y) + 1.0 / y - 1.0);
+    };
+    if (x < 1.0) return p.clampNegativePressure ? 0.0 : u(x);
+    if (x <= cap) return u(x);
+    return u(cap) + eosPressure(p, static_cast<float>(cap)) / p.rho0 * (1.0 / cap - 1.0 / x);
 }
 
 double eosCapEnergy(const SolverParams& p, float heightM) {
-    const double cap = eosCapRatio(p, heightM);
-    const int n = 4096;  // midpoint rule on [1, cap] (the integrand is smooth), then the flat tail exactly
-    double u = 0.0;
-    for (int k = 0; k < n; ++k) {
-        const double x = 1.0 + (cap - 1.0) * (k + 0.5) / n;
-        u += eosPressure(p, static_cast<float>(x)) / (x * x) * (cap - 1.0) / n;
-    }
-    return (u + eosPressure(p, static_cast<float>(cap)) / cap) / p.rho0;
+    const double cap = eosCapRatio(p, heightM);  // u(cap) plus the flat-pressure tail to x -> infinity
+    return eosInternalEnergy(p, cap, cap) + eosPressure(p, static_cast<float>(cap)) / (p.rho0 * cap);
 }
 
 DtLimits dtLimits(const SolverParams& p, float lambda) {
@@ -313,7 +325,7 @@ std::string_view dtLimitName(DtLimit l) {
 float Solver::speedBound() const {
     const float H = domain_.max.z - domain_.min.z;
     // Falling the domain's height, twice over, plus the start, a pressure wave's push (~ c) and the
-    // speed the largest pressure the EOS allows can give, sqrt(2 p(1.5 rho0) / rho0).
+    // speed the largest pressure the EOS allows can give, sqrt(2 p(cap) / rho0).
     const SolverParams& p = params_;
     const float pmax = eosPressure(p, eosCapRatio(p, H));
     return 2.0f * (std::sqrt(2.0f * glm::length(p.gravity) * H) + initialMaxSpeed_ + std::sqrt(2.0f * pmax / p.rho0)) + soundSpeed(p) + 1.0f;
@@ -627,7 +639,7 @@ void Solver::wallPressure(const K& k) {
             sh += d.z;
         }
         const float pb = sw > 0.0f ? std::max((sp + sh) / sw, 0.0f) : 0.0f;
-        const float rhob = p.eos == Eos::Tait ? p.rho0 * std::pow(pb / p.B + 1.0f, 1.0f / p.gamma) : p.rho0 * (1.0f + pb / p.B);
+        const float rhob = p.rho0 * eosDensityRatio(p, pb);
         wallP_[b] = pb;
         wallQ_[b] = pb / (rhob * rhob);
     }

@@ -78,6 +78,10 @@ inline constexpr float kCflNumber = 0.4f;  ///< lambda of the panel's stability 
 /// once. Above the cap the fluid's stored energy per unit mass is bounded (see eosCapEnergy).
 inline constexpr float kMaxEosCompression = 1.5f;
 [[nodiscard]] float eosPressure(const SolverParams& p, float densityRatio);  ///< Pa, no cap, no clamp
+[[nodiscard]] float eosDensityRatio(const SolverParams& p, float pressure);  ///< its inverse, rho / rho0
+/// Internal energy per unit mass the EOS stores at density ratio x = rho / rho0, int_rho0^rho p / rho^2,
+/// capped at capRatio and with negative pressure clamped as the solver's EOS is, J/kg (closed form).
+[[nodiscard]] double eosInternalEnergy(const SolverParams& p, double x, double capRatio);
 /// The cap as a density ratio for a domain of height `heightM`.
 [[nodiscard]] float eosCapRatio(const SolverParams& p, float heightM);
 /// int_rho0^inf p_capped(rho) / rho^2 drho, J/kg: the most energy per unit mass compression can store.
