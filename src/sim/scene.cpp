@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -440,10 +441,36 @@ std::string Scene::setupWarning() const {
                         if (!domain.contains(b.min + s * (glm::vec3(i, j, k) + 0.5f))) ++outsideCount;
         }
     }
-    if (outsideCount == 0) return "";
-    return std::to_string(outsideCount) + " of " + std::to_string(all) + " fluid particles lie outside the domain " + fmt(domain.min) +
-           " .. " + fmt(domain.max) + (outside == OutsidePolicy::Drop ? ": dropped" : ": moved onto its walls") +
-           " (particles.outside)";
+    std::string warning;
+    if (outsideCount > 0)
+        warning = std::to_string(outsideCount) + " of " + std::to_string(all) + " fluid particles lie outside the domain " + fmt(domain.min) +
+                  " .. " + fmt(domain.max) + (outside == OutsidePolicy::Drop ? ": dropped" : ": moved onto its walls") +
+                  " (particles.outside)";
+    // A fixed step beyond the explicit scheme's limits is the user's choice, but not a silent one: the
+    // guard then only keeps the run finite and bounded (it halves the steps that fail), not accurate.
+    if (!params.adaptiveDt) {
+        const auto has = [&](Effect e) { return std::find(effects.begin(), effects.end(), e) != effects.end(); };
+        const DtLimits l = dtLimits(params, kCflNumber);
+        float limit = std::numeric_limits<float>::infinity();
+        const char* which = "";
+        if (has(Effect::Pressure) && l.cfl < limit) {
+            limit = l.cfl;
+            which = "acoustic limit 0.4 h / c";
+        }
+        if (has(Effect::Viscosity) && l.viscous < limit) {
+            limit = l.viscous;
+            which = "viscous limit 0.125 h^2 rho0 / mu";
+        }
+        if (params.dt > limit) {
+            char b[320];
+            std::snprintf(b, sizeof b,
+                          "solver.dt = %g ms with solver.adaptive_dt = false is %.3g times the %s = %.3g ms: the blow-up guard "
+                          "will cut steps and the flow will not be accurate; set solver.adaptive_dt = true or solver.dt <= %.3g (s)",
+                          1e3 * params.dt, params.dt / limit, which, 1e3 * limit, limit);
+            warning += (warning.empty() ? "" : "; ") + std::string(b);
+        }
+    }
+    return warning;
 }
 
 SolverSetup Scene::setup() const {

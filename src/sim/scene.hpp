@@ -58,7 +58,8 @@ struct Scene {
 
     /// Lattice points of the blocks (before dropping any outside the domain).
     [[nodiscard]] std::size_t particleCount() const;
-    /// Why setup() dropped or moved particles ("" if it did not): the app prints it as a warning.
+    /// What the user should know before the run ("" if nothing): why setup() dropped or moved particles,
+    /// and a fixed dt (solver.adaptive_dt = false) beyond the stability limits. The app prints it.
     [[nodiscard]] std::string setupWarning() const;
     /// The solver's initial state: every block's lattice, in block order.
     [[nodiscard]] SolverSetup setup() const;

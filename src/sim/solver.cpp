@@ -276,6 +276,7 @@ void Solver::setEffects(std::vector<Effect> effects) {
 bool Solver::has(Effect e) const { return std::find(effects_.begin(), effects_.end(), e) != effects_.end(); }
 
 void Solver::configureGeometry() {
+    derivedFresh_ = false;
     support_ = kernelSupport(params_.kernel, params_.h);
     particleMass_ = static_cast<float>(params_.rho0 / latticeKernelSum(params_.kernel, params_.h, params_.spacing));
     state_.mass.assign(state_.size(), particleMass_);
@@ -298,8 +299,10 @@ void Solver::setParams(const SolverParams& p) {
     const bool geometry = p.h != params_.h || p.kernel != params_.kernel || p.boundary != params_.boundary ||
                           p.boundaryLayers != params_.boundaryLayers || p.rho0 != params_.rho0;
     const float spacing = params_.spacing;
-    params_ = p;
-    params_.spacing = spacing;
+    SolverParams next = p;
+    next.spacing = spacing;
+    if (!(next == params_)) derivedFresh_ = false;  // the EOS (B, gamma, rho0) or the cap may have changed
+    params_ = next;
     guardScale_ = 1.0f;  // new settings: the guard's earlier cut no longer applies
     goodInARow_ = 0;
     if (geometry) configureGeometry();
@@ -390,6 +393,38 @@ void Solver::restoreState() {
     state_.position.assign(savedPosition_.begin(), savedPosition_.end());
     state_.velocity.assign(savedVelocity_.begin(), savedVelocity_.end());
     state_.id.assign(savedId_.begin(), savedId_.end());
+    derivedFresh_ = false;
+}
+
+float Solver::densityBound(float before) const {
+    const float cap = eosCapRatio(params_, domain_.max.z - domain_.min.z) * params_.rho0;
+    return (1.0f + kDensityJump) * std::max(cap, before);
+}
+
+std::string Solver::checkDensity(float before) const {
+    if (!runs(Stage::Density) || state_.size() == 0) return "";
+    char b[200];
+    if (!(minDensity_ > 0.0f) || !std::isfinite(maxDensity_)) return "a density became non-finite or non-positive";
+    const float bound = densityBound(before);
+    if (maxDensity_ > bound) {
+        std::snprintf(b, sizeof b, "a density reached %.4g kg/m^3 (%.3g rho0) in one step, above the bound of %.4g kg/m^3",
+                      maxDensity_, maxDensity_ / params_.rho0, bound);
+        return b;
+    }
+    return "";
+}
+
+void Solver::refreshDensity() {
+    if (derivedFresh_ || !runs(Stage::Density)) return;
+    {
+        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Neighbors)]);
+        sortByCell();
+    }
+    {
+        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Density)]);
+        withKernel(params_.kernel, params_.h, [&](const auto& k) { densityPass(k); });
+    }
+    derivedFresh_ = true;
 }
 
 int Solver::advance(double seconds) {
@@ -438,14 +473,22 @@ int Solver::advance(double seconds) {
             integrate(dt);
         }
         float vmax2 = 0.0f;  // of the new state: for the report's CFL number
-        const std::string bad = checkHealth(vmax2);
+        const float densityBefore = maxDensity_;
+        std::string bad = checkHealth(vmax2);
         if (bad.empty()) {
-            ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Boundary)]);
-            clampToDomain();
+            {
+                ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Boundary)]);
+                clampToDomain();
+            }
+            derivedFresh_ = false;
+            // The new state's neighbours and density: checked here, used by the next step's forces.
+            refreshDensity();
+            bad = checkDensity(densityBefore);
+        }
+        if (bad.empty()) {
             ++steps_;
             ++timedSteps_;
-        }
-        if (!bad.empty()) {
+        } else {
             restoreState();
             ++retries_;
             ++report_.retries;
@@ -491,13 +534,12 @@ void Solver::step(float dt) {
 }
 
 void Solver::computeForces() {
+    refreshDensity();
     std::fill(state_.acceleration.begin(), state_.acceleration.end(), glm::vec3(0.0f));
     for (Stage s : stages_) {
-        if (s == Stage::Integrate || s == Stage::Boundary) continue;
+        if (s == Stage::Integrate || s == Stage::Boundary || s == Stage::Neighbors || s == Stage::Density) continue;
         ScopedTimer timer(stageMs_[static_cast<std::size_t>(s)]);
         switch (s) {
-            case Stage::Neighbors: sortByCell(); break;
-            case Stage::Density: withKernel(params_.kernel, params_.h, [&](const auto& k) { densityPass(k); }); break;
             case Stage::Pressure: withKernel(params_.kernel, params_.h, [&](const auto& k) { pressurePass(k); }); break;
             case Stage::Viscosity: withKernel(params_.kernel, params_.h, [&](const auto& k) { viscosityPass(k); }); break;
             case Stage::Gravity: {
@@ -519,6 +561,7 @@ void Solver::finishStep(float dt) {
         ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Boundary)]);
         clampToDomain();
     }
+    derivedFresh_ = false;
     ++steps_;
     ++timedSteps_;
 }
@@ -530,8 +573,10 @@ void Solver::runStages(float dt) {
 
 void Solver::prime() {
     if (!runs(Stage::Density)) return;
+    if (derivedFresh_) return;
     sortByCell();
     withKernel(params_.kernel, params_.h, [&](const auto& k) { densityPass(k); });
+    derivedFresh_ = true;
 }
 
 void Solver::sortByCell() {
@@ -539,6 +584,7 @@ void Solver::sortByCell() {
     const auto& order = grid_.order();
     permute(state_.position, order, scratchV_);
     permute(state_.velocity, order, scratchV_);
+    permute(state_.acceleration, order, scratchV_);
     permute(state_.mass, order, scratchF_);
     permute(state_.id, order, scratchU32_);
     fluidRanges_.buildSelf(grid_, support_);
@@ -549,8 +595,6 @@ void Solver::sortByCell() {
             wallFluidRanges_.buildCross(grid_, boundary_->grid.sortedX().data(), boundary_->grid.sortedY().data(),
                                         boundary_->grid.sortedZ().data(), boundary_->position.size(), support_);
     }
-
-    // density, pressure and accelerations are recomputed after the sort within this step
 }
 
 // The neighbour loops below run over the nine contiguous candidate ranges of a particle's 3x3x3 cell
@@ -575,7 +619,8 @@ void Solver::densityPass(const K& k) {
     const bool visc = runs(Stage::Viscosity);
     const SolverParams p = params_;
     const float cap = eosCapRatio(p, domain_.max.z - domain_.min.z);
-#pragma omp parallel for schedule(static)
+    float rmax = 0.0f, rmin = std::numeric_limits<float>::infinity();
+#pragma omp parallel for schedule(static) reduction(max : rmax) reduction(min : rmin)
     for (std::size_t i = 0; i < n; ++i) {
         const float xi = px[i], yi = py[i], zi = pz[i];
         float rho = 0.0f;
@@ -594,6 +639,9 @@ void Solver::densityPass(const K& k) {
             }
         }
         state_.density[i] = rho;
+        // NaN fails both comparisons: make it show as a non-positive minimum
+        rmax = std::max(rmax, rho);
+        rmin = rho > 0.0f ? std::min(rmin, rho) : -1.0f;
         state_.neighbors[i] = static_cast<std::uint16_t>(std::clamp(count - 1, 0, 65535));
         if (eos) {
             float pr = eosPressure(p, std::min(rho / p.rho0, cap));
@@ -603,6 +651,8 @@ void Solver::densityPass(const K& k) {
         }
         if (visc) volume_[i] = m[i] / rho;
     }
+    maxDensity_ = rmax;
+    minDensity_ = n ? rmin : 0.0f;
 }
 
 template <class K>

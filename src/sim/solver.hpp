@@ -10,6 +10,9 @@
 //   gravity    a_i += g,
 //   integrate  symplectic Euler: v += a dt, then x += v dt,
 //   boundary   clamp into the domain box (the lecture's), the last line of defence with wall particles.
+// Inside advance() the neighbour sort and density of a step's new state are computed right after its
+// clamp, checked by the blow-up guard, and reused as the next step's first two stages (each is done
+// once per state; setParams, setEffects and a roll-back make them stale).
 // A stage's arrays are allocated only when the stage is in the list. Each particle's sums are taken by
 // one thread over a fixed neighbour order, so results are bit-identical for any thread count.
 
@@ -74,8 +77,8 @@ public:
     /// Advances exactly `seconds` of simulated time. With a fixed dt: the fewest equal steps no longer
     /// than params().dt. With params().adaptiveDt: each step takes dt = min(dt, lambda h / (c + v_max),
     /// 0.125 h^2 / nu, 0.25 sqrt(h / |a|_max)) (Monaghan 1992; Morris et al. 1997), the steps sized so
-    /// the frame ends exactly. Either way a step that leaves a non-finite value or a particle faster than
-    /// speedBound() is rolled back and retried with half the dt; after
+    /// the frame ends exactly. Either way a step that leaves a non-finite value, a particle faster than
+    /// speedBound() or a density outside densityBound() is rolled back and retried with half the dt; after
     /// params().maxRetries halvings in a row the solver stops (failed() and failure() say why) at the last good
     /// state. Returns the number of steps taken.
     int advance(double seconds);
@@ -91,6 +94,15 @@ public:
     /// Speed above which a step counts as blown up, m/s: 2 (sqrt(2 |g| H) + the fastest start +
     /// sqrt(2 p_max / rho0)) + c + 1, p_max the EOS pressure at its compression cap (eosCapRatio).
     [[nodiscard]] float speedBound() const;
+    /// Largest density, kg/m^3, a step may leave when the densest particle before it had `before`:
+    /// (1 + kDensityJump) max(eosCapRatio rho0, before). Fluid may go past the EOS cap (where the pressure
+    /// stops growing) only gradually; a step that squeezes it further at once (fluid run into fluid or
+    /// into a wall by a too-long step) is retried. The lower side needs no bound: every density includes
+    /// the particle's own m W(0) > 0, so only a non-finite or non-positive one fails.
+    [[nodiscard]] float densityBound(float before) const;
+    static constexpr float kDensityJump = 0.25f;
+    /// The densest fluid particle of the current state, kg/m^3 (0 without the density stage).
+    [[nodiscard]] float maxDensity() const { return maxDensity_; }
     /// One step of length dt (seconds).
     void step(float dt);
     /// Computes density and pressure of the current positions without moving anything (for the
@@ -139,6 +151,12 @@ private:
     [[nodiscard]] float adaptiveDt(DtLimit& limit) const;
     /// Checks the state after a step; "" if healthy, else why not. Sets vmax2 to the largest |v|^2.
     [[nodiscard]] std::string checkHealth(float& vmax2) const;
+    /// Sorts by cell and computes density (and the EOS) of the current positions, unless already done
+    /// for them (derivedFresh_): a step's new state is sorted and weighed once, checked by the guard
+    /// and reused by the next step's forces.
+    void refreshDensity();
+    /// "" if the densities of the new state are within densityBound(before), else why not.
+    [[nodiscard]] std::string checkDensity(float before) const;
     void saveState();
     void restoreState();
     void configureGeometry();
@@ -176,6 +194,8 @@ private:
     std::string failure_;
     std::uint64_t retries_ = 0;
     float initialMaxSpeed_ = 0.0f;
+    bool derivedFresh_ = false;  // neighbour order, density and EOS are those of the current positions
+    float maxDensity_ = 0.0f, minDensity_ = 0.0f;  // of the current state, with the density stage
     float guardScale_ = 1.0f;  // dt factor after the guard's halvings; doubles after kRecoverAfter good steps
     int goodInARow_ = 0;
     // the state before the current step, for the blow-up guard's roll-back

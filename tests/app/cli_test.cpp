@@ -327,12 +327,15 @@ TEST(Cli, PointsRenderingNeverComputesTheSurface) {
 TEST(Cli, ABlowUpTheGuardCannotStopExitsThreeWithTheReason) {
     const fs::path dir = tempDir("blowup");
     // mu = 1e4 Pa s with a fixed 16.7 ms step (2,000 times the viscous limit) and no retries allowed:
-    // the explicit viscosity diverges in frame 3 and the guard has to give up there.
+    // in frame 2 a step squeezes the block against the walls to 5 rho0 at once (the density criterion)
+    // and the guard has to give up there.
     const Result r = run("--headless " + std::string(SPHDEMO_ASSET_DIR) +
                          "/scenes/hard/corner_crash.toml --frames 5 --set mu=10000 --set solver.adaptive_dt=false --set dt=0.05"
                          " --set solver.max_retries=0 --out " + dir.string());
     EXPECT_EQ(r.code, 3) << r.output;
-    EXPECT_THAT(r.output, HasSubstr("the simulation blew up in frame 3"));
+    EXPECT_THAT(r.output, HasSubstr("the simulation blew up in frame 2"));
+    EXPECT_THAT(r.output, HasSubstr("a density reached"));
+    EXPECT_THAT(r.output, HasSubstr("above the bound of 1875 kg/m^3"));
     EXPECT_THAT(r.output, HasSubstr("solver.max_retries = 0: no retry"));
     EXPECT_THAT(r.output, HasSubstr("adaptive_dt"));
     const std::string csv = slurp(dir / "stats.csv");
@@ -375,7 +378,7 @@ TEST(Cli, TinyStudyWritesCsvSummaryAndPlots) {
     const Result r = run("study accuracy --tiny --out " + dir.string());
     ASSERT_EQ(r.code, 0) << r.output;
     const std::string csv = slurp(dir / "study.csv");
-    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13) << "header + 12 runs";
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 14) << "header + 13 runs";
     EXPECT_THAT(slurp(dir / "summary.txt"), HasSubstr("halving the error costs"));
     for (const char* png : {"study.png", "study_stiffness.png", "study_dt.png", "study_spacing.png", "study_kernel.png",
                             "study_boundary.png", "study_surface_step.png"}) {

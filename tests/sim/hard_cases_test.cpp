@@ -61,9 +61,15 @@ TEST(HardCases, StiffLectureWithHugeRequestedDtRunsAtTheCflLimit) {
     EXPECT_EQ(s.retryCount(), 0u);
 }
 
-// The same with the adaptive step switched off: the guard has to halve the steps that blow up.
+// The same with the adaptive step switched off: the guard has to halve the steps that blow up, and
+// the scene says before the run that its dt is beyond the limit.
 TEST(HardCases, StiffLectureWithFixedHugeDtIsCaughtByTheGuard) {
-    Solver s(hardScene("lecture_stiff", {"solver.adaptive_dt=false"}).setup());
+    const Scene scene = hardScene("lecture_stiff", {"solver.adaptive_dt=false"});
+    EXPECT_NE(scene.setupWarning().find("solver.dt = 10 ms with solver.adaptive_dt = false is 12 times the acoustic limit 0.4 h / c"
+                                        " = 0.832 ms"), std::string::npos) << scene.setupWarning();
+    EXPECT_EQ(hardScene("lecture_stiff").setupWarning(), "") << "adaptive: the limit is taken care of";
+    EXPECT_EQ(hardScene("lecture_stiff", {"solver.adaptive_dt=false", "dt=0.0008"}).setupWarning(), "");
+    Solver s(scene.setup());
     const Outcome o = run(s, 60);
     EXPECT_TRUE(o.finite);
     EXPECT_TRUE(o.inside);
@@ -188,6 +194,33 @@ TEST(HardCases, CornerCrashAtFiveMetresPerSecondSplashesWithoutBlowingUp) {
     EXPECT_LT(o.maxSpeed, 2.5 * (v0 + fallSpeed(s)));
     EXPECT_LE(o.maxDensityRatio, eosCapRatio(s.params(), 0.4f));
     EXPECT_EQ(s.retryCount(), 0u);
+}
+
+// The guard's density criterion. Tar (mu = 1e4 Pa s) thrown into the corner with a fixed 50 ms step
+// (2,000 times the viscous limit): in frame 2 a step would squeeze the block against the walls to
+// 5.1 rho0 at once, faster than the speed check sees anything wrong. Such a step is rolled back and
+// retried shorter, so no frame ever shows fluid denser than the bound (1 + 0.25) x 1.5 rho0; the
+// solver's maxDensity() is the densest particle of the state it hands out.
+TEST(HardCases, AStepThatSqueezesTheFluidAtOnceIsRetried) {
+    Solver s(hardScene("corner_crash", {"mu=10000", "solver.adaptive_dt=false", "dt=0.05"}).setup());
+    const float rho0 = s.params().rho0;
+    const float cap = eosCapRatio(s.params(), 0.4f);
+    EXPECT_FLOAT_EQ(s.densityBound(0.0f), (1.0f + Solver::kDensityJump) * cap * rho0);
+    EXPECT_FLOAT_EQ(s.densityBound(4.0f * rho0), (1.0f + Solver::kDensityJump) * 4.0f * rho0) << "past the cap: relative";
+    double worst = 0.0;
+    for (int f = 1; f <= 3; ++f) {
+        const Outcome o = run(s, 1);
+        ASSERT_FALSE(s.failed()) << s.failure();
+        EXPECT_TRUE(o.finite && o.inside) << "frame " << f;
+        float densest = 0.0f;
+        for (float r : s.state().density) densest = std::max(densest, r);
+        EXPECT_EQ(s.maxDensity(), densest) << "frame " << f;
+        worst = std::max(worst, o.maxDensityRatio);
+    }
+    std::printf("squeeze: densest %.3g rho0 over 3 frames (bound %.3g), %llu retries\n", worst,
+                (1.0 + Solver::kDensityJump) * cap, static_cast<unsigned long long>(s.retryCount()));
+    EXPECT_LE(worst, (1.0 + Solver::kDensityJump) * cap);
+    EXPECT_GT(s.retryCount(), 0u);
 }
 
 // 20,000 steps of the (narrowed) hydrostatic tank: the start-up sloshing decays and stays down -- fluid
