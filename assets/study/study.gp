@@ -18,8 +18,8 @@ set terminal pngcairo noenhanced size 640,420 font 'DejaVu Sans,10'
 set output 'study_dt.png'
 set title 'Fixed dt at B = 1e5 Pa (labels: s; x = unstable)'
 set ylabel 'bottom density error (%)'
-unset logscale y
-set yrange [0:*]
+set logscale y
+set yrange [*:*]
 plot 'study.csv' every ::1 using (strcol(1) eq 'dt' ? $7 : 1/0):6 with linespoints ls 1, '' every ::1 using (strcol(1) eq 'dt' ? $7 : 1/0):6:4 with labels offset char 1,1 font ',9', '' every ::1 using (strcol(1) eq 'dt' && $11 == 0 ? $7 : 1/0):6 with points ls 2
 unset output
 set terminal pngcairo noenhanced size 640,420 font 'DejaVu Sans,10'
@@ -64,8 +64,8 @@ set yrange [*:*]
 plot 'study.csv' every ::1 using (strcol(1) eq 'stiffness' ? $7 : 1/0):6 with linespoints ls 1, '' every ::1 using (strcol(1) eq 'stiffness' ? $7 : 1/0):6:4 with labels offset char 1,1 font ',9', '' every ::1 using (strcol(1) eq 'stiffness' && $11 == 0 ? $7 : 1/0):6 with points ls 2
 set title 'Fixed dt at B = 1e5 Pa (labels: s; x = unstable)'
 set ylabel 'bottom density error (%)'
-unset logscale y
-set yrange [0:*]
+set logscale y
+set yrange [*:*]
 plot 'study.csv' every ::1 using (strcol(1) eq 'dt' ? $7 : 1/0):6 with linespoints ls 1, '' every ::1 using (strcol(1) eq 'dt' ? $7 : 1/0):6:4 with labels offset char 1,1 font ',9', '' every ::1 using (strcol(1) eq 'dt' && $11 == 0 ? $7 : 1/0):6 with points ls 2
 set title 'Spacing on the dam break (labels: m)'
 set ylabel 'surge-front error (%)'

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
+#include <glm/geometric.hpp>
 #include <omp.h>
 
 #include "app/assets.hpp"
@@ -50,6 +51,7 @@ struct TankResult {
     std::size_t particles = 0;
     unsigned long long retries = 0;
     bool failed = false;
+    double maxSpeed = 0.0;  ///< m/s, over every frame of the run
 };
 
 TankResult runTank(const StudyPlan& plan, const fs::path& assets, const std::vector<std::string>& sets) {
@@ -68,6 +70,7 @@ TankResult runTank(const StudyPlan& plan, const fs::path& assets, const std::vec
         const auto t0 = Clock::now();
         s.advance(1.0 / 60.0);
         wallMs += msSince(t0);
+        for (const glm::vec3& v : s.state().velocity) r.maxSpeed = std::max(r.maxSpeed, static_cast<double>(glm::length(v)));
         if (f <= frames - averaged) continue;
         const ParticleState& st = s.state();
         const std::size_t n = st.size();
@@ -123,6 +126,7 @@ StudyRow tankRow(const std::string& study, const std::string& parameter, const s
     row.particles = t.particles;
     row.stable = !t.failed && t.retries == 0;
     row.retries = t.retries;
+    row.maxSpeedMps = t.maxSpeed;
     return row;
 }
 
@@ -150,7 +154,7 @@ StudyPlan studyPlan(const std::string& size) {
         p.tankOverrides = {"domain.max=[0.06, 0.06, 0.15]", "fluid.0.max=[0.06, 0.06, 0.1]"};
         p.tankDepthM = 0.1;
         p.stiffness = {1e3, 1e5};
-        p.dts = {2e-4, 5e-5};
+        p.dts = {1.6e-3, 2e-4, 5e-5};
         p.spacings = {0.02, 0.014};
         p.damBreakTMax = 1.0;
         p.surfaceSteps = {1.0, 0.25};
@@ -165,7 +169,7 @@ StudyPlan studyPlan(const std::string& size) {
         p.settleS = 0.5;
         p.averageS = 0.1;
         p.stiffness = {1e3, 1e4, 1e5, 1e6};
-        p.dts = {8e-4, 4e-4, 2e-4, 1e-4, 5e-5};
+        p.dts = {1.6e-3, 8e-4, 4e-4, 2e-4, 1e-4, 5e-5};
         p.spacings = {0.02, 0.014, 0.01};
         return p;
     }
@@ -173,7 +177,7 @@ StudyPlan studyPlan(const std::string& size) {
     p.settleS = 1.0;
     p.averageS = 0.2;
     p.stiffness = {1e3, 3e3, 1e4, 3e4, 1e5, 3e5, 1e6};
-    p.dts = {8e-4, 4e-4, 2e-4, 1e-4, 5e-5, 2.5e-5};
+    p.dts = {3.2e-3, 1.6e-3, 8e-4, 4e-4, 2e-4, 1e-4, 5e-5, 2.5e-5};
     p.spacings = {0.02, 0.014, 0.01, 0.007};
     p.surfaceSteps = {2.0, 1.0, 0.5, 0.25, 0.125};
     return p;
@@ -264,12 +268,14 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
 
 std::string studyCsv(const std::vector<StudyRow>& rows) {
     std::ostringstream o;
-    o << "study,scene,parameter,value,error_measure,error_pct,wall_ms_per_sim_s,steps,particles,threads,stable,retries\n";
-    char b[128];
+    o << "study,scene,parameter,value,error_measure,error_pct,wall_ms_per_sim_s,steps,particles,threads,stable,retries,max_speed_mps\n";
+    char b[128], v[32];
     for (const StudyRow& r : rows) {
         std::snprintf(b, sizeof b, "%.6g,%.6g,", r.error, r.msPerSimS);
+        v[0] = '\0';  // empty where the sweep does not measure it
+        if (std::isfinite(r.maxSpeedMps)) std::snprintf(v, sizeof v, "%.4g", r.maxSpeedMps);
         o << r.study << ",\"" << r.scene << "\"," << r.parameter << "," << r.value << ",\"" << r.errorName << "\"," << b << r.steps << ","
-          << r.particles << "," << r.threads << "," << (r.stable ? 1 : 0) << "," << r.retries << "\n";
+          << r.particles << "," << r.threads << "," << (r.stable ? 1 : 0) << "," << r.retries << "," << v << "\n";
     }
     return o.str();
 }
@@ -309,7 +315,9 @@ std::string tradeSentence(const StudyRow& a, const StudyRow& b, const std::strin
     const double costRatio = b.msPerSimS / std::max(a.msPerSimS, 1e-9);
     o << knob << " " << a.value << " -> " << b.value << ": " << a.errorName << " " << pct(a.error) << " -> " << pct(b.error)
       << ", time per simulated second " << cost(a.msPerSimS) << " -> " << cost(b.msPerSimS) << " (" << times(costRatio) << ")";
-    if (b.error < 0.75 * a.error && b.error > 0.0) {
+    if (!a.stable && b.stable) {
+        o << ": the extra time buys a stable run (" << a.value << " blew up).";
+    } else if (b.error < 0.75 * a.error && b.error > 0.0) {
         const double k = std::log(costRatio) / std::log(a.error / b.error);
         o << ": halving the error costs " << times(std::pow(2.0, k)) << " in time.";
     } else {
@@ -328,7 +336,15 @@ std::string studySummary(const std::vector<StudyRow>& rows) {
         o << title << ":\n";
         for (std::size_t k = 0; k + 1 < r.size(); ++k) o << "  " << tradeSentence(*r[k], *r[k + 1], knob) << "\n";
         for (const StudyRow* x : r)
-            if (!x->stable) o << "  " << knob << " = " << x->value << " was not stable: the blow-up guard retried " << x->retries << " step(s).\n";
+            if (!x->stable) {
+                o << "  " << knob << " = " << x->value << " was not stable: the blow-up guard retried " << x->retries << " step(s)";
+                if (std::isfinite(x->maxSpeedMps)) {
+                    char b[64];
+                    std::snprintf(b, sizeof b, "; the fastest particle reached %.3g m/s", x->maxSpeedMps);
+                    o << b;
+                }
+                o << ".\n";
+            }
     };
     const auto pair = [&](const std::string& study, const std::string& title) {
         const auto r = sweep(rows, study);
@@ -360,7 +376,7 @@ std::string studyGnuplot(const std::vector<StudyRow>& rows) {
     };
     const Panel panels[] = {
         {"stiffness", "Stiffness B (labels: Pa), hydrostatic tank", true},
-        {"dt", "Fixed dt at B = 1e5 Pa (labels: s; x = unstable)", false},
+        {"dt", "Fixed dt at B = 1e5 Pa (labels: s; x = unstable)", true},
         {"spacing", "Spacing on the dam break (labels: m)", false},
         {"kernel", "Kernel at equal h, hydrostatic tank", false},
         {"boundary", "Boundary method, hydrostatic tank", false},

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct StudyRow {
     int threads = 1;
     bool stable = true;      ///< no guard retry, no failure
     unsigned long long retries = 0;
+    double maxSpeedMps = std::numeric_limits<double>::quiet_NaN();  ///< fastest particle of the run (tank sweeps)
 };
 
 /// How much of each sweep to run.

@@ -30,7 +30,8 @@ std::vector<StudyRow> sweep(const std::string& study) {
 }  // namespace
 
 TEST(Study, EverySweepRunsAndEveryRowIsFinite) {
-    for (const char* s : {"stiffness", "dt", "spacing", "kernel", "boundary", "surface_step"}) EXPECT_EQ(sweep(s).size(), 2u) << s;
+    for (const char* s : {"stiffness", "spacing", "kernel", "boundary", "surface_step"}) EXPECT_EQ(sweep(s).size(), 2u) << s;
+    EXPECT_EQ(sweep("dt").size(), 3u);
     for (const StudyRow& r : tinyStudy()) {
         EXPECT_TRUE(std::isfinite(r.error) && r.error >= 0.0) << r.study << " " << r.value;
         EXPECT_GT(r.msPerSimS, 0.0) << r.study << " " << r.value;
@@ -51,14 +52,23 @@ TEST(Study, StiffnessBuysDensityAccuracyWithSteps) {
 }
 
 // dt 2e-4 -> 5e-5 s at B = 1e5 (both inside the stability limit): 4x the steps, 4x the time, and no
-// better density.
+// better density. 1.6 ms is 2.8 times the acoustic limit h / c = 0.57 ms: the tank at rest blows up
+// (the guard retries, particles reach tens of m/s, the density error is large): the cheapest point
+// is not stable.
 TEST(Study, ShorterFixedStepCostsTimeAndBuysNoDensityAccuracy) {
     const auto r = sweep("dt");
-    ASSERT_EQ(r.size(), 2u);
-    EXPECT_GE(r[1].steps, 3.9 * static_cast<double>(r[0].steps)) << "ceil(frame / dt) steps a frame: 334 against 84";
-    EXPECT_GT(r[1].msPerSimS, 1.5 * r[0].msPerSimS) << "cost rises as dt falls";
-    EXPECT_TRUE(r[0].stable && r[1].stable);
-    EXPECT_GT(r[1].error, 0.5 * r[0].error) << "no real gain below the limit";
+    ASSERT_EQ(r.size(), 3u);
+    EXPECT_GE(r[2].steps, 3.9 * static_cast<double>(r[1].steps)) << "ceil(frame / dt) steps a frame: 334 against 84";
+    EXPECT_GT(r[2].msPerSimS, 1.5 * r[1].msPerSimS) << "cost rises as dt falls";
+    EXPECT_TRUE(r[1].stable && r[2].stable);
+    EXPECT_GT(r[2].error, 0.5 * r[1].error) << "no real gain below the limit";
+    EXPECT_FALSE(r[0].stable) << "beyond the acoustic limit";
+    EXPECT_GT(r[0].retries, 0u);
+    EXPECT_GT(r[0].error, 10.0 * r[1].error);
+    EXPECT_GT(r[0].maxSpeedMps, 10.0) << "a tank at rest";
+    EXPECT_LT(r[1].maxSpeedMps, 0.5);
+    EXPECT_THAT(studySummary(tinyStudy()), HasSubstr("dt (s) = 0.0016 was not stable: the blow-up guard retried"));
+    EXPECT_THAT(studySummary(tinyStudy()), HasSubstr("the extra time buys a stable run (0.0016 blew up)"));
 }
 
 TEST(Study, FinerSpacingCostsMoreOnTheDamBreak) {
@@ -98,7 +108,8 @@ TEST(Study, CsvHasOneLinePerRunAndTheIssuesColumns) {
     const std::string csv = studyCsv(tinyStudy());
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), static_cast<long>(tinyStudy().size()) + 1);
     EXPECT_THAT(csv.substr(0, csv.find('\n')),
-                HasSubstr("study,scene,parameter,value,error_measure,error_pct,wall_ms_per_sim_s,steps,particles,threads"));
+                HasSubstr("study,scene,parameter,value,error_measure,error_pct,wall_ms_per_sim_s,steps,particles,threads,stable,retries,"
+                          "max_speed_mps"));
     const std::string summary = studySummary(tinyStudy());
     EXPECT_THAT(summary, HasSubstr("halving the error costs x"));
     EXPECT_THAT(studyGnuplot(tinyStudy()), HasSubstr("set output 'study_stiffness.png'"));
