@@ -464,8 +464,9 @@ std::string Scene::setupWarning() const {
         if (params.dt > limit) {
             char b[320];
             std::snprintf(b, sizeof b,
-                          "solver.dt = %g ms with solver.adaptive_dt = false is %.3g times the %s = %.3g ms: the blow-up guard "
-                          "will cut steps and the flow will not be accurate; set solver.adaptive_dt = true or solver.dt <= %.3g (s)",
+                          "solver.dt = %g ms with solver.adaptive_dt = false is %.3g times the %s = %.3g ms: the explicit "
+                          "scheme may be unstable there (the blow-up guard then cuts steps and the flow is wrong); set "
+                          "solver.adaptive_dt = true or solver.dt <= %.3g (s)",
                           1e3 * params.dt, params.dt / limit, which, 1e3 * limit, limit);
             warning += (warning.empty() ? "" : "; ") + std::string(b);
         }

@@ -61,9 +61,13 @@ TEST(HardCases, StiffLectureWithHugeRequestedDtRunsAtTheCflLimit) {
     EXPECT_EQ(s.retryCount(), 0u);
 }
 
-// The same with the adaptive step switched off: the guard has to halve the steps that blow up, and
-// the scene says before the run that its dt is beyond the limit.
-TEST(HardCases, StiffLectureWithFixedHugeDtIsCaughtByTheGuard) {
+// The same with the adaptive step switched off (8.3 ms steps, 12 times the acoustic limit). The scene
+// says so before the run. Here the lecture's viscosity (its own limit, 108 ms, is far off) damps what
+// the step does to the pressure waves: no step trips the guard, nothing explodes, and the block
+// collapses and spreads over the floor as the adaptive run's does (mean density error after 1 s,
+// mostly the thin layer's free surface: 68.6 % against 67.9 %). A tank at rest is less lucky (the
+// study's dt sweep: 1.6 ms blows up).
+TEST(HardCases, StiffLectureWithFixedHugeDtStaysBoundedAndSaysSo) {
     const Scene scene = hardScene("lecture_stiff", {"solver.adaptive_dt=false"});
     EXPECT_NE(scene.setupWarning().find("solver.dt = 10 ms with solver.adaptive_dt = false is 12 times the acoustic limit 0.4 h / c"
                                         " = 0.832 ms"), std::string::npos) << scene.setupWarning();
@@ -71,9 +75,18 @@ TEST(HardCases, StiffLectureWithFixedHugeDtIsCaughtByTheGuard) {
     EXPECT_EQ(hardScene("lecture_stiff", {"solver.adaptive_dt=false", "dt=0.0008"}).setupWarning(), "");
     Solver s(scene.setup());
     const Outcome o = run(s, 60);
+    Solver adaptive(hardScene("lecture_stiff").setup());
+    run(adaptive, 60);
+    const double err = *measure(s).densityErrAvgPct, errAdaptive = *measure(adaptive).densityErrAvgPct;
+    std::printf("lecture_stiff, fixed 8.3 ms: max speed %.3g m/s, max density %.3g rho0, density error %.3g %% (adaptive %.3g %%), "
+                "%llu retries\n", o.maxSpeed, o.maxDensityRatio, err, errAdaptive, static_cast<unsigned long long>(s.retryCount()));
+    EXPECT_FALSE(s.failed()) << s.failure();
     EXPECT_TRUE(o.finite);
     EXPECT_TRUE(o.inside);
-    EXPECT_LT(o.maxSpeed, s.speedBound());
+    EXPECT_LT(o.maxSpeed, 1.5 * fallSpeed(s));
+    EXPECT_LE(o.maxDensityRatio, eosCapRatio(s.params(), 1.0f));
+    EXPECT_EQ(s.retryCount(), 0u);
+    EXPECT_LT(std::abs(err - errAdaptive), 10.0) << "the same collapse";
 }
 
 // mu = 1000 Pa s: the viscous limit binds (~200 steps a frame); the fluid creeps, slower than it falls.
