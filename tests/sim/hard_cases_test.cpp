@@ -121,10 +121,13 @@ TEST(HardCases, ASingleParticleFallsBouncesAndNeverRisesAboveItsStart) {
     ASSERT_EQ(s.state().size(), 1u);
     const float z0 = s.state().position[0].z;
     float lowest = z0, highestAfterBounce = 0.0f;
+    // Alone, its density is its own m W(0) (plus the wall samples' near the floor): far below rho0.
+    double densest = 0.0;
     for (int f = 0; f < 60; ++f) {
         const Outcome o = run(s, 1);
         ASSERT_TRUE(o.finite && o.inside);
         EXPECT_LT(o.maxSpeed, 1.05 * std::sqrt(2.0 * 9.81 * z0));
+        densest = std::max(densest, o.maxDensityRatio);
         const float z = s.state().position[0].z;
         lowest = std::min(lowest, z);
         if (lowest < 0.03f) highestAfterBounce = std::max(highestAfterBounce, z);
@@ -133,6 +136,9 @@ TEST(HardCases, ASingleParticleFallsBouncesAndNeverRisesAboveItsStart) {
     EXPECT_LT(lowest, 0.03f) << "it reached the floor";
     EXPECT_GT(highestAfterBounce, 0.1f) << "and bounced";
     EXPECT_LT(highestAfterBounce, z0 + 0.005f) << "no energy gained";
+    std::printf("single: densest %.3g rho0\n", densest);
+    EXPECT_LT(densest, 1.0);
+    EXPECT_EQ(s.retryCount(), 0u);
 }
 
 TEST(HardCases, AnEmptySceneRuns) {
@@ -142,6 +148,7 @@ TEST(HardCases, AnEmptySceneRuns) {
     EXPECT_FALSE(s.failed());
     EXPECT_EQ(o.frames, 10);
     EXPECT_NEAR(s.time(), 10.0 / 60.0, 1e-12);
+    EXPECT_EQ(s.retryCount(), 0u);
 }
 
 // Blocks through the walls: the particles outside are dropped (with a warning), the rest run normally.
@@ -155,6 +162,9 @@ TEST(HardCases, ParticlesOutsideTheDomainAreDroppedWithAWarning) {
     EXPECT_FALSE(s.failed()) << s.failure();
     EXPECT_TRUE(o.finite && o.inside);
     EXPECT_LT(o.maxSpeed, 2.0 * fallSpeed(s)) << "collapsing columns throw jets faster than a free fall";
+    std::printf("outside: max speed %.3g m/s, densest %.3g rho0\n", o.maxSpeed, o.maxDensityRatio);
+    EXPECT_LT(o.maxDensityRatio, 1.3);
+    EXPECT_EQ(s.retryCount(), 0u);
     const Scene clamped = hardScene("outside", {"particles.outside=clamp"});
     EXPECT_NE(clamped.setupWarning().find("moved onto its walls"), std::string::npos);
     for (const glm::vec3& x : clamped.setup().positions) EXPECT_TRUE(clamped.domain.contains(x));
@@ -254,6 +264,10 @@ TEST(HardCases, HydrostaticTankSettlesOverTwentyThousandStepsWithoutJitter) {
     std::printf("hydrostatic 20000 steps: KE peak %.3g J, last 5000 steps max %.3g J, final %.3g J\n", peak, lateMax, last);
     EXPECT_LT(lateMax, 0.02 * peak) << "the last 5,000 steps keep below 2 % of the start-up peak";
     EXPECT_LT(o.maxSpeed, 0.05) << "m/s: at rest";
+    // The bottom is compressed by rho0 g H / (gamma B) = 0.28 % (H = 0.2 m, B = 1e5 Pa); the band allows
+    // the kernel sums' scatter at the walls.
+    std::printf("hydrostatic 20000 steps: densest %.4g rho0\n", o.maxDensityRatio);
+    EXPECT_LT(o.maxDensityRatio, 1.01);
     EXPECT_EQ(s.retryCount(), 0u);
 }
 
