@@ -58,6 +58,8 @@ TEST(HardCases, StiffLectureWithHugeRequestedDtRunsAtTheCflLimit) {
     EXPECT_LT(o.maxSpeed, 1.5 * fallSpeed(s));
     EXPECT_EQ(s.report().limit, DtLimit::Cfl);
     EXPECT_LT(s.report().cflNumber, 0.3f);
+    std::printf("lecture_stiff: max speed %.3g m/s, densest %.3g rho0\n", o.maxSpeed, o.maxDensityRatio);
+    EXPECT_LT(o.maxDensityRatio, 1.1) << "B = 1e5 Pa: weakly compressible";
     EXPECT_EQ(s.retryCount(), 0u);
 }
 
