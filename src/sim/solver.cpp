@@ -403,10 +403,10 @@ float Solver::densityBound(float before) const {
 
 std::string Solver::checkDensity(float before) const {
     if (!runs(Stage::Density) || state_.size() == 0) return "";
-    char b[200];
     if (!(minDensity_ > 0.0f) || !std::isfinite(maxDensity_)) return "a density became non-finite or non-positive";
     const float bound = densityBound(before);
     if (maxDensity_ > bound) {
+        char b[200];
         std::snprintf(b, sizeof b, "a density reached %.4g kg/m^3 (%.3g rho0) in one step, above the bound of %.4g kg/m^3",
                       maxDensity_, maxDensity_ / params_.rho0, bound);
         return b;
@@ -571,13 +571,7 @@ void Solver::runStages(float dt) {
     finishStep(dt);
 }
 
-void Solver::prime() {
-    if (!runs(Stage::Density)) return;
-    if (derivedFresh_) return;
-    sortByCell();
-    withKernel(params_.kernel, params_.h, [&](const auto& k) { densityPass(k); });
-    derivedFresh_ = true;
-}
+void Solver::prime() { refreshDensity(); }
 
 void Solver::sortByCell() {
     grid_.build(state_.position);

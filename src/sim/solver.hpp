@@ -106,7 +106,8 @@ public:
     /// One step of length dt (seconds).
     void step(float dt);
     /// Computes density and pressure of the current positions without moving anything (for the
-    /// stats and exports of frame 0). Not counted in the stage timers.
+    /// stats and exports of frame 0); the next step reuses them. Its time lands in the stage timers
+    /// (the app resets them before each frame).
     void prime();
 
     [[nodiscard]] const ParticleState& state() const { return state_; }
