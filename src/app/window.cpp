@@ -71,6 +71,7 @@ struct Demo {
     float panelRight = panelRightEstimate(1.0f);  // window coordinates
     std::vector<Key> keys;       // pressed this frame, handled in the loop
     std::string message;
+    std::string solverError;  // the runner's last failure, said once on the terminal too
     // recording (V) and --video
     std::unique_ptr<FrameRecorder> recorder;
     std::unique_ptr<FrameRecorder> video;
@@ -88,6 +89,7 @@ struct Demo {
     }
 
     void applyScene(Scene s) {
+        const std::string lowered = stableStart(s);
         scene = s;
         params = s.params;
         effects = s.effects;
@@ -96,7 +98,12 @@ struct Demo {
         camera = sceneCamera(s);
         history.clear();
         runner->loadScene(std::move(s));
+        if (!lowered.empty()) say(lowered);
     }
+
+    /// The panel never runs a fixed dt past the stability limit (keepDtStable); a scene that asks for one
+    /// starts at the limit instead of blowing up in its first frames. Returns the notice, or "".
+    static std::string stableStart(Scene& s) { return s.params.adaptiveDt ? "" : keepDtStable(s.params); }
 
     void toggleRecording() {
         if (recorder) {
@@ -248,9 +255,11 @@ int runWindow(const Options& o, const Scene& startScene) {
     {
         Demo d(o);
         d.window = window;
-        d.scene = startScene;
-        d.params = startScene.params;
-        d.effects = startScene.effects;
+        Scene first = startScene;
+        const std::string lowered = Demo::stableStart(first);
+        d.scene = first;
+        d.params = first.params;
+        d.effects = first.effects;
         d.view.quantity = colorQuantityFromName(o.color).value_or(ColorQuantity::Speed);
         d.view.positions = o.halfPositions ? render::PositionFormat::Half16 : render::PositionFormat::Float32;
         d.view.mode = renderModeFromName(o.render).value_or(RenderMode::Points);
@@ -265,7 +274,8 @@ int runWindow(const Options& o, const Scene& startScene) {
             glfwTerminate();
             return 1;
         }
-        d.runner = std::make_unique<SimRunner>(startScene, 1.0 / o.fps, d.view.quantity, o.paused, d.view.surface);
+        d.runner = std::make_unique<SimRunner>(first, 1.0 / o.fps, d.view.quantity, o.paused, d.view.surface);
+        if (!lowered.empty()) d.say(lowered);
         glfwSetWindowUserPointer(window, &d);
         // Ours first: ImGui's GLFW backend chains to the callbacks installed before it.
         glfwSetKeyCallback(window, onKey);
@@ -311,6 +321,10 @@ int runWindow(const Options& o, const Scene& startScene) {
                 if (frame == drawn) d.keys.push_back(key);
             }
             for (Key k : std::exchange(d.keys, {})) d.handle(k);
+            if (std::string err = d.runner->error(); err != d.solverError) {
+                if (!err.empty()) std::cout << "sphdemo: solver stopped: " << err << std::endl;
+                d.solverError = std::move(err);
+            }
 
             // The newest simulated frame; while recording only when the recorder can take it, so the
             // solver (in lockstep) waits rather than a frame being dropped.

@@ -462,12 +462,14 @@ std::string Scene::setupWarning() const {
             which = "viscous limit 0.125 h^2 rho0 / mu";
         }
         if (params.dt > limit) {
-            char b[320];
+            char b[320], times[32];
+            const double ratio = params.dt / limit;
+            std::snprintf(times, sizeof times, ratio < 100.0 ? "%.3g" : "%.0f", ratio);  // "12", "5920": no e-notation
             std::snprintf(b, sizeof b,
-                          "solver.dt = %g ms with solver.adaptive_dt = false is %.3g times the %s = %.3g ms: the explicit "
+                          "solver.dt = %g ms with solver.adaptive_dt = false is %s times the %s = %.3g ms: the explicit "
                           "scheme may be unstable there (the blow-up guard then cuts steps and the flow is wrong); set "
                           "solver.adaptive_dt = true or solver.dt <= %.3g (s)",
-                          1e3 * params.dt, params.dt / limit, which, 1e3 * limit, limit);
+                          1e3 * params.dt, times, which, 1e3 * limit, limit);
             warning += (warning.empty() ? "" : "; ") + std::string(b);
         }
     }

@@ -18,6 +18,7 @@
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace {
 
@@ -142,6 +143,21 @@ TEST(Window, RecordingHoldsEverySimulatedFrameExactlyOnce) {
             EXPECT_LT(2 * same, share(img, neighbour)) << "recorded frame " << i << " looks more like frame " << k;
         }
     }
+    fs::remove_all(dir);
+}
+
+// A scene with a fixed dt far past the limits (and no retries allowed) would blow up in its first frames;
+// the window starts it at the panel's limit instead, says so, and runs.
+TEST(Window, ASceneWithAnUnstableFixedDtStartsAtTheLimit) {
+    const fs::path dir = fs::temp_directory_path() / "sphdemo_window_dt";
+    fs::remove_all(dir);
+    std::string out;
+    const int rc = run(inXvfb("hard/corner_crash --size 320x240 --quit-after 20"
+                              " --set mu=10 --set solver.adaptive_dt=false --set dt=0.05 --set solver.max_retries=0 --out " + dir.string()),
+                       out);
+    EXPECT_EQ(rc, 0) << out;
+    EXPECT_THAT(out, HasSubstr("dt lowered to"));
+    EXPECT_THAT(out, Not(HasSubstr("solver stopped")));
     fs::remove_all(dir);
 }
 
