@@ -11,13 +11,13 @@
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
-#include <glm/geometric.hpp>
 #include <omp.h>
 
 #include "app/assets.hpp"
 #include "app/frame_recorder.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/dam_break_reference.hpp"
+#include "sim/frame_stats.hpp"
 #include "sim/scene.hpp"
 #include "sim/solver.hpp"
 #include "surface/color_field.hpp"
@@ -70,7 +70,7 @@ TankResult runTank(const StudyPlan& plan, const fs::path& assets, const std::vec
         const auto t0 = Clock::now();
         s.advance(1.0 / 60.0);
         wallMs += msSince(t0);
-        for (const glm::vec3& v : s.state().velocity) r.maxSpeed = std::max(r.maxSpeed, static_cast<double>(glm::length(v)));
+        r.maxSpeed = std::max(r.maxSpeed, measure(s).maxSpeedMps);
         if (f <= frames - averaged) continue;
         const ParticleState& st = s.state();
         const std::size_t n = st.size();

@@ -450,17 +450,11 @@ std::string Scene::setupWarning() const {
     // guard then only keeps the run finite and bounded (it halves the steps that fail), not accurate.
     if (!params.adaptiveDt) {
         const auto has = [&](Effect e) { return std::find(effects.begin(), effects.end(), e) != effects.end(); };
-        const DtLimits l = dtLimits(params, kCflNumber);
-        float limit = std::numeric_limits<float>::infinity();
-        const char* which = "";
-        if (has(Effect::Pressure) && l.cfl < limit) {
-            limit = l.cfl;
-            which = "acoustic limit 0.4 h / c";
-        }
-        if (has(Effect::Viscosity) && l.viscous < limit) {
-            limit = l.viscous;
-            which = "viscous limit 0.125 h^2 rho0 / mu";
-        }
+        DtLimits l = dtLimits(params, kCflNumber);
+        if (!has(Effect::Pressure)) l.cfl = std::numeric_limits<float>::infinity();  // only the stages that run limit dt
+        if (!has(Effect::Viscosity)) l.viscous = std::numeric_limits<float>::infinity();
+        const float limit = l.tightest();
+        const char* which = l.cfl <= l.viscous ? "acoustic limit 0.4 h / c" : "viscous limit 0.125 h^2 rho0 / mu";
         if (params.dt > limit) {
             char b[320], times[32];
             const double ratio = params.dt / limit;
