@@ -5,9 +5,14 @@
 //       Sets: the lecture lattice (40^3 at 0.018 m) and a copy jittered by +-0.3 spacing.
 //   Step/Lecture, Step/LectureMuller   one full solver step of the lecture preset (cubic spline,
 //       ~800 neighbours in 2h; Mueller kernels, ~110 in h), with per-stage times as counters.
+//   Step/Block64k   the lecture's 40^3 block at a working resolution: cubic spline with h = spacing
+//       (support 2 spacings, 26 fluid neighbours), wall particles, B = 5e4, mu = 0.01, fixed dt 1 ms.
+//   Every Step/ benchmark reports ns_per_pair_step = wall time x threads / (fluid particles x average
+//   fluid neighbours): the core time one fluid pair costs in one whole step.
 // Run: build/sphbench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <omp.h>
 
+#include <chrono>
 #include <cmath>
 #include <random>
 #include <string>
@@ -150,6 +155,18 @@ void bruteForce(benchmark::State& state, bool jitter, float radius, int threads)
     timePairs(state, threads, [&] { return bruteVisit(pts, radius); });
 }
 
+/// Average number of fluid neighbours (self excluded) of the fluid particles, counted independently
+/// of the solver with a grid query.
+double averageFluidNeighbors(const std::vector<glm::vec3>& x, const Box& domain, float support) {
+    SpatialHash grid(domain.min, domain.max, support);
+    grid.build(x);
+    std::vector<glm::vec3> sorted(x.size());
+    for (std::size_t k = 0; k < x.size(); ++k) sorted[k] = x[grid.order()[k]];
+    double pairs = 0.0;
+    for (const glm::vec3& p : sorted) grid.forEachNeighbor(sorted, p, support, [&](std::uint32_t, float) { pairs += 1.0; });
+    return x.empty() ? 0.0 : pairs / static_cast<double>(x.size()) - 1.0;
+}
+
 void step(benchmark::State& state, const std::vector<std::string>& overrides, int threads) {
     omp_set_num_threads(threads);
     const Scene scene = loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/lecture.toml", overrides);
@@ -157,10 +174,16 @@ void step(benchmark::State& state, const std::vector<std::string>& overrides, in
     const float dt = scene.params.dt;
     for (int k = 0; k < 3; ++k) solver.step(dt);  // warm up: first sort, page faults
     solver.resetTimers();
+    const auto t0 = std::chrono::steady_clock::now();
     for (auto _ : state) solver.step(dt);
+    const double wallNs = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
     const double n = std::max(1, solver.timedSteps());
     for (Stage s : solver.stages()) state.counters["ms_" + std::string(stageName(s))] = solver.stageMs(s) / n;
-    state.counters["particles"] = static_cast<double>(solver.state().size());
+    const double particles = static_cast<double>(solver.state().size());
+    const double neighbors = averageFluidNeighbors(solver.state().position, solver.domain(), solver.support());
+    state.counters["particles"] = particles;
+    state.counters["fluid_neighbors"] = neighbors;
+    state.counters["ns_per_pair_step"] = wallNs / n * threads / (particles * neighbors);
 }
 
 // The lecture's 64,000 particles at rest (its initial lattice), surface at grid step h / divisor.
@@ -207,6 +230,10 @@ void registerAll() {
         }
         benchmark::RegisterBenchmark(("Step/Lecture" + t).c_str(), step, std::vector<std::string>{}, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
         benchmark::RegisterBenchmark(("Step/LectureMuller" + t).c_str(), step, std::vector<std::string>{"kernel=muller"}, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+        benchmark::RegisterBenchmark(("Step/Block64k" + t).c_str(), step,
+                                     std::vector<std::string>{"h=0.018", "B=50000", "mu=0.01", "dt=0.001", "boundary=particles",
+                                                              "solver.adaptive_dt=false"},
+                                     threads)->Unit(benchmark::kMillisecond)->UseRealTime();
         for (const auto& [name, divisor] : {std::pair<const char*, float>{"h", 1.0f}, {"h/2", 2.0f}, {"h/4", 4.0f}, {"h/8", 8.0f}}) {
             benchmark::RegisterBenchmark(("Surface/MarchingCubes/step:" + std::string(name) + t).c_str(), marchingCubes, divisor, threads)
                 ->Unit(benchmark::kMillisecond)->UseRealTime();
