@@ -4,7 +4,7 @@ include(GoogleTest)
 # Physics and unit tests of the simulation room.
 add_executable(sim_tests
   sim/kernels_test.cpp
-  sim/spatial_hash_test.cpp
+  sim/neighbors/spatial_hash_test.cpp
   sim/scene_test.cpp
   sim/conservation_test.cpp
   sim/free_fall_test.cpp

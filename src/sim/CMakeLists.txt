@@ -1,10 +1,20 @@
 # The simulation room: pure C++, no OpenGL, no windowing.
 add_library(sphsim STATIC
   kernels.cpp
-  spatial_hash.cpp
+  neighbors/spatial_hash.cpp
+  neighbors/neighbor_lists.cpp
+  neighbors/neighborhood.cpp
   effects.cpp
   boundary_particles.cpp
   solver.cpp
+  solver_params.cpp
+  step_control.cpp
+  stages/density.cpp
+  stages/pressure_wcsph.cpp
+  stages/viscosity.cpp
+  stages/gravity.cpp
+  stages/walls.cpp
+  stages/integrate.cpp
   scene.cpp
   frame_stats.cpp
   particle_ply.cpp

@@ -12,7 +12,7 @@
 #include <glm/vec3.hpp>
 
 #include "sim/solver_params.hpp"
-#include "sim/spatial_hash.hpp"
+#include "sim/neighbors/spatial_hash.hpp"
 
 namespace sph {
 

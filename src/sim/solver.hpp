@@ -29,7 +29,8 @@
 #include "sim/boundary_particles.hpp"
 #include "sim/effects.hpp"
 #include "sim/solver_params.hpp"
-#include "sim/spatial_hash.hpp"
+#include "sim/neighbors/neighborhood.hpp"
+#include "sim/neighbors/spatial_hash.hpp"
 
 namespace sph {
 
@@ -70,9 +71,18 @@ struct StepReport {
     int retries = 0;                   ///< steps rolled back and retried with half the dt
 };
 
+namespace stages {
+struct Context;
+struct Work;
+class PressureSolver;
+}  // namespace stages
+
 class Solver {
 public:
     explicit Solver(SolverSetup setup);
+    ~Solver();
+    Solver(Solver&&) noexcept;
+    Solver& operator=(Solver&&) noexcept;
 
     /// Advances exactly `seconds` of simulated time. With a fixed dt: the fewest equal steps no longer
     /// than params().dt. With params().adaptiveDt: each step takes dt = min(dt, lambda h / (c + v_max),
@@ -120,6 +130,10 @@ public:
     /// Wall particles, or nullptr with the clamp boundary.
     [[nodiscard]] const BoundaryParticles* boundary() const { return boundary_.get(); }
     [[nodiscard]] float support() const { return support_; }
+    /// How the neighbours are held this step (chooseNeighborForm: exact lists, or candidate ranges
+    /// for very large neighbourhoods) and the bytes they take.
+    [[nodiscard]] NeighborForm neighborForm() const { return form_; }
+    [[nodiscard]] std::size_t neighborBytes() const;
     /// Mass given to each fluid particle: rho0 over the kernel sum of an infinite lattice at the
     /// spacing, so that the initial lattice is exactly at rest density (no start-up pressure jolt).
     [[nodiscard]] float particleMass() const { return particleMass_; }
@@ -148,13 +162,15 @@ private:
     void runStages(float dt);
     void computeForces();
     void finishStep(float dt);
+    void integrate(float dt);
+    void clampToDomain();
     /// dt of the next step from the limits, with the binding one; the forces of the step are known.
     [[nodiscard]] float adaptiveDt(DtLimit& limit) const;
     /// Checks the state after a step; "" if healthy, else why not. Sets vmax2 to the largest |v|^2.
     [[nodiscard]] std::string checkHealth(float& vmax2) const;
-    /// Sorts by cell and computes density (and the EOS) of the current positions, unless already done
-    /// for them (derivedFresh_): a step's new state is sorted and weighed once, checked by the guard
-    /// and reused by the next step's forces.
+    /// Sorts by cell, finds the neighbours and computes density (and the pressure solver's state) of
+    /// the current positions, unless already done for them (derivedFresh_): a step's new state is
+    /// sorted and weighed once, checked by the guard and reused by the next step's forces.
     void refreshDensity();
     /// "" if the densities of the new state are within densityBound(before), else why not.
     [[nodiscard]] std::string checkDensity(float before) const;
@@ -162,15 +178,7 @@ private:
     void restoreState();
     void configureGeometry();
     void sortByCell();
-    template <class K> void densityPass(const K& k);
-    template <class K> void pressurePass(const K& k);
-    template <class K> void wallPressure(const K& k);
-    template <class K> void viscosityPass(const K& k);
-    /// D = 5 |g| H (Monaghan's choice, H the domain's height) plus c^2 / 100 for scenes without gravity.
-    [[nodiscard]] float wallRepulsionStrength() const;
-    [[nodiscard]] glm::vec3 wallRepulsion(glm::vec3 x, float D) const;
-    void integrate(float dt);
-    void clampToDomain();
+    [[nodiscard]] stages::Context context();
 
     SolverParams params_;
     Box domain_;
@@ -178,13 +186,13 @@ private:
     std::vector<Stage> stages_;
     std::array<bool, kStageCount> runs_{};
     ParticleState state_;
-    std::vector<float> pOverRho2_;  // p_i / rho_i^2, with the pressure stage
-    std::vector<float> volume_;     // m_i / rho_i, with the viscosity stage
     SpatialHash grid_;
-    NeighborRanges fluidRanges_;  // candidate ranges of each fluid particle among the fluid
-    NeighborRanges wallRanges_;   // ... and among the wall particles
-    NeighborRanges wallFluidRanges_;  // candidate ranges of each wall particle among the fluid
-    std::vector<float> wallP_, wallQ_;  // wall pressure (Adami) and p_b / rho_b^2
+    NeighborForm form_ = NeighborForm::Lists;
+    Neighborhood fluidNb_;      // each fluid particle's fluid neighbours
+    Neighborhood wallNb_;       // ... and its wall samples
+    Neighborhood wallFluidNb_;  // each wall sample's fluid neighbours (Adami's wall pressure)
+    std::unique_ptr<stages::Work> work_;
+    std::unique_ptr<stages::PressureSolver> pressure_;  // with the pressure stage
     std::unique_ptr<BoundaryParticles> boundary_;
     float support_ = 0.0f;
     float particleMass_ = 0.0f;
@@ -195,7 +203,7 @@ private:
     std::string failure_;
     std::uint64_t retries_ = 0;
     float initialMaxSpeed_ = 0.0f;
-    bool derivedFresh_ = false;  // neighbour order, density and EOS are those of the current positions
+    bool derivedFresh_ = false;  // neighbours, density and the pressure solver's state are those of the current positions
     float maxDensity_ = 0.0f, minDensity_ = 0.0f;  // of the current state, with the density stage
     float guardScale_ = 1.0f;  // dt factor after the guard's halvings; doubles after kRecoverAfter good steps
     int goodInARow_ = 0;
@@ -204,8 +212,6 @@ private:
     std::vector<std::uint32_t> savedId_;
     std::array<double, kStageCount> stageMs_{};
     int timedSteps_ = 0;
-    // SoA copy of the sorted velocities for the vectorised viscosity loop (positions: grid_.sorted*)
-    std::vector<float> svx_, svy_, svz_;
     // scratch for reordering by cell
     std::vector<std::uint32_t> scratchU32_;
     std::vector<float> scratchF_;

@@ -23,7 +23,7 @@
 
 #include "sim/scene.hpp"
 #include "surface/color_field.hpp"
-#include "sim/spatial_hash.hpp"
+#include "sim/neighbors/spatial_hash.hpp"
 
 using namespace sph;
 

@@ -133,8 +133,8 @@ private:
     std::vector<float> sx_, sy_, sz_;
 };
 
-/// The candidate ranges of many query points, computed once per step by the neighbour stage and
-/// read by every later pass (density, pressure, viscosity): nine (begin, end) slots per point.
+/// The candidate ranges of many query points, computed once per step by the neighbour stage: nine
+/// (begin, end) slots per point (the Ranges form of a Neighborhood, and what NeighborLists filters).
 class NeighborRanges {
 public:
     /// Query points are the grid's own sorted particles.
@@ -145,6 +145,12 @@ public:
     [[nodiscard]] const std::uint32_t* begin(std::size_t i) const { return &begin_[i * 9]; }
     [[nodiscard]] const std::uint32_t* end(std::size_t i) const { return &end_[i * 9]; }
     [[nodiscard]] std::size_t size() const { return count_.size(); }
+    [[nodiscard]] std::size_t bytes() const { return (begin_.size() + end_.size()) * sizeof(std::uint32_t) + count_.size(); }
+    void clear() {
+        begin_ = {};
+        end_ = {};
+        count_ = {};
+    }
 
 private:
     std::vector<std::uint32_t> begin_, end_;

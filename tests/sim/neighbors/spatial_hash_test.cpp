@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/spatial_hash.hpp"
+#include "sim/neighbors/spatial_hash.hpp"
 
 using namespace sph;
 

@@ -1,4 +1,4 @@
-#include "sim/spatial_hash.hpp"
+#include "sim/neighbors/spatial_hash.hpp"
 
 #include <algorithm>
 #include <cmath>

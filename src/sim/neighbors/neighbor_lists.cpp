@@ -1,0 +1,146 @@
+#include "sim/neighbors/neighbor_lists.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
+namespace sph {
+
+namespace {
+
+/// Appends to `out` the j in [jb, je) with |p - x_j|^2 < s2 (and j != self); returns the new end.
+/// `out` must have room for je - jb + kSlack entries. r^2 is formed as the compiler forms
+/// dx*dx + dy*dy + dz*dz under -ffp-contract=fast (fma(dz, dz, fma(dy, dy, dx*dx))), so both versions
+/// find the same pairs.
+#if defined(__AVX512F__)
+// A compacting append is a loop the compiler cannot vectorise (measured: the scalar version below
+// took 60 % of a Block64k step). AVX-512 compresses the hits of 16 candidates into one store (16 lanes beat 8: candidate rows are
+// 20-30 long; splash 9.0 -> 8.2 s, median of 5).
+constexpr std::size_t kSlack = 16;
+inline std::uint32_t* appendRange(std::uint32_t* out, const float* __restrict x, const float* __restrict y,
+                                  const float* __restrict z, std::uint32_t jb, std::uint32_t je, float px, float py,
+                                  float pz, float s2, std::uint32_t self) {
+    const __m512 vx = _mm512_set1_ps(px), vy = _mm512_set1_ps(py), vz = _mm512_set1_ps(pz), vs2 = _mm512_set1_ps(s2);
+    const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    const __m512i vself = _mm512_set1_epi32(static_cast<int>(self));
+    for (std::uint32_t j = jb; j < je; j += 16) {
+        const std::uint32_t left = je - j;
+        const __mmask16 valid = left >= 16 ? __mmask16(0xFFFF) : static_cast<__mmask16>((1u << left) - 1u);
+        const __m512 dx = _mm512_sub_ps(vx, _mm512_maskz_loadu_ps(valid, x + j));
+        const __m512 dy = _mm512_sub_ps(vy, _mm512_maskz_loadu_ps(valid, y + j));
+        const __m512 dz = _mm512_sub_ps(vz, _mm512_maskz_loadu_ps(valid, z + j));
+        const __m512 r2 = _mm512_fmadd_ps(dz, dz, _mm512_fmadd_ps(dy, dy, _mm512_mul_ps(dx, dx)));
+        const __m512i idx = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(j)), lane);
+        const __mmask16 hit = _mm512_mask_cmp_ps_mask(valid, r2, vs2, _CMP_LT_OQ) & ~_mm512_cmpeq_epi32_mask(idx, vself);
+        _mm512_storeu_si512(out, _mm512_maskz_compress_epi32(hit, idx));
+        out += __builtin_popcount(hit);
+    }
+    return out;
+}
+#else
+// Branch-free: every candidate is written, the cursor advances only on a hit.
+constexpr std::size_t kSlack = 1;
+inline std::uint32_t* appendRange(std::uint32_t* out, const float* __restrict x, const float* __restrict y,
+                                  const float* __restrict z, std::uint32_t jb, std::uint32_t je, float px, float py,
+                                  float pz, float s2, std::uint32_t self) {
+    for (std::uint32_t j = jb; j < je; ++j) {
+        const float dx = px - x[j], dy = py - y[j], dz = pz - z[j];
+        const float r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
+        *out = j;
+        out += (r2 < s2) & (j != self);
+    }
+    return out;
+}
+#endif
+
+}  // namespace
+
+void NeighborLists::clear() {
+    offset_ = {};
+    index_ = {};
+    chunk_ = {};
+    chunkEnd_ = {};
+    chunkEnd32_ = {};
+}
+
+void NeighborLists::build(const SpatialHash& grid, const float* x, const float* y, const float* z, std::size_t n,
+                          float radius, bool skipSelf, const glm::vec3* voidLo, const glm::vec3* voidHi) {
+    offset_.resize(n + 1);
+    offset_[0] = 0;
+    const float s2 = radius * radius;
+    const float* gx = grid.sortedX().data();
+    const float* gy = grid.sortedY().data();
+    const float* gz = grid.sortedZ().data();
+    // Points deeper than the radius inside the empty box (NaN fails the test and is queried).
+    const bool skipDeep = voidLo && voidHi;
+    const glm::vec3 deepLo = skipDeep ? *voidLo + radius : glm::vec3(0.0f), deepHi = skipDeep ? *voidHi - radius : glm::vec3(0.0f);
+    // Fixed-size chunks, whatever the thread count, taken dynamically (the work per point varies a
+    // lot: wall samples far from the fluid have none) and laid end to end in chunk order.
+    const std::size_t chunks = (n + kChunk - 1) / kChunk;
+    if (chunk_.size() < chunks) chunk_.resize(chunks);
+    chunkEnd_.assign(chunks + 1, 0);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t c = 0; c < chunks; ++c) {
+        std::vector<std::uint32_t>& buf = chunk_[c];
+        std::size_t used = 0;
+        const std::size_t ib = c * kChunk, ie = std::min(n, ib + kChunk);
+        for (std::size_t i = ib; i < ie; ++i) {
+            std::uint32_t rb[9], re[9];
+            const glm::vec3 p(x[i], y[i], z[i]);
+            if (skipDeep && p.x > deepLo.x && p.y > deepLo.y && p.z > deepLo.z && p.x < deepHi.x && p.y < deepHi.y && p.z < deepHi.z) {
+                offset_[i + 1] = 0;
+                continue;
+            }
+            const int nr = grid.candidateRanges(grid.cellOf(p), p, radius, rb, re);
+            std::size_t candidates = 0;
+            for (int r = 0; r < nr; ++r) candidates += re[r] - rb[r];
+            if (buf.size() < used + candidates + kSlack) buf.resize(std::max(2 * buf.size(), used + candidates + kSlack + 256));
+            std::uint32_t* out = buf.data() + used;
+            const std::uint32_t self = skipSelf ? static_cast<std::uint32_t>(i) : ~0u;
+            for (int r = 0; r < nr; ++r) out = appendRange(out, gx, gy, gz, rb[r], re[r], p.x, p.y, p.z, s2, self);
+            const std::size_t count = static_cast<std::size_t>(out - (buf.data() + used));
+            used += count;
+            offset_[i + 1] = static_cast<std::uint32_t>(count);  // a count for now; offsets below
+        }
+        chunkEnd_[c + 1] = used;
+    }
+    for (std::size_t c = 0; c < chunks; ++c) chunkEnd_[c + 1] += chunkEnd_[c];
+    if (chunkEnd_[chunks] > std::numeric_limits<std::uint32_t>::max())
+        throw std::length_error("neighbour lists: more than 2^32 pairs");
+    index_.resize(chunkEnd_[chunks]);
+#pragma omp parallel for schedule(dynamic, 4)
+    for (std::size_t c = 0; c < chunks; ++c) {
+        // Offsets: this chunk's running sum, started at the pairs of the chunks before it.
+        std::uint32_t run = static_cast<std::uint32_t>(chunkEnd_[c]);
+        const std::size_t ib = c * kChunk, ie = std::min(n, ib + kChunk);
+        for (std::size_t i = ib; i < ie; ++i) {
+            run += offset_[i + 1];
+            offset_[i + 1] = run;
+        }
+        const std::size_t used = chunkEnd_[c + 1] - chunkEnd_[c];
+        if (used) std::memcpy(index_.data() + chunkEnd_[c], chunk_[c].data(), used * sizeof(std::uint32_t));
+    }
+}
+
+void NeighborLists::buildTranspose(const NeighborLists& lists, std::size_t targets) {
+    offset_.assign(targets + 1, 0);
+    const std::size_t n = lists.size();
+    const std::uint32_t* off = lists.offsets();
+    const std::uint32_t* idx = lists.indices();
+    // Serial, so deterministic; it is linear in the pairs, which are few here (wall contacts).
+    for (std::size_t k = 0; k < lists.pairCount(); ++k) ++offset_[idx[k] + 1];
+    for (std::size_t t = 0; t < targets; ++t) offset_[t + 1] += offset_[t];
+    index_.resize(lists.pairCount());
+    std::vector<std::uint32_t>& cursor = chunkEnd32_;
+    cursor.assign(offset_.begin(), offset_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) index_[cursor[idx[k]]++] = static_cast<std::uint32_t>(i);
+}
+
+}  // namespace sph

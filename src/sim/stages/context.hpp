@@ -1,0 +1,107 @@
+#pragma once
+// What a solver stage sees: the solver's state in sorted order, its neighbourhoods and the work
+// arrays the passes share. Internal to src/sim: the app and the tests use Solver.
+//
+// A stage is a free function (or, for pressure, a PressureSolver) over a Context, in its own file
+// under src/sim/stages/ with its paper in a comment. Adding one is a new file and one line where
+// Solver::computeForces sequences the stages. Stages write accelerations into state.acceleration
+// (sorted order, like every array here).
+
+#include <array>
+#include <chrono>
+#include <vector>
+
+#include "sim/boundary_particles.hpp"
+#include "sim/effects.hpp"
+#include "sim/kernels.hpp"
+#include "sim/neighbors/neighborhood.hpp"
+#include "sim/solver.hpp"
+#include "sim/solver_params.hpp"
+
+namespace sph::stages {
+
+/// Arrays derived from the state each step, in sorted order, as float SoA for the vector loops. Each
+/// is sized only while a stage that reads it runs.
+struct Work {
+    std::vector<float> vx, vy, vz;    ///< velocities (viscosity), m/s
+    std::vector<float> q;             ///< p_i / rho_i^2 (pressure), Pa m^6 / kg^2
+    std::vector<float> vol;           ///< m_i / rho_i (viscosity), m^3
+    std::vector<float> wallP, wallQ;  ///< wall samples' pressure (Adami) and p_b / rho_b^2
+};
+
+struct Context {
+    const SolverParams& params;
+    const Box& domain;
+    ParticleState& state;
+    const SpatialHash& grid;         ///< sorted SoA positions of the fluid (grid.sortedX() ...)
+    const Neighborhood& fluid;       ///< each fluid particle's fluid neighbours
+    const Neighborhood* walls;       ///< each fluid particle's wall samples (wall particles only)
+    const Neighborhood* wallFluid;   ///< each wall sample's fluid neighbours (wall particles + pressure)
+    const BoundaryParticles* boundary;
+    float support;                   ///< kernel support, m
+    Work& work;
+    const std::array<bool, kStageCount>& running;
+    [[nodiscard]] bool runs(Stage s) const { return running[static_cast<std::size_t>(s)]; }
+    [[nodiscard]] bool has(Effect e) const;
+    [[nodiscard]] std::size_t size() const { return state.size(); }
+};
+
+/// Calls f with the kernel set of `kind`: the hot loops are compiled once per kernel family.
+template <class F>
+void withKernel(KernelKind kind, float h, F&& f) {
+    switch (kind) {
+        case KernelKind::CubicSpline: f(CubicSplineSet(h)); break;
+        case KernelKind::Muller: f(MullerSet(h)); break;
+        case KernelKind::Gaussian: f(GaussianSet(h)); break;
+    }
+}
+
+/// Adds the wall-clock time of its scope to a stage timer, ms.
+class ScopedTimer {
+public:
+    explicit ScopedTimer(double& accumulator) : acc_(accumulator), t0_(std::chrono::steady_clock::now()) {}
+    ~ScopedTimer() { acc_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count(); }
+    ScopedTimer(const ScopedTimer&) = delete;
+    ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+private:
+    double& acc_;
+    std::chrono::steady_clock::time_point t0_;
+};
+
+/// Below this distance (a fraction of h) two particles count as coincident: the direction x_ij / r is
+/// then meaningless, and the pressure pass uses a fixed axis with a sign set by the particles' ids, so
+/// F_ij = -F_ji still holds and the pair is pushed apart with a finite force.
+inline constexpr float kCoincident = 1e-5f;
+
+// ---- the stages (one file each) ----
+
+/// density.cpp. rho_i = sum_j m_j W_ij + sum_b Psi_b W_ib, the neighbour counts, and V_i = m_i / rho_i
+/// when viscosity runs. Returns the densest and the thinnest particle (min <= 0 if one is not finite).
+struct DensityRange {
+    float max = 0.0f, min = 0.0f;
+};
+DensityRange computeDensity(Context& c);
+
+/// viscosity.cpp. a_i += mu / rho_i sum_j V_j L(r_ij) (v_j - v_i), on its own (when no pressure pass
+/// takes it into its loop over the pairs).
+void addViscosity(Context& c);
+/// Copies the sorted velocities into work.vx, vy, vz (the viscous term's SoA input).
+void gatherVelocities(Context& c);
+
+/// gravity.cpp. a_i += g.
+void addGravity(Context& c);
+
+/// walls.cpp. Adami's wall pressure, Monaghan's wall repulsion and the domain clamp.
+void computeWallPressure(Context& c);
+/// D = 5 |g| H (Monaghan's choice, H the domain's height) plus c^2 / 100 for scenes without gravity.
+[[nodiscard]] float wallRepulsionStrength(const SolverParams& p, const Box& domain);
+[[nodiscard]] glm::vec3 wallRepulsion(glm::vec3 x, float D, const SolverParams& p, const Box& domain);
+/// Clamps positions into the domain, reflecting the normal speed with the restitution; returns the
+/// clamped coordinates.
+std::uint64_t clampToDomain(ParticleState& s, const SolverParams& p, const Box& domain);
+
+/// integrate.cpp. Symplectic Euler: v += a dt, then x += v dt.
+void integrate(ParticleState& s, float dt);
+
+}  // namespace sph::stages

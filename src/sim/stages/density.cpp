@@ -1,0 +1,97 @@
+// Density: the SPH summation rho_i = sum_j m_j W(r_ij) (Monaghan 1992, "Smoothed particle
+// hydrodynamics"), with wall samples adding their rest mass Psi_b (Akinci et al. 2012, "Versatile
+// rigid-fluid coupling for incompressible SPH").
+#include <algorithm>
+#include <limits>
+
+#include "sim/stages/context.hpp"
+
+namespace sph::stages {
+
+namespace {
+
+struct DensitySum {
+    float rho;
+    int count;
+};
+
+// One span of neighbours as a free function taking everything by value: inside an OpenMP-outlined
+// body GCC reloads shared pointers in every iteration and gives up vectorising; here all inputs are
+// locals, so the `omp simd` reduction becomes vector code (gathers for exact lists).
+template <class Exact, class K>
+SPH_SPAN_KERNEL DensitySum densitySpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+                       const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                       const float* __restrict m, float xi, float yi, float zi, float s2) {
+    float rho = 0.0f;
+    int count = 0;
+#pragma omp simd reduction(+ : rho, count)
+    for (std::size_t n = b; n < e; ++n) {
+        const auto j = spanIndex<Exact>(idx, n);
+        const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const float mj = m[j], w = k.density(r2);  // unconditional: see wcsphSpan
+        const bool in = Exact::value || r2 < s2;
+        rho += in ? mj * w : 0.0f;
+        count += in ? 1 : 0;
+    }
+    return {rho, count};
+}
+
+template <class K>
+DensityRange densityPass(Context& c, const K& k) {
+    const std::size_t n = c.size();
+    const float s2 = c.support * c.support;
+    const float* px = c.grid.sortedX().data();
+    const float* py = c.grid.sortedY().data();
+    const float* pz = c.grid.sortedZ().data();
+    const float* m = c.state.mass.data();
+    const BoundaryParticles* wall = c.boundary;
+    const float* wx = wall ? wall->grid.sortedX().data() : nullptr;
+    const float* wy = wall ? wall->grid.sortedY().data() : nullptr;
+    const float* wz = wall ? wall->grid.sortedZ().data() : nullptr;
+    const float* psi = wall ? wall->psi.data() : nullptr;
+    const Neighborhood& fluid = c.fluid;
+    const Neighborhood* walls = c.walls;
+    const bool self = fluid.holdsSelf();
+    const float w0 = k.density(0.0f);
+    float* rhoOut = c.state.density.data();
+    std::uint16_t* nbOut = c.state.neighbors.data();
+    float* vol = c.runs(Stage::Viscosity) ? c.work.vol.data() : nullptr;
+    float rmax = 0.0f, rmin = std::numeric_limits<float>::infinity();
+#pragma omp parallel for schedule(dynamic, 256) reduction(max : rmax) reduction(min : rmin)
+    for (std::size_t i = 0; i < n; ++i) {
+        const float xi = px[i], yi = py[i], zi = pz[i];
+        // Exact lists leave the particle itself out: its own m_i W(0) is added here.
+        float rho = self ? 0.0f : m[i] * w0;
+        int count = self ? -1 : 0;
+        fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+            const DensitySum d = densitySpan<decltype(exact)>(k, idx, b, e, px, py, pz, m, xi, yi, zi, s2);
+            rho += d.rho;
+            count += d.count;
+        });
+        if (walls) {
+            walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                const DensitySum d = densitySpan<decltype(exact)>(k, idx, b, e, wx, wy, wz, psi, xi, yi, zi, s2);
+                rho += d.rho;
+                count += d.count;
+            });
+        }
+        rhoOut[i] = rho;
+        // NaN fails both comparisons: make it show as a non-positive minimum
+        rmax = std::max(rmax, rho);
+        rmin = rho > 0.0f ? std::min(rmin, rho) : -1.0f;
+        nbOut[i] = static_cast<std::uint16_t>(std::clamp(count, 0, 65535));
+        if (vol) vol[i] = m[i] / rho;
+    }
+    return {rmax, n ? rmin : 0.0f};
+}
+
+}  // namespace
+
+DensityRange computeDensity(Context& c) {
+    DensityRange r;
+    withKernel(c.params.kernel, c.params.h, [&](const auto& k) { r = densityPass(c, k); });
+    return r;
+}
+
+}  // namespace sph::stages

@@ -1,0 +1,218 @@
+// The step controller: Solver::advance and its blow-up guard.
+//
+// Design. A frame of `seconds` is cut into steps. Each step: forces of the current state (whose
+// neighbours and density are already known: computed right after the previous step's clamp), the
+// step length (fixed, or the tightest of the adaptive limits), integration, a health check before the
+// clamp (a NaN position would be hidden on a wall by it), the clamp, the neighbour sort and density of
+// the new state, and the density check. A step that fails a check is rolled back and retried with half
+// the dt; a cut dt grows back after kRecoverAfter good steps; after params().maxRetries halvings in a
+// row the solver stops at the last good state and says why. The controller knows nothing of how the
+// forces are made (stages/, the pressure-solver seam): only what a step needs to be checked.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "sim/solver.hpp"
+#include "sim/stages/context.hpp"
+
+namespace sph {
+
+std::string_view dtLimitName(DtLimit l) {
+    switch (l) {
+        case DtLimit::User: return "user";
+        case DtLimit::Cfl: return "cfl";
+        case DtLimit::Viscous: return "viscous";
+        case DtLimit::Force: return "force";
+    }
+    return "?";
+}
+
+float Solver::speedBound() const {
+    const float H = domain_.max.z - domain_.min.z;
+    // Falling the domain's height, twice over, plus the start, a pressure wave's push (~ c) and the
+    // speed the largest pressure the EOS allows can give, sqrt(2 p(cap) / rho0).
+    const SolverParams& p = params_;
+    const float pmax = eosPressure(p, eosCapRatio(p, H));
+    return 2.0f * (std::sqrt(2.0f * glm::length(p.gravity) * H) + initialMaxSpeed_ + std::sqrt(2.0f * pmax / p.rho0)) + soundSpeed(p) + 1.0f;
+}
+
+float Solver::adaptiveDt(DtLimit& limit) const {
+    float vmax2 = 0.0f, amax2 = 0.0f;
+    const std::size_t n = state_.size();
+#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2)
+    for (std::size_t i = 0; i < n; ++i) {
+        vmax2 = std::max(vmax2, glm::dot(state_.velocity[i], state_.velocity[i]));
+        amax2 = std::max(amax2, glm::dot(state_.acceleration[i], state_.acceleration[i]));
+    }
+    const float h = params_.h, c = soundSpeed(params_);
+    float dt = params_.dt;
+    limit = DtLimit::User;
+    const auto tighten = [&](float candidate, DtLimit l) {
+        if (candidate < dt) {
+            dt = candidate;
+            limit = l;
+        }
+    };
+    if (!std::isfinite(vmax2) || !std::isfinite(amax2)) return 0.0f;  // the caller treats it as a failed step
+    if (runs(Stage::Pressure)) tighten(params_.cfl * h / (c + std::sqrt(vmax2)), DtLimit::Cfl);
+    if (runs(Stage::Viscosity) && params_.mu > 0.0f) tighten(0.125f * h * h * params_.rho0 / params_.mu, DtLimit::Viscous);
+    if (amax2 > 0.0f) tighten(0.25f * std::sqrt(h / std::sqrt(amax2)), DtLimit::Force);
+    return dt;
+}
+
+std::string Solver::checkHealth(float& vmax2) const {
+    const float bound = speedBound(), bound2 = bound * bound;
+    const std::size_t n = state_.size();
+    int bad = 0;
+    vmax2 = 0.0f;
+#pragma omp parallel for schedule(static) reduction(+ : bad) reduction(max : vmax2)
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 x = state_.position[i], v = state_.velocity[i];
+        const float v2 = glm::dot(v, v);
+        if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(v2))) ++bad;
+        else vmax2 = std::max(vmax2, v2);
+    }
+    char b[160];
+    if (bad) {
+        std::snprintf(b, sizeof b, "%d particle(s) got a non-finite position or velocity", bad);
+        return b;
+    }
+    if (vmax2 > bound2) {
+        std::snprintf(b, sizeof b, "a particle reached %.3g m/s, above the bound of %.3g m/s", std::sqrt(vmax2), bound);
+        return b;
+    }
+    return "";
+}
+
+void Solver::saveState() {
+    savedPosition_.assign(state_.position.begin(), state_.position.end());
+    savedVelocity_.assign(state_.velocity.begin(), state_.velocity.end());
+    savedId_.assign(state_.id.begin(), state_.id.end());
+}
+
+void Solver::restoreState() {
+    // Ids, positions and velocities are the state; the rest is derived at the next step (masses are equal).
+    state_.position.assign(savedPosition_.begin(), savedPosition_.end());
+    state_.velocity.assign(savedVelocity_.begin(), savedVelocity_.end());
+    state_.id.assign(savedId_.begin(), savedId_.end());
+    derivedFresh_ = false;
+}
+
+float Solver::densityBound(float before) const {
+    const float cap = eosCapRatio(params_, domain_.max.z - domain_.min.z) * params_.rho0;
+    return (1.0f + kDensityJump) * std::max(cap, before);
+}
+
+std::string Solver::checkDensity(float before) const {
+    if (!runs(Stage::Density) || state_.size() == 0) return "";
+    if (!(minDensity_ > 0.0f) || !std::isfinite(maxDensity_)) return "a density became non-finite or non-positive";
+    const float bound = densityBound(before);
+    if (maxDensity_ > bound) {
+        char b[200];
+        std::snprintf(b, sizeof b, "a density reached %.4g kg/m^3 (%.3g rho0) in one step, above the bound of %.4g kg/m^3",
+                      maxDensity_, maxDensity_ / params_.rho0, bound);
+        return b;
+    }
+    return "";
+}
+
+int Solver::advance(double seconds) {
+    if (seconds <= 0.0 || failed()) return 0;
+    if (steps_ == 0) {
+        float v2 = 0.0f;
+        for (const glm::vec3& v : state_.velocity) v2 = std::max(v2, glm::dot(v, v));
+        initialMaxSpeed_ = std::sqrt(v2);
+    }
+    report_ = {};
+    report_.soundSpeed = soundSpeed(params_);
+    report_.dtMin = std::numeric_limits<float>::infinity();
+    // Fixed dt: the fewest equal steps no longer than dt (1e-9 keeps an exact multiple from taking an
+    // extra step to rounding); the plan holds unless the guard halves a step.
+    const int planned = std::max(1, static_cast<int>(std::ceil(seconds / params_.dt - 1e-9)));
+    const float plannedDt = static_cast<float>(seconds / planned);
+    double remaining = seconds;
+    float& scale = guardScale_;  // the guard's cut of dt (kept across frames), recovering slowly
+    int inARow = 0;
+    int& goodInARow = goodInARow_;
+    bool onPlan = !params_.adaptiveDt && scale == 1.0f;
+    // On the plan: exactly `planned` steps (float dt rounding must not add one). Off it: until the frame is done.
+    while (onPlan ? report_.steps < planned : remaining > 1e-9 * seconds) {
+        saveState();
+        computeForces();
+        DtLimit limit = DtLimit::User;
+        float dt = onPlan ? plannedDt : (params_.adaptiveDt ? adaptiveDt(limit) : params_.dt) * scale;
+        bool last = false;
+        if (!(dt > kMinDt)) {
+            failure_ = dt > 0.0f ? "the time step fell below 1e-9 s (forces too large for any step)"
+                                 : "the forces became non-finite (an acceleration of inf or NaN)";
+            restoreState();
+            break;
+        }
+        if (!onPlan) {
+            // Equal steps over what is left of the frame, so it ends exactly (the last one takes the
+            // float rounding of the others: no extra sliver of a step).
+            const int n = static_cast<int>(std::clamp(std::ceil(remaining / dt - 1e-9), 1.0, 1e9));
+            dt = static_cast<float>(remaining / n);
+            last = n == 1;
+        }
+        // The health check comes between integration and the wall clamp: the clamp would put a NaN
+        // position on a wall and hide it.
+        integrate(dt);
+        float vmax2 = 0.0f;  // of the new state: for the report's CFL number
+        const float densityBefore = maxDensity_;
+        std::string bad = checkHealth(vmax2);
+        if (bad.empty()) {
+            clampToDomain();
+            derivedFresh_ = false;
+            // The new state's neighbours and density: checked here, used by the next step's forces.
+            refreshDensity();
+            bad = checkDensity(densityBefore);
+        }
+        if (bad.empty()) {
+            ++steps_;
+            ++timedSteps_;
+        } else {
+            restoreState();
+            ++retries_;
+            ++report_.retries;
+            if (++inARow > params_.maxRetries) {
+                char b[256];
+                if (params_.maxRetries == 0)
+                    std::snprintf(b, sizeof b, "%s at dt = %.3g s (solver.max_retries = 0: no retry)", bad.c_str(), dt);
+                else
+                    std::snprintf(b, sizeof b, "%s; %d retries with half the step each, down to dt = %.3g s, did not help",
+                                  bad.c_str(), params_.maxRetries, dt);
+                failure_ = b;
+                break;
+            }
+            onPlan = false;  // the rest of the frame is sized from what is left
+            goodInARow = 0;
+            scale *= 0.5f;
+            if (!params_.adaptiveDt) scale = std::min(scale, dt / params_.dt * 0.5f);
+            continue;
+        }
+        inARow = 0;
+        // A cut step grows back slowly: doubling after every good step made a too-long fixed dt fail
+        // every other step (half the work thrown away, speeds riding just under the bound).
+        if (scale < 1.0f && ++goodInARow >= kRecoverAfter) {
+            scale = std::min(1.0f, scale * 2.0f);
+            goodInARow = 0;
+        }
+        remaining = last ? 0.0 : remaining - dt;
+        ++report_.steps;
+        report_.dtMin = std::min(report_.dtMin, dt);
+        report_.dtMax = std::max(report_.dtMax, dt);
+        report_.limit = limit;
+        report_.cflNumber = dt * (report_.soundSpeed + std::sqrt(vmax2)) / params_.h;
+    }
+    if (report_.steps == 0) report_.dtMin = 0.0f;
+    // exactly: frame k ends at k / fps, whatever rounding the float steps had (or where the guard stopped)
+    time_ += failed() ? seconds - remaining : seconds;
+    return report_.steps;
+}
+
+}  // namespace sph
