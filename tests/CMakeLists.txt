@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(sim_tests
   sim/kernels_test.cpp
   sim/neighbors/spatial_hash_test.cpp
+  sim/neighbors/neighbor_lists_test.cpp
   sim/scene_test.cpp
   sim/conservation_test.cpp
   sim/free_fall_test.cpp

@@ -1,5 +1,7 @@
 #include "sim/scene.hpp"
 
+#include "sim/neighbors/neighborhood.hpp"
+
 #include "sim/boundary_particles.hpp"
 
 #include <algorithm>
@@ -24,7 +26,7 @@ const std::map<std::string, std::vector<std::string>, std::less<>>& allowedKeys(
         {"domain", {"min", "max"}},
         {"particles", {"spacing", "max_count", "outside"}},
         {"fluid", {"min", "max", "velocity", "lattice_scale"}},
-        {"solver", {"h", "B", "gamma", "rho0", "mu", "dt", "kernel", "eos", "clamp_negative_pressure", "gravity", "adaptive_dt", "cfl", "max_retries"}},
+        {"solver", {"h", "B", "gamma", "rho0", "mu", "dt", "kernel", "eos", "clamp_negative_pressure", "gravity", "adaptive_dt", "cfl", "max_retries", "neighbor_form"}},
         {"boundary", {"method", "restitution", "layers"}},
         {"camera", {"eye", "target", "up", "fov_deg"}},
     };
@@ -328,6 +330,10 @@ Scene buildScene(toml::table& root, const std::string& label, const std::string&
         p.dt = static_cast<float>(r.number(*t, "solver", "dt", p.dt, 1e-7, 0.05, "s"));
         p.kernel = kernelFromName(r.choice(*t, "solver", "kernel", "cubic_spline", {"cubic_spline", "muller", "gaussian"}));
         p.eos = r.choice(*t, "solver", "eos", "tait", {"tait", "ideal_gas"}) == "tait" ? Eos::Tait : Eos::IdealGas;
+        {
+            const std::string f = r.choice(*t, "solver", "neighbor_form", "auto", {"auto", "lists", "ranges"});
+            p.neighborForm = f == "lists" ? NeighborChoice::Lists : f == "ranges" ? NeighborChoice::Ranges : NeighborChoice::Auto;
+        }
         p.clampNegativePressure = r.boolean(*t, "solver", "clamp_negative_pressure", p.clampNegativePressure);
         p.gravity = r.vec3(*t, "solver", "gravity", p.gravity, 1e3f);
         p.adaptiveDt = r.boolean(*t, "solver", "adaptive_dt", p.adaptiveDt);
@@ -509,6 +515,19 @@ std::string Scene::describe() const {
       << " m, mass " << fmt(mass) << " kg each (limit " << maxParticles << ")\n";
     o << "kernel      " << kernelName(p.kernel) << ", h = " << fmt(p.h) << " m, support " << fmt(support)
       << " m, about " << std::lround(neighbours) << " neighbours in the lattice\n";
+    {
+        const int lattice = latticeNeighborCount(support, p.spacing);
+        const NeighborForm form = p.neighborForm == NeighborChoice::Auto ? chooseNeighborForm(support, p.spacing)
+                                  : p.neighborForm == NeighborChoice::Lists ? NeighborForm::Lists
+                                                                            : NeighborForm::Ranges;
+        // lists: offsets + one 32-bit index per pair; ranges: nine (begin, end) pairs and a count
+        const double bytes = form == NeighborForm::Lists ? 4.0 * (lattice + 1) : 9.0 * 8.0 + 1.0;
+        o << "neighbours  " << (form == NeighborForm::Lists ? "exact lists" : "candidate ranges") << " ("
+          << neighborChoiceName(p.neighborForm);
+        if (p.neighborForm == NeighborChoice::Auto)
+            o << ": " << lattice << " lattice neighbours, lists below " << kListNeighborLimit;
+        o << "), about " << std::lround(bytes) << " bytes per fluid particle at rest\n";
+    }
     o << "eos         " << eosName(p.eos) << ", B = " << fmt(p.B) << " Pa, gamma = " << fmt(p.gamma) << ", rho0 = " << fmt(p.rho0)
       << " kg/m^3, sound speed " << fmt(c) << " m/s, negative pressure " << (p.clampNegativePressure ? "clamped to 0" : "kept") << "\n";
     o << "viscosity   mu = " << fmt(p.mu) << " Pa s (nu = " << fmt(p.mu / p.rho0) << " m^2/s)\n";

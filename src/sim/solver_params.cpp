@@ -8,6 +8,15 @@
 
 namespace sph {
 
+std::string_view neighborChoiceName(NeighborChoice c) {
+    switch (c) {
+        case NeighborChoice::Auto: return "auto";
+        case NeighborChoice::Lists: return "lists";
+        case NeighborChoice::Ranges: return "ranges";
+    }
+    return "?";
+}
+
 std::string_view eosName(Eos e) { return e == Eos::Tait ? "tait" : "ideal_gas"; }
 std::string_view boundaryName(BoundaryMethod b) { return b == BoundaryMethod::Clamp ? "clamp" : "particles"; }
 

@@ -21,7 +21,16 @@ enum class BoundaryMethod {
     Particles,  ///< Akinci et al. 2012, "Versatile rigid-fluid coupling for incompressible SPH": wall samples
 };
 
+/// How the neighbours are held each step (solver.neighbor_form; see neighbors/neighborhood.hpp). The
+/// results differ only by float rounding (the sums run in another order); the speed differs a lot.
+enum class NeighborChoice {
+    Auto,    ///< lists below kListNeighborLimit lattice neighbours, ranges above (measured; README)
+    Lists,   ///< exact neighbour lists
+    Ranges,  ///< candidate ranges of the cell grid, tested in every pass
+};
+
 [[nodiscard]] std::string_view eosName(Eos e);
+[[nodiscard]] std::string_view neighborChoiceName(NeighborChoice c);
 [[nodiscard]] std::string_view boundaryName(BoundaryMethod b);
 
 /// An axis-aligned box, metres.
@@ -51,6 +60,7 @@ struct SolverParams {
     bool adaptiveDt = true;    ///< dt = min(dt, CFL, viscous, force limits) each step (see Solver::advance)
     float cfl = 0.25f;         ///< lambda of the adaptive CFL limit lambda h / (c + v_max)
     int maxRetries = 12;       ///< the blow-up guard's halvings in a row before it gives up (0: stop at the first bad step)
+    NeighborChoice neighborForm = NeighborChoice::Auto;
     bool operator==(const SolverParams&) const = default;
 };
 

@@ -7,6 +7,9 @@
 //       ~800 neighbours in 2h; Mueller kernels, ~110 in h), with per-stage times as counters.
 //   Step/Block64k   the lecture's 40^3 block at a working resolution: cubic spline with h = spacing
 //       (support 2 spacings, 26 fluid neighbours), wall particles, B = 5e4, mu = 0.01, fixed dt 1 ms.
+//   Step/Form/<lists|ranges>/support:<S>   the lecture block (cubic spline, B = 5e4, fixed dt) with the
+//       support at S spacings (26 to ~800 neighbours), each neighbour form forced: the measurement behind
+//       kListNeighborLimit, the neighbour count where ranges start to win.
 //   Every Step/ benchmark reports ns_per_pair_step = wall time x threads / (fluid particles x average
 //   fluid neighbours): the core time one fluid pair costs in one whole step.
 // Run: build/sphbench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -14,6 +17,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -234,6 +238,16 @@ void registerAll() {
                                      std::vector<std::string>{"h=0.018", "B=50000", "mu=0.01", "dt=0.001", "boundary=particles",
                                                               "solver.adaptive_dt=false"},
                                      threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+        for (const char* form : {"lists", "ranges"})
+            for (float support : {2.0f, 2.6f, 3.2f, 4.0f, 5.0f, 6.1f}) {
+                char hs[32], label[96];
+                std::snprintf(hs, sizeof hs, "h=%.5f", 0.5 * support * 0.018);
+                std::snprintf(label, sizeof label, "Step/Form/%s/support:%.1f%s", form, support, t.c_str());
+                benchmark::RegisterBenchmark(label, step,
+                                             std::vector<std::string>{hs, "B=50000", "mu=0.01", "dt=0.0002", "solver.adaptive_dt=false",
+                                                                      std::string("solver.neighbor_form=") + form},
+                                             threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+            }
         for (const auto& [name, divisor] : {std::pair<const char*, float>{"h", 1.0f}, {"h/2", 2.0f}, {"h/4", 4.0f}, {"h/8", 8.0f}}) {
             benchmark::RegisterBenchmark(("Surface/MarchingCubes/step:" + std::string(name) + t).c_str(), marchingCubes, divisor, threads)
                 ->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -15,9 +15,7 @@ namespace sph {
 namespace {
 
 /// Appends to `out` the j in [jb, je) with |p - x_j|^2 < s2 (and j != self); returns the new end.
-/// `out` must have room for je - jb + kSlack entries. r^2 is formed as the compiler forms
-/// dx*dx + dy*dy + dz*dz under -ffp-contract=fast (fma(dz, dz, fma(dy, dy, dx*dx))), so both versions
-/// find the same pairs.
+/// `out` must have room for je - jb + kSlack entries. r^2 is distance2()'s, lane by lane.
 #if defined(__AVX512F__)
 // A compacting append is a loop the compiler cannot vectorise (measured: the scalar version below
 // took 60 % of a Block64k step). AVX-512 compresses the hits of 16 candidates into one store (16 lanes beat 8: candidate rows are
@@ -51,7 +49,7 @@ inline std::uint32_t* appendRange(std::uint32_t* out, const float* __restrict x,
                                   float pz, float s2, std::uint32_t self) {
     for (std::uint32_t j = jb; j < je; ++j) {
         const float dx = px - x[j], dy = py - y[j], dz = pz - z[j];
-        const float r2 = std::fma(dz, dz, std::fma(dy, dy, dx * dx));
+        const float r2 = distance2(dx, dy, dz);
         *out = j;
         out += (r2 < s2) & (j != self);
     }

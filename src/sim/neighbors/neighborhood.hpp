@@ -23,9 +23,10 @@ enum class NeighborForm { Lists, Ranges };
 
 /// Lattice neighbours (self excluded) of a particle at rest: lattice points within `support` of one.
 [[nodiscard]] int latticeNeighborCount(float support, float spacing);
-/// Lists below kListNeighborLimit lattice neighbours, ranges from there (see neighborhood.hpp and the
-/// README's performance section for the measurement behind the limit).
-inline constexpr int kListNeighborLimit = 300;
+/// Lists below kListNeighborLimit lattice neighbours, ranges from there. Measured (sphbench
+/// Step/Form/*, the lecture block at 2 threads, both forms forced): lists win by 1.5-1.8x at 26 and 74
+/// neighbours, tie at 133, and lose by 8-17 % at 224, 436 and 795 (README, "Performance").
+inline constexpr int kListNeighborLimit = 150;
 [[nodiscard]] NeighborForm chooseNeighborForm(float support, float spacing);
 
 class Neighborhood {

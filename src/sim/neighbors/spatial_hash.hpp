@@ -25,6 +25,18 @@
 
 namespace sph {
 
+/// |d|^2 exactly as every neighbour test forms it: fma(dz, dz, fma(dy, dy, dx * dx)) where the CPU has
+/// FMA, else (dx dx + dy dy) + dz dz. Written out because the compiler may contract a plain
+/// dx*dx + dy*dy + dz*dz differently in each place, and a pair at the support's edge would then be
+/// found by one search and not by another.
+inline float distance2(float dx, float dy, float dz) {
+#ifdef __FMA__
+    return std::fma(dz, dz, std::fma(dy, dy, dx * dx));
+#else
+    return (dx * dx + dy * dy) + dz * dz;
+#endif
+}
+
 class SpatialHash {
 public:
     /// Slices per cell along x.
@@ -99,7 +111,7 @@ public:
         for (int k = 0; k < nr; ++k)
             for (std::uint32_t j = rb[k]; j < re[k]; ++j) {
                 const glm::vec3 d = p - sorted[j];
-                const float r2 = d.x * d.x + d.y * d.y + d.z * d.z;
+                const float r2 = distance2(d.x, d.y, d.z);
                 if (r2 < s2) f(j, r2);
             }
     }

@@ -1,5 +1,6 @@
-// Neighbour search: the cell grid must return exactly the pairs a brute-force search finds, with the
-// same float test |x_i - x_j|^2 < R^2, on random, lattice and at-the-radius configurations.
+// Neighbour search: the cell grid, its candidate ranges and the exact neighbour lists must all return
+// exactly the pairs a brute-force search finds, with the same float test |x_i - x_j|^2 < R^2, on
+// random, lattice and at-the-radius configurations.
 #include <algorithm>
 #include <random>
 #include <set>
@@ -8,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/neighbors/neighbor_lists.hpp"
 #include "sim/neighbors/spatial_hash.hpp"
 
 using namespace sph;
@@ -18,7 +20,7 @@ using PairSet = std::set<std::pair<std::uint32_t, std::uint32_t>>;
 
 float dist2(glm::vec3 a, glm::vec3 b) {
     const glm::vec3 d = a - b;
-    return d.x * d.x + d.y * d.y + d.z * d.z;
+    return distance2(d.x, d.y, d.z);  // the solver's float test, written once
 }
 
 /// Ordered pairs (i, j), i != j, in the *original* indices, found by the grid.
@@ -42,6 +44,21 @@ PairSet gridPairs(const std::vector<glm::vec3>& pts, glm::vec3 lo, glm::vec3 hi,
             for (std::uint32_t j = ranges.begin(k)[r]; j < ranges.end(k)[r]; ++j)
                 if (j != k && dist2(sorted[k], sorted[j]) < r2) viaRanges.emplace(grid.order()[k], grid.order()[j]);
     EXPECT_EQ(out, viaRanges);
+    // The solver's exact neighbour lists (built once a step) must hold the same pairs, each list
+    // ascending and without the particle itself.
+    NeighborLists lists;
+    lists.build(grid, grid.sortedX().data(), grid.sortedY().data(), grid.sortedZ().data(), sorted.size(), radius, true);
+    PairSet viaLists;
+    for (std::size_t k = 0; k < sorted.size(); ++k) {
+        const auto nb = lists.of(k);
+        EXPECT_TRUE(std::is_sorted(nb.begin(), nb.end()));
+        for (std::uint32_t j : nb) {
+            EXPECT_NE(j, k);
+            viaLists.emplace(grid.order()[k], grid.order()[j]);
+        }
+    }
+    EXPECT_EQ(out, viaLists);
+    EXPECT_EQ(lists.pairCount(), out.size());
     return out;
 }
 
