@@ -304,6 +304,8 @@ int runHeadless(const Options& o, const Scene& scene) {
     if (!stats.row(0, 0.0, 0, solver, drawing ? &snap.stats : nullptr)) return fail("cannot write " + csvPath.string() + ": " + std::strerror(errno));
     if (!exportFrame(0)) return fail("");
     const double frameSeconds = 1.0 / o.fps;
+    // The real-time factor leaves out the start-up (scene, wall particles, GL context, frame 0).
+    const auto loopStart = std::chrono::steady_clock::now();
     for (int frame = 1; frame <= o.frames; ++frame) {
         solver.resetTimers();
         const int steps = solver.advance(frameSeconds);
@@ -334,6 +336,7 @@ int runHeadless(const Options& o, const Scene& scene) {
         if (err.empty()) err = verr;
     }
     if (!err.empty()) return fail(err);
+    const double loopSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
     if (std::fclose(csv) != 0) {
         std::cerr << "\nsphdemo: cannot write " << csvPath.string() << ": " << std::strerror(errno) << "\n";
         return 1;
@@ -345,7 +348,9 @@ int runHeadless(const Options& o, const Scene& scene) {
     if (meshCount) std::printf(", %d surface mesh(es)", meshCount);
     if (pngs) std::printf(", %d PNG frame(s) %dx%d", pngs->framesWritten(), o.width, o.height);
     if (video) std::printf(", video %s", o.video.c_str());
-    std::printf("\n");
+    const double simulated = o.frames / o.fps;
+    std::printf("; %.2f s simulated in %.2f s: %.2fx real time\n", simulated, loopSeconds,
+                loopSeconds > 0.0 ? simulated / loopSeconds : 0.0);
     return 0;
 }
 

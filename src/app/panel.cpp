@@ -267,7 +267,8 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     }
     ImGui::NewLine();
     ImGui::Text("t = %.3f s   frame %d   %d steps/frame", s.time_s, s.frame, s.steps);
-    ImGui::Text("%.0f fps   %.3f simulated s per wall s%s", in.fps, in.realTimeRatio, in.paused ? "  (paused)" : "");
+    ImGui::Text("%.0f fps   %.2f\u00d7 real time%s", in.fps, in.realTimeRatio, in.paused ? "  (paused)" : "");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("simulated seconds per wall second: 1\u00d7 plays at the true speed");
     if (!in.recording.empty()) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "REC %s", in.recording.c_str());
     if (!in.message.empty()) ImGui::TextWrapped("%s", in.message.c_str());
 

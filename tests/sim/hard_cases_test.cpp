@@ -252,19 +252,25 @@ TEST(HardCases, AStepThatSqueezesTheFluidAtOnceIsRetried) {
 // at rest settles, no jitter.
 TEST(HardCases, HydrostaticTankSettlesOverTwentyThousandStepsWithoutJitter) {
     Solver s(test::shippedScene("hydrostatic", {"domain.max=[0.1, 0.1, 0.3]", "fluid.0.max=[0.1, 0.1, 0.2]"}).setup());
-    double peak = 0.0, last = 0.0, lateMax = 0.0;
-    while (s.stepCount() < 20000) {
+    // Kinetic-energy peaks of five windows of 4,000 steps. The tank starts at rest density everywhere,
+    // drops into hydrostatic compression and rings; after that no force does work on it and viscosity
+    // only takes energy out, so the envelope of the kinetic energy must fall from each window to the
+    // next. Jitter (the numerics feeding energy in) shows as a floor where it stops falling. (This
+    // replaces a bound of 2 % of the start-up peak that sat on the measured value itself, 2.0-2.4 %
+    // depending on compiler flags and summation order; the windows measured 6.5e-4, 4.0e-4, 8.7e-5,
+    // 3.0e-5, 1.4e-5 J, falling x0.2-0.6 each.)
+    constexpr int kWindow = 4000, kWindows = 5;
+    double window[kWindows] = {};
+    while (s.stepCount() < kWindow * kWindows) {
         s.advance(1.0 / 60.0);
-        const double ke = measure(s).kineticEnergyJ;
-        peak = std::max(peak, ke);
-        if (s.stepCount() > 15000) lateMax = std::max(lateMax, ke);
-        last = ke;
+        const auto w = std::min<std::uint64_t>(kWindows - 1, s.stepCount() / kWindow);
+        window[w] = std::max(window[w], measure(s).kineticEnergyJ);
     }
     const Outcome o = run(s, 1);
     EXPECT_FALSE(s.failed()) << s.failure();
     EXPECT_TRUE(o.finite && o.inside);
-    std::printf("hydrostatic 20000 steps: KE peak %.3g J, last 5000 steps max %.3g J, final %.3g J\n", peak, lateMax, last);
-    EXPECT_LT(lateMax, 0.02 * peak) << "the last 5,000 steps keep below 2 % of the start-up peak";
+    std::printf("hydrostatic 20000 steps: KE window peaks %.3g %.3g %.3g %.3g %.3g J\n", window[0], window[1], window[2], window[3], window[4]);
+    for (int w = 1; w < kWindows; ++w) EXPECT_LT(window[w], window[w - 1]) << "window " << w << ": the kinetic energy stopped falling";
     EXPECT_LT(o.maxSpeed, 0.05) << "m/s: at rest";
     // The bottom is compressed by rho0 g H / (gamma B) = 0.28 % (H = 0.2 m, B = 1e5 Pa); the band allows
     // the kernel sums' scatter at the walls.
