@@ -171,7 +171,8 @@ void Solver::refreshDensity() {
 stages::Context Solver::context() {
     const bool walls = boundary_ != nullptr;
     return stages::Context{params_, domain_, state_, grid_, fluidNb_, walls ? &wallNb_ : nullptr,
-                           walls && runs(Stage::Pressure) ? &wallFluidNb_ : nullptr, boundary_.get(), support_, *work_, runs_};
+                           walls && runs(Stage::Pressure) ? &wallFluidNb_ : nullptr, boundary_.get(), support_, particleMass_, *work_,
+                           runs_};
 }
 
 bool stages::Context::has(Effect e) const {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -60,17 +59,15 @@ inline std::uint32_t* appendRange(std::uint32_t* out, const float* __restrict x,
 }  // namespace
 
 void NeighborLists::clear() {
-    offset_ = {};
-    index_ = {};
+    end_ = {};
     chunk_ = {};
-    chunkEnd_ = {};
-    chunkEnd32_ = {};
+    pairs_ = 0;
+    cursor_ = {};
 }
 
 void NeighborLists::build(const SpatialHash& grid, const float* x, const float* y, const float* z, std::size_t n,
                           float radius, bool skipSelf, const glm::vec3* voidLo, const glm::vec3* voidHi) {
-    offset_.resize(n + 1);
-    offset_[0] = 0;
+    end_.resize(n);
     const float s2 = radius * radius;
     const float* gx = grid.sortedX().data();
     const float* gy = grid.sortedY().data();
@@ -78,12 +75,12 @@ void NeighborLists::build(const SpatialHash& grid, const float* x, const float* 
     // Points deeper than the radius inside the empty box (NaN fails the test and is queried).
     const bool skipDeep = voidLo && voidHi;
     const glm::vec3 deepLo = skipDeep ? *voidLo + radius : glm::vec3(0.0f), deepHi = skipDeep ? *voidHi - radius : glm::vec3(0.0f);
-    // Fixed-size chunks, whatever the thread count, taken dynamically (the work per point varies a
-    // lot: wall samples far from the fluid have none) and laid end to end in chunk order.
+    // Fixed-size chunks, whatever the thread count, taken dynamically: the work per point varies a
+    // lot (wall samples far from the fluid have none).
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     if (chunk_.size() < chunks) chunk_.resize(chunks);
-    chunkEnd_.assign(chunks + 1, 0);
-#pragma omp parallel for schedule(dynamic, 1)
+    std::size_t pairs = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : pairs)
     for (std::size_t c = 0; c < chunks; ++c) {
         std::vector<std::uint32_t>& buf = chunk_[c];
         std::size_t used = 0;
@@ -91,54 +88,46 @@ void NeighborLists::build(const SpatialHash& grid, const float* x, const float* 
         for (std::size_t i = ib; i < ie; ++i) {
             std::uint32_t rb[9], re[9];
             const glm::vec3 p(x[i], y[i], z[i]);
-            if (skipDeep && p.x > deepLo.x && p.y > deepLo.y && p.z > deepLo.z && p.x < deepHi.x && p.y < deepHi.y && p.z < deepHi.z) {
-                offset_[i + 1] = 0;
-                continue;
-            }
-            const int nr = grid.candidateRanges(grid.cellOf(p), p, radius, rb, re);
+            int nr = 0;
+            if (!(skipDeep && p.x > deepLo.x && p.y > deepLo.y && p.z > deepLo.z && p.x < deepHi.x && p.y < deepHi.y && p.z < deepHi.z))
+                nr = grid.candidateRanges(p, radius, rb, re);
             std::size_t candidates = 0;
             for (int r = 0; r < nr; ++r) candidates += re[r] - rb[r];
             if (buf.size() < used + candidates + kSlack) buf.resize(std::max(2 * buf.size(), used + candidates + kSlack + 256));
             std::uint32_t* out = buf.data() + used;
             const std::uint32_t self = skipSelf ? static_cast<std::uint32_t>(i) : ~0u;
             for (int r = 0; r < nr; ++r) out = appendRange(out, gx, gy, gz, rb[r], re[r], p.x, p.y, p.z, s2, self);
-            const std::size_t count = static_cast<std::size_t>(out - (buf.data() + used));
-            used += count;
-            offset_[i + 1] = static_cast<std::uint32_t>(count);  // a count for now; offsets below
+            used = static_cast<std::size_t>(out - buf.data());
+            if (used > std::numeric_limits<std::uint32_t>::max()) throw std::length_error("neighbour lists: a chunk over 2^32 pairs");
+            end_[i] = static_cast<std::uint32_t>(used);
         }
-        chunkEnd_[c + 1] = used;
+        pairs += used;
     }
-    for (std::size_t c = 0; c < chunks; ++c) chunkEnd_[c + 1] += chunkEnd_[c];
-    if (chunkEnd_[chunks] > std::numeric_limits<std::uint32_t>::max())
-        throw std::length_error("neighbour lists: more than 2^32 pairs");
-    index_.resize(chunkEnd_[chunks]);
-#pragma omp parallel for schedule(dynamic, 4)
-    for (std::size_t c = 0; c < chunks; ++c) {
-        // Offsets: this chunk's running sum, started at the pairs of the chunks before it.
-        std::uint32_t run = static_cast<std::uint32_t>(chunkEnd_[c]);
-        const std::size_t ib = c * kChunk, ie = std::min(n, ib + kChunk);
-        for (std::size_t i = ib; i < ie; ++i) {
-            run += offset_[i + 1];
-            offset_[i + 1] = run;
-        }
-        const std::size_t used = chunkEnd_[c + 1] - chunkEnd_[c];
-        if (used) std::memcpy(index_.data() + chunkEnd_[c], chunk_[c].data(), used * sizeof(std::uint32_t));
-    }
+    pairs_ = pairs;
 }
 
 void NeighborLists::buildTranspose(const NeighborLists& lists, std::size_t targets) {
-    offset_.assign(targets + 1, 0);
-    const std::size_t n = lists.size();
-    const std::uint32_t* off = lists.offsets();
-    const std::uint32_t* idx = lists.indices();
+    end_.assign(targets, 0);
+    const std::size_t chunks = (targets + kChunk - 1) / kChunk;
+    if (chunk_.size() < chunks) chunk_.resize(chunks);
     // Serial, so deterministic; it is linear in the pairs, which are few here (wall contacts).
-    for (std::size_t k = 0; k < lists.pairCount(); ++k) ++offset_[idx[k] + 1];
-    for (std::size_t t = 0; t < targets; ++t) offset_[t + 1] += offset_[t];
-    index_.resize(lists.pairCount());
-    std::vector<std::uint32_t>& cursor = chunkEnd32_;
-    cursor.assign(offset_.begin(), offset_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) index_[cursor[idx[k]]++] = static_cast<std::uint32_t>(i);
+    std::vector<std::uint32_t>& cursor = cursor_;
+    cursor.assign(targets, 0);
+    for (std::size_t i = 0; i < lists.size(); ++i)
+        for (std::uint32_t t : lists.of(i)) ++cursor[t];
+    for (std::size_t c = 0; c < chunks; ++c) {  // chunk-local starts, and each chunk's size
+        std::uint32_t run = 0;
+        for (std::size_t t = c * kChunk; t < std::min(targets, (c + 1) * kChunk); ++t) {
+            const std::uint32_t k = cursor[t];
+            cursor[t] = run;
+            run += k;
+            end_[t] = run;
+        }
+        chunk_[c].resize(std::max<std::size_t>(chunk_[c].size(), run));
+    }
+    for (std::size_t i = 0; i < lists.size(); ++i)
+        for (std::uint32_t t : lists.of(i)) chunk_[t / kChunk][cursor[t]++] = static_cast<std::uint32_t>(i);
+    pairs_ = lists.pairCount();
 }
 
 }  // namespace sph

@@ -9,9 +9,9 @@
 // solver) touch only the ~1/3 that matter, with no distance test wasted. A list is in ascending index
 // order (the grid's rows come in increasing order), which keeps the passes' reads close to sequential.
 // The points are cut into chunks of kChunk (a fixed size, not one per thread), taken by the threads as
-// they come free; each chunk fills its own buffer and the buffers are then laid end to end in chunk
-// order, so offsets and indices are the same bytes for any thread count and any schedule, and a pass
-// that sums over a list in its order is bit-identical for any thread count.
+// they come free; each chunk's lists live in the chunk's own buffer (no copy into one array: that copy
+// cost as much as a tenth of the build), so the lists are the same for any thread count and any
+// schedule, and a pass that sums over a list in its order is bit-identical for any thread count.
 
 #include <cstddef>
 #include <cstdint>
@@ -35,28 +35,27 @@ public:
     /// whose list holds t, ascending. The same pairs a query from the targets' side finds (|d|^2 does
     /// not depend on d's sign), without the grid: a counting sort of the pairs.
     void buildTranspose(const NeighborLists& lists, std::size_t targets);
-    /// Neighbours of point i, ascending.
-    [[nodiscard]] std::span<const std::uint32_t> of(std::size_t i) const {
-        return {index_.data() + offset_[i], index_.data() + offset_[i + 1]};
-    }
-    [[nodiscard]] std::uint32_t count(std::size_t i) const { return offset_[i + 1] - offset_[i]; }
-    [[nodiscard]] const std::uint32_t* offsets() const { return offset_.data(); }
-    [[nodiscard]] const std::uint32_t* indices() const { return index_.data(); }
-    [[nodiscard]] std::size_t size() const { return offset_.empty() ? 0 : offset_.size() - 1; }
-    [[nodiscard]] std::size_t pairCount() const { return offset_.empty() ? 0 : offset_.back(); }
-    /// Bytes the lists hold (offsets + indices, not the spare capacity).
-    [[nodiscard]] std::size_t bytes() const { return (offset_.size() + pairCount()) * sizeof(std::uint32_t); }
+
+    /// Point i's neighbours are data(i)[begin(i) .. end(i)), ascending.
+    [[nodiscard]] const std::uint32_t* data(std::size_t i) const { return chunk_[i / kChunk].data(); }
+    [[nodiscard]] std::uint32_t begin(std::size_t i) const { return i % kChunk ? end_[i - 1] : 0u; }
+    [[nodiscard]] std::uint32_t end(std::size_t i) const { return end_[i]; }
+    [[nodiscard]] std::span<const std::uint32_t> of(std::size_t i) const { return {data(i) + begin(i), data(i) + end(i)}; }
+    [[nodiscard]] std::uint32_t count(std::size_t i) const { return end(i) - begin(i); }
+    [[nodiscard]] std::size_t size() const { return end_.size(); }
+    [[nodiscard]] std::size_t pairCount() const { return pairs_; }
+    /// Bytes the lists hold (list ends + indices, not the spare capacity).
+    [[nodiscard]] std::size_t bytes() const { return (end_.size() + pairs_) * sizeof(std::uint32_t); }
     /// Frees the memory (a stage that no longer runs costs nothing).
     void clear();
-
-    /// Points per chunk of the build.
+    /// Points per chunk: a list lives in its chunk's buffer, at chunk-local positions.
     static constexpr std::size_t kChunk = 256;
 
 private:
-    std::vector<std::uint32_t> offset_, index_;
+    std::vector<std::uint32_t> end_;                 // chunk-local end of each point's list
     std::vector<std::vector<std::uint32_t>> chunk_;  // one buffer per chunk, reused from step to step
-    std::vector<std::size_t> chunkEnd_;
-    std::vector<std::uint32_t> chunkEnd32_;  // the transpose's cursors
+    std::size_t pairs_ = 0;
+    std::vector<std::uint32_t> cursor_;              // the transpose's
 };
 
 }  // namespace sph

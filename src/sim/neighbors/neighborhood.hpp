@@ -63,7 +63,7 @@ public:
     template <class F>
     void visit(std::size_t i, F&& f) const {
         if (form_ == NeighborForm::Lists) {
-            f(std::true_type{}, lists_.indices(), lists_.offsets()[i], lists_.offsets()[i + 1]);
+            f(std::true_type{}, lists_.data(i), lists_.begin(i), lists_.end(i));
         } else {
             const int c = ranges_.count(i);
             for (int r = 0; r < c; ++r) f(std::false_type{}, static_cast<const std::uint32_t*>(nullptr), ranges_.begin(i)[r], ranges_.end(i)[r]);

@@ -27,15 +27,10 @@ SpatialHash::SpatialHash(glm::vec3 domainMin, glm::vec3 domainMax, float cellSiz
 }
 
 std::uint32_t SpatialHash::cellOf(glm::vec3 p) const {
-    const glm::vec3 c = (p - min_) * invCell_;
     // NaN compares false everywhere and ends up in cell 0: a broken particle cannot index out of range.
-    const auto clampAxis = [](float v, int n) {
-        const int i = v > 0.0f ? static_cast<int>(std::min(v, static_cast<float>(n - 1))) : 0;
-        return std::min(i, n - 1);
-    };
     const int ix = slice(p.x);
-    const int iy = clampAxis(c.y, ny_);
-    const int iz = clampAxis(c.z, nz_);
+    const int iy = clampAxis((p.y - min_.y) * invCell_, ny_);
+    const int iz = clampAxis((p.z - min_.z) * invCell_, nz_);
     return static_cast<std::uint32_t>(ix + nx_ * (iy + ny_ * iz));
 }
 
@@ -90,7 +85,7 @@ void NeighborRanges::buildCross(const SpatialHash& grid, const float* x, const f
     for (std::size_t i = 0; i < n; ++i) {
         std::uint32_t b[9], e[9];
         const glm::vec3 p(x[i], y[i], z[i]);
-        const int c = grid.candidateRanges(grid.cellOf(p), p, radius, b, e);
+        const int c = grid.candidateRanges(p, radius, b, e);
         for (int k = 0; k < c; ++k) {
             begin_[i * 9 + static_cast<std::size_t>(k)] = b[k];
             end_[i * 9 + static_cast<std::size_t>(k)] = e[k];

@@ -59,12 +59,14 @@ public:
     [[nodiscard]] std::uint32_t cellOf(glm::vec3 p) const;
 
     /// Writes the (at most nine) contiguous sorted-index ranges [begin[k], end[k]) that can hold
-    /// particles within `radius` (<= cellSize) of `p`, whose cell is `cell`, and returns how many there
-    /// are. Candidates still need the test r < radius. (Plain arrays rather than a callback: the
-    /// solver's loops over these ranges must vectorise.)
-    int candidateRanges(std::uint32_t cell, glm::vec3 p, float radius, std::uint32_t (&begin)[9], std::uint32_t (&end)[9]) const {
-        const int iy = static_cast<int>((cell / static_cast<std::uint32_t>(nx_)) % static_cast<std::uint32_t>(ny_));
-        const int iz = static_cast<int>(cell / static_cast<std::uint32_t>(nx_ * ny_));
+    /// particles within `radius` (<= cellSize) of `p` and returns how many there are. Candidates still
+    /// need the test r < radius. (Plain arrays rather than a callback: the solver's loops over these
+    /// ranges must vectorise.)
+    int candidateRanges(glm::vec3 p, float radius, std::uint32_t (&begin)[9], std::uint32_t (&end)[9]) const {
+        // p's cell row, as cellOf() finds it (from the position: three integer divisions of the cell
+        // index were a sixth of the neighbour-list build)
+        const int iy = clampAxis((p.y - min_.y) * invCell_, ny_);
+        const int iz = clampAxis((p.z - min_.z) * invCell_, nz_);
         const float r2 = radius * radius;
         const int y0 = iy > 0 ? iy - 1 : 0, y1 = iy + 1 < ny_ ? iy + 1 : ny_ - 1;
         const int z0 = iz > 0 ? iz - 1 : 0, z1 = iz + 1 < nz_ ? iz + 1 : nz_ - 1;
@@ -107,7 +109,7 @@ public:
     void forEachNeighbor(std::span<const glm::vec3> sorted, glm::vec3 p, float support, F&& f) const {
         const float s2 = support * support;
         std::uint32_t rb[9], re[9];
-        const int nr = candidateRanges(cellOf(p), p, support, rb, re);
+        const int nr = candidateRanges(p, support, rb, re);
         for (int k = 0; k < nr; ++k)
             for (std::uint32_t j = rb[k]; j < re[k]; ++j) {
                 const glm::vec3 d = p - sorted[j];
@@ -125,6 +127,11 @@ private:
         if (c > 0 && v < a) return a - v;
         if (c < n - 1 && v > b) return v - b;
         return 0.0f;
+    }
+    /// Cell index along an axis from the position in cell units, clamped into [0, n) (NaN lands in 0).
+    static int clampAxis(float v, int n) {
+        const int i = v > 0.0f ? static_cast<int>(std::min(v, static_cast<float>(n - 1))) : 0;
+        return std::min(i, n - 1);
     }
     /// Slice index along x, clamped into the grid (NaN lands in 0).
     [[nodiscard]] int slice(float x) const {

@@ -39,6 +39,9 @@ struct Context {
     const Neighborhood* wallFluid;   ///< each wall sample's fluid neighbours (wall particles + pressure)
     const BoundaryParticles* boundary;
     float support;                   ///< kernel support, m
+    /// Every fluid particle's mass, kg: all are equal (Solver::particleMass), so the pair loops take it
+    /// out of their sums instead of reading state.mass[j] for each neighbour.
+    float particleMass;
     Work& work;
     const std::array<bool, kStageCount>& running;
     [[nodiscard]] bool runs(Stage s) const { return running[static_cast<std::size_t>(s)]; }

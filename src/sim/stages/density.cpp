@@ -18,21 +18,36 @@ struct DensitySum {
 // One span of neighbours as a free function taking everything by value: inside an OpenMP-outlined
 // body GCC reloads shared pointers in every iteration and gives up vectorising; here all inputs are
 // locals, so the `omp simd` reduction becomes vector code (gathers for exact lists).
+/// sum_j m_j W_ij over one span, with m_j = m[j] (wall samples' Psi_b) or, for m = nullptr, 1 (the
+/// fluid: the caller multiplies by the common mass).
 template <class Exact, class K>
 SPH_SPAN_KERNEL DensitySum densitySpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
                        const float* __restrict px, const float* __restrict py, const float* __restrict pz,
                        const float* __restrict m, float xi, float yi, float zi, float s2) {
     float rho = 0.0f;
     int count = 0;
+    if (m) {
 #pragma omp simd reduction(+ : rho, count)
-    for (std::size_t n = b; n < e; ++n) {
-        const auto j = spanIndex<Exact>(idx, n);
-        const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
-        const float r2 = dx * dx + dy * dy + dz * dz;
-        const float mj = m[j], w = k.density(r2);  // unconditional: see wcsphSpan
-        const bool in = Exact::value || r2 < s2;
-        rho += in ? mj * w : 0.0f;
-        count += in ? 1 : 0;
+        for (std::size_t n = b; n < e; ++n) {
+            const auto j = spanIndex<Exact>(idx, n);
+            const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+            const float r2 = dx * dx + dy * dy + dz * dz;
+            const float mj = m[j], w = k.density(r2);  // unconditional: see wcsphSpan
+            const bool in = Exact::value || r2 < s2;
+            rho += in ? mj * w : 0.0f;
+            count += in ? 1 : 0;
+        }
+    } else {
+#pragma omp simd reduction(+ : rho, count)
+        for (std::size_t n = b; n < e; ++n) {
+            const auto j = spanIndex<Exact>(idx, n);
+            const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+            const float r2 = dx * dx + dy * dy + dz * dz;
+            const float w = k.density(r2);
+            const bool in = Exact::value || r2 < s2;
+            rho += in ? w : 0.0f;
+            count += in ? 1 : 0;
+        }
     }
     return {rho, count};
 }
@@ -44,7 +59,7 @@ DensityRange densityPass(Context& c, const K& k) {
     const float* px = c.grid.sortedX().data();
     const float* py = c.grid.sortedY().data();
     const float* pz = c.grid.sortedZ().data();
-    const float* m = c.state.mass.data();
+    const float m = c.particleMass;
     const BoundaryParticles* wall = c.boundary;
     const float* wx = wall ? wall->grid.sortedX().data() : nullptr;
     const float* wy = wall ? wall->grid.sortedY().data() : nullptr;
@@ -61,14 +76,15 @@ DensityRange densityPass(Context& c, const K& k) {
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : rmax) reduction(min : rmin)
     for (std::size_t i = 0; i < n; ++i) {
         const float xi = px[i], yi = py[i], zi = pz[i];
-        // Exact lists leave the particle itself out: its own m_i W(0) is added here.
-        float rho = self ? 0.0f : m[i] * w0;
+        // Exact lists leave the particle itself out: its own W(0) is added here.
+        float sumW = self ? 0.0f : w0;
         int count = self ? -1 : 0;
         fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-            const DensitySum d = densitySpan<decltype(exact)>(k, idx, b, e, px, py, pz, m, xi, yi, zi, s2);
-            rho += d.rho;
+            const DensitySum d = densitySpan<decltype(exact)>(k, idx, b, e, px, py, pz, nullptr, xi, yi, zi, s2);
+            sumW += d.rho;
             count += d.count;
         });
+        float rho = m * sumW;
         if (walls) {
             walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
                 const DensitySum d = densitySpan<decltype(exact)>(k, idx, b, e, wx, wy, wz, psi, xi, yi, zi, s2);
@@ -81,7 +97,7 @@ DensityRange densityPass(Context& c, const K& k) {
         rmax = std::max(rmax, rho);
         rmin = rho > 0.0f ? std::min(rmin, rho) : -1.0f;
         nbOut[i] = static_cast<std::uint16_t>(std::clamp(count, 0, 65535));
-        if (vol) vol[i] = m[i] / rho;
+        if (vol) vol[i] = m / rho;
     }
     return {rmax, n ? rmin : 0.0f};
 }

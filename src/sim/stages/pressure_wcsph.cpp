@@ -20,12 +20,12 @@ struct PairSums {
     int coincident;    // j within eps (i itself too, in candidate ranges)
 };
 
-/// One span: sum_j -m_j (q_i + q_j) dW/dr x_ij / r over j with eps2 < r^2 < s2 and, with Visc, the
-/// viscous sum. dW/dr and r are shared by both terms.
+/// One span: sum_j -(q_i + q_j) dW/dr x_ij / r over j with eps2 < r^2 < s2 (the caller multiplies by
+/// the common mass) and, with Visc, the viscous sum. dW/dr and r are shared by both terms.
 template <class Exact, bool Visc, class K>
 SPH_SPAN_KERNEL PairSums wcsphSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
                    const float* __restrict px, const float* __restrict py, const float* __restrict pz,
-                   const float* __restrict m, const float* __restrict q, const float* __restrict vx,
+                   const float* __restrict q, const float* __restrict vx,
                    const float* __restrict vy, const float* __restrict vz, const float* __restrict vol, float xi,
                    float yi, float zi, float qi, float ui, float vi, float wi, float s2, float eps2) {
     float ax = 0.0f, ay = 0.0f, az = 0.0f, lx = 0.0f, ly = 0.0f, lz = 0.0f;
@@ -37,12 +37,12 @@ SPH_SPAN_KERNEL PairSums wcsphSpan(const K k, const std::uint32_t* __restrict id
         const float r2 = dx * dx + dy * dy + dz * dz;
         // Every load unconditional (j is valid in both forms): a load under ?: is control flow that
         // GCC will not turn into vector code.
-        const float mj = m[j], qj = q[j];
+        const float qj = q[j];
         const bool near = Exact::value || r2 < s2;
         const bool in = near & (r2 > eps2);  // & not &&: no branch in the vector loop
         const float r = std::sqrt(r2);
         const float g = k.gradient(r);
-        const float f = in ? -mj * (qi + qj) * g / r : 0.0f;
+        const float f = in ? -(qi + qj) * g / r : 0.0f;
         ax += f * dx;
         ay += f * dy;
         az += f * dz;
@@ -95,7 +95,7 @@ void pressurePass(Context& c, const K& k) {
     const float* px = c.grid.sortedX().data();
     const float* py = c.grid.sortedY().data();
     const float* pz = c.grid.sortedZ().data();
-    const float* m = c.state.mass.data();
+    const float m = c.particleMass;
     const float* q = c.work.q.data();
     const float* vx = Visc ? c.work.vx.data() : nullptr;
     const float* vy = Visc ? c.work.vy.data() : nullptr;
@@ -125,11 +125,11 @@ void pressurePass(Context& c, const K& k) {
         const float ui = Visc ? vx[i] : 0.0f, vi = Visc ? vy[i] : 0.0f, wi = Visc ? vz[i] : 0.0f;
         PairSums s{0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0};
         fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-            const PairSums d = wcsphSpan<decltype(exact), Visc>(k, idx, b, e, px, py, pz, m, q, vx, vy, vz, vol, xi, yi, zi,
-                                                                 qi, ui, vi, wi, s2, eps2);
-            s.ax += d.ax;
-            s.ay += d.ay;
-            s.az += d.az;
+            const PairSums d = wcsphSpan<decltype(exact), Visc>(k, idx, b, e, px, py, pz, q, vx, vy, vz, vol, xi, yi, zi, qi,
+                                                                 ui, vi, wi, s2, eps2);
+            s.ax += m * d.ax;
+            s.ay += m * d.ay;
+            s.az += m * d.az;
             s.lx += d.lx;
             s.ly += d.ly;
             s.lz += d.lz;
@@ -144,7 +144,7 @@ void pressurePass(Context& c, const K& k) {
                     const std::uint32_t j = spanIndex<decltype(exact)>(idx, nn);
                     const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
                     if (dx * dx + dy * dy + dz * dz > eps2 || j == i) continue;
-                    const float f = -m[j] * (qi + q[j]) * k.gradient(k.gradientPeak()) * (id[i] < id[j] ? axis : -axis);
+                    const float f = -m * (qi + q[j]) * k.gradient(k.gradientPeak()) * (id[i] < id[j] ? axis : -axis);
                     s.ax += f;
                     s.ay += f;
                     s.az += f;
