@@ -2,6 +2,7 @@
 //
 //   NeighborSearch/<method>/<set>/r:<radius>/threads:<T>   build the structure for the set, then visit
 //       every pair within the radius once from each particle's side (the work one solver pass needs).
+//       SpatialHash visits the candidate ranges, SpatialHashLists builds the exact lists and visits them.
 //       Sets: the lecture lattice (40^3 at 0.018 m) and a copy jittered by +-0.3 spacing.
 //   Step/Lecture, Step/LectureMuller   one full solver step of the lecture preset (cubic spline,
 //       ~800 neighbours in 2h; Mueller kernels, ~110 in h), with per-stage times as counters.
@@ -27,6 +28,7 @@
 
 #include "sim/scene.hpp"
 #include "surface/color_field.hpp"
+#include "sim/neighbors/neighbor_lists.hpp"
 #include "sim/neighbors/spatial_hash.hpp"
 
 using namespace sph;
@@ -100,6 +102,34 @@ void spatialHash(benchmark::State& state, bool jitter, float radius, int threads
         grid.build(pts);
         ranges.buildSelf(grid, radius);
         return visitPairs(grid, ranges, radius);
+    });
+}
+
+/// The same visit over exact neighbour lists (what the solver's passes read).
+long visitLists(const SpatialHash& grid, const NeighborLists& lists) {
+    const float* x = grid.sortedX().data();
+    const std::size_t n = lists.size();
+    long total = 0;
+#pragma omp parallel for schedule(static) reduction(+ : total)
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t* idx = lists.data(i);
+        float acc = 0.0f;  // touch each neighbour's data, as a pass does
+#pragma omp simd reduction(+ : acc)
+        for (std::size_t k = lists.begin(i); k < lists.end(i); ++k) acc += x[idx[k]];
+        benchmark::DoNotOptimize(acc);
+        total += lists.count(i) + 1;  // + the particle itself, as the other methods count it
+    }
+    return total;
+}
+
+void spatialHashLists(benchmark::State& state, bool jitter, float radius, int threads) {
+    const std::vector<glm::vec3> pts = lectureSet(jitter);
+    SpatialHash grid(kLo, kHi, radius);
+    NeighborLists lists;
+    timePairs(state, threads, [&] {
+        grid.build(pts);
+        lists.build(grid, grid.sortedX().data(), grid.sortedY().data(), grid.sortedZ().data(), pts.size(), radius, true);
+        return visitLists(grid, lists);
     });
 }
 
@@ -228,6 +258,7 @@ void registerAll() {
             for (float r : {h, 2 * h}) {
                 const std::string rs = r == h ? "/r:0.055" : "/r:0.110";
                 benchmark::RegisterBenchmark(("NeighborSearch/SpatialHash" + set + rs + t).c_str(), spatialHash, jitter, r, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+                benchmark::RegisterBenchmark(("NeighborSearch/SpatialHashLists" + set + rs + t).c_str(), spatialHashLists, jitter, r, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
                 benchmark::RegisterBenchmark(("NeighborSearch/KdTree" + set + rs + t).c_str(), kdTree, jitter, r, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
                 benchmark::RegisterBenchmark(("NeighborSearch/BruteForce" + set + rs + t + "/n:4096").c_str(), bruteForce, jitter, r, threads)->Unit(benchmark::kMillisecond)->UseRealTime();
             }
