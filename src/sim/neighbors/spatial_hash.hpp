@@ -18,9 +18,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace sph {
@@ -95,6 +97,44 @@ public:
                 count += rb < re ? 1 : 0;
             }
         }
+        return count;
+    }
+
+    /// The cell row (y and z cell index) a position falls in, as cellOf() and candidateRanges() find it.
+    [[nodiscard]] glm::ivec2 rowOf(glm::vec3 p) const {
+        return {clampAxis((p.y - min_.y) * invCell_, ny_), clampAxis((p.z - min_.z) * invCell_, nz_)};
+    }
+    /// candidateRanges() for a group of points that share one cell row (rowOf): ranges that hold every
+    /// candidate of each of them (the union of their chords, row by row). Points (x[k], y[k], z[k]),
+    /// k in [k0, k1).
+    int groupRanges(const float* x, const float* y, const float* z, std::size_t k0, std::size_t k1, float radius,
+                    std::uint32_t (&begin)[9], std::uint32_t (&end)[9]) const {
+        const glm::ivec2 row = rowOf({x[k0], y[k0], z[k0]});
+        const float r2 = radius * radius;
+        const int y0 = row.x > 0 ? row.x - 1 : 0, y1 = row.x + 1 < ny_ ? row.x + 1 : ny_ - 1;
+        const int z0 = row.y > 0 ? row.y - 1 : 0, z1 = row.y + 1 < nz_ ? row.y + 1 : nz_ - 1;
+        const float xmax = static_cast<float>(nx_ - 1);
+        int count = 0;
+        for (int zc = z0; zc <= z1; ++zc)
+            for (int yc = y0; yc <= y1; ++yc) {
+                float lo = std::numeric_limits<float>::infinity(), hi = -std::numeric_limits<float>::infinity();
+                for (std::size_t k = k0; k < k1; ++k) {
+                    const float gy = axisGap(y[k], min_.y, yc, ny_), gz = axisGap(z[k], min_.z, zc, nz_);
+                    const float rem = r2 - gz * gz - gy * gy;
+                    if (rem < 0.0f) continue;
+                    const float xs = (x[k] - min_.x) * invSlice_, half = std::sqrt(rem) * invSlice_;
+                    lo = std::min(lo, xs - half);
+                    hi = std::max(hi, xs + half);
+                }
+                if (!(lo <= hi)) continue;
+                const float a = std::clamp(lo, 0.0f, xmax), b = std::clamp(hi, 0.0f, xmax);
+                const std::size_t r = static_cast<std::size_t>(nx_) * (static_cast<std::size_t>(yc) + static_cast<std::size_t>(ny_) * static_cast<std::size_t>(zc));
+                const std::uint32_t rb = cellStart_[r + static_cast<std::size_t>(a)];
+                const std::uint32_t re = cellStart_[r + static_cast<std::size_t>(b) + 1];
+                begin[count] = rb;
+                end[count] = re;
+                count += rb < re ? 1 : 0;
+            }
         return count;
     }
 
