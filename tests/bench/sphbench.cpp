@@ -218,6 +218,9 @@ void step(benchmark::State& state, const std::vector<std::string>& overrides, in
     state.counters["particles"] = particles;
     state.counters["fluid_neighbors"] = neighbors;
     state.counters["ns_per_pair_step"] = wallNs / n * threads / (particles * neighbors);
+    // what the step's neighbourhoods hold (fluid, wall and wall-fluid lists, or the candidate ranges)
+    state.counters["neighbor_bytes_per_particle"] = static_cast<double>(solver.neighborBytes()) / particles;
+    state.counters["lists"] = solver.neighborForm() == NeighborForm::Lists ? 1.0 : 0.0;
 }
 
 // The lecture's 64,000 particles at rest (its initial lattice), surface at grid step h / divisor.

@@ -24,9 +24,10 @@ enum class NeighborForm { Lists, Ranges };
 /// Lattice neighbours (self excluded) of a particle at rest: lattice points within `support` of one.
 [[nodiscard]] int latticeNeighborCount(float support, float spacing);
 /// Lists below kListNeighborLimit lattice neighbours, ranges from there. Measured (sphbench
-/// Step/Form/*, the lecture block at 2 threads, both forms forced): lists win by 1.5-1.8x at 26 and 74
-/// neighbours, tie at 133, and lose by 8-17 % at 224, 436 and 795 (README, "Performance").
-inline constexpr int kListNeighborLimit = 150;
+/// Step/Form/*, the lecture block at 2 threads, both forms forced, median of 3): lists win by 1.8x at
+/// 27 neighbours, 1.7x at 74, 1.4x at 133 and 1.1x at 225 (257 in the lattice); ranges win by 6 % at
+/// 435 (515 in the lattice) and 18 % at 795 (README, "Performance").
+inline constexpr int kListNeighborLimit = 350;
 [[nodiscard]] NeighborForm chooseNeighborForm(float support, float spacing);
 
 class Neighborhood {

@@ -155,4 +155,6 @@ TEST(NeighborLists, TheAutomaticFormIsListsForSmallNeighbourhoodsAndRangesForThe
     EXPECT_EQ(chooseNeighborForm(0.065f, 0.025f), NeighborForm::Lists);   // splash: 2.6 spacings
     EXPECT_EQ(chooseNeighborForm(0.11f, 0.018f), NeighborForm::Ranges);   // lecture, cubic spline at 2h
     EXPECT_EQ(chooseNeighborForm(0.055f, 0.018f), NeighborForm::Lists);   // lecture with Mueller's kernels
+    EXPECT_EQ(chooseNeighborForm(0.072f, 0.018f), NeighborForm::Lists);   // 4 spacings: 257 < 350
+    EXPECT_EQ(chooseNeighborForm(0.09f, 0.018f), NeighborForm::Ranges);   // 5 spacings: 515
 }
