@@ -84,13 +84,6 @@ private:
     NeighborRanges ranges_;
 };
 
-/// On a pass's inner loop over one span: kept out of line and uncloned. GCC 12 runs the `omp simd`
-/// reduction scalar when the loop is inlined into an OpenMP-outlined body, and also in the
-/// ".constprop" copy its interprocedural constant propagation makes, which loses the loop's simd
-/// licence (seen with perf and objdump: the fused WCSPH span without a single vector instruction,
-/// at 3.5x its vector time).
-#define SPH_SPAN_KERNEL [[gnu::noinline, gnu::noclone]]
-
 /// The j of one span: idx[k] for an exact list, k itself for a candidate range (as std::size_t, so the
 /// compiler sees contiguous loads there rather than gathers).
 template <class Exact>

@@ -21,7 +21,7 @@ struct DensitySum {
 /// sum_j m_j W_ij over one span, with m_j = m[j] (wall samples' Psi_b) or, for m = nullptr, 1 (the
 /// fluid: the caller multiplies by the common mass).
 template <class Exact, class K>
-SPH_SPAN_KERNEL DensitySum densitySpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+DensitySum densitySpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
                        const float* __restrict px, const float* __restrict py, const float* __restrict pz,
                        const float* __restrict m, float xi, float yi, float zi, float s2) {
     float rho = 0.0f;

@@ -23,7 +23,7 @@ struct PairSums {
 /// One span: sum_j -(q_i + q_j) dW/dr x_ij / r over j with eps2 < r^2 < s2 (the caller multiplies by
 /// the common mass) and, with Visc, the viscous sum. dW/dr and r are shared by both terms.
 template <class Exact, bool Visc, class K>
-SPH_SPAN_KERNEL PairSums wcsphSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+PairSums wcsphSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
                    const float* __restrict px, const float* __restrict py, const float* __restrict pz,
                    const float* __restrict q, const float* __restrict vx,
                    const float* __restrict vy, const float* __restrict vz, const float* __restrict vol, float xi,
@@ -60,7 +60,7 @@ SPH_SPAN_KERNEL PairSums wcsphSpan(const K k, const std::uint32_t* __restrict id
 
 /// Wall push: sum_b -Psi_b (q_i + q_b) dW/dr x_ib / r over wall samples b with eps2 < r^2 < s2.
 template <class Exact, class K>
-SPH_SPAN_KERNEL Vec3Sum wallPushSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+Vec3Sum wallPushSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
                      const float* __restrict wx, const float* __restrict wy, const float* __restrict wz,
                      const float* __restrict psi, const float* __restrict qb, float xi, float yi, float zi, float qi,
                      float s2, float eps2) {

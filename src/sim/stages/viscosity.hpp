@@ -22,7 +22,7 @@ struct Vec3Sum {
 /// sum_j V_j L(r_ij) (v_j - v_i) over one span (candidates outside the support weigh 0; the self
 /// term is zero).
 template <class Exact, class K>
-SPH_SPAN_KERNEL Vec3Sum viscositySpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+Vec3Sum viscositySpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
                       const float* __restrict px, const float* __restrict py, const float* __restrict pz,
                       const float* __restrict vx, const float* __restrict vy, const float* __restrict vz,
                       const float* __restrict vol, float xi, float yi, float zi, float ui, float vi, float wi, float s2) {

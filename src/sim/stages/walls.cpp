@@ -25,7 +25,7 @@ struct WallSums {
 
 /// For one wall sample at (xb, yb, zb): sum_f W, sum_f p_f W and sum_f rho_f (g . x_bf) W over fluid f.
 template <class Exact, class K>
-SPH_SPAN_KERNEL WallSums wallPressureSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+WallSums wallPressureSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
                           const float* __restrict px, const float* __restrict py, const float* __restrict pz,
                           const float* __restrict pf, const float* __restrict rf, float xb, float yb, float zb,
                           glm::vec3 g, float s2) {
