@@ -65,39 +65,7 @@ public:
     /// need the test r < radius. (Plain arrays rather than a callback: the solver's loops over these
     /// ranges must vectorise.)
     int candidateRanges(glm::vec3 p, float radius, std::uint32_t (&begin)[9], std::uint32_t (&end)[9]) const {
-        // p's cell row, as cellOf() finds it (from the position: three integer divisions of the cell
-        // index were a sixth of the neighbour-list build)
-        const int iy = clampAxis((p.y - min_.y) * invCell_, ny_);
-        const int iz = clampAxis((p.z - min_.z) * invCell_, nz_);
-        const float r2 = radius * radius;
-        const int y0 = iy > 0 ? iy - 1 : 0, y1 = iy + 1 < ny_ ? iy + 1 : ny_ - 1;
-        const int z0 = iz > 0 ? iz - 1 : 0, z1 = iz + 1 < nz_ ? iz + 1 : nz_ - 1;
-        float gy2[3] = {0.0f, 0.0f, 0.0f};
-        for (int y = y0; y <= y1; ++y) {
-            const float g = axisGap(p.y, min_.y, y, ny_);
-            gy2[y - y0] = g * g;
-        }
-        const float xlo = (p.x - min_.x) * invSlice_;
-        const float xmax = static_cast<float>(nx_ - 1);
-        int count = 0;
-        for (int z = z0; z <= z1; ++z) {
-            const float gz = axisGap(p.z, min_.z, z, nz_);
-            const float remz = r2 - gz * gz;
-            for (int y = y0; y <= y1; ++y) {
-                const float rem = remz - gy2[y - y0];
-                if (rem < 0.0f) continue;
-                const float half = std::sqrt(rem) * invSlice_;
-                // slice indices of x - half and x + half, clamped into the row (NaN lands in 0)
-                const float a = std::clamp(xlo - half, 0.0f, xmax), b = std::clamp(xlo + half, 0.0f, xmax);
-                const std::size_t row = static_cast<std::size_t>(nx_) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(ny_) * static_cast<std::size_t>(z));
-                const std::uint32_t rb = cellStart_[row + static_cast<std::size_t>(a)];
-                const std::uint32_t re = cellStart_[row + static_cast<std::size_t>(b) + 1];
-                begin[count] = rb;
-                end[count] = re;
-                count += rb < re ? 1 : 0;
-            }
-        }
-        return count;
+        return groupRanges(&p.x, &p.y, &p.z, 0, 1, radius, begin, end);  // a group of one
     }
 
     /// The cell row (y and z cell index) a position falls in, as cellOf() and candidateRanges() find it.
@@ -106,7 +74,8 @@ public:
     }
     /// candidateRanges() for a group of points that share one cell row (rowOf): ranges that hold every
     /// candidate of each of them (the union of their chords, row by row). Points (x[k], y[k], z[k]),
-    /// k in [k0, k1).
+    /// k in [k0, k1). The row comes from the position (three integer divisions of a cell index were a
+    /// sixth of the neighbour-list build); a point with a NaN coordinate gets no candidates.
     int groupRanges(const float* x, const float* y, const float* z, std::size_t k0, std::size_t k1, float radius,
                     std::uint32_t (&begin)[9], std::uint32_t (&end)[9]) const {
         const glm::ivec2 row = rowOf({x[k0], y[k0], z[k0]});
