@@ -52,6 +52,9 @@ public:
         std::fprintf(f_, ",dt_limit,dt_min_s,sound_speed_mps,cfl_number,retries");
         if (color_) std::fprintf(f_, ",color,color_min,color_max");
         if (surface_) std::fprintf(f_, ",triangles,ms_surface_field,ms_surface_mesh");
+        // appended with the pressure solvers (the columns above keep their places)
+        std::fprintf(f_, ",compression_avg_pct,compression_max_pct,method,solver_iterations,divergence_iterations,"
+                         "divergence_err_pct,solver_capped_steps");
         std::fprintf(f_, "\n");
     }
     void setSurface(const Snapshot& s) {
@@ -82,6 +85,12 @@ public:
                      static_cast<unsigned long long>(solver.retryCount()));
         if (color_) std::fputs(colorCells_.c_str(), f_);
         if (surface_) std::fputs(surfaceCells_.c_str(), f_);
+        const Solver::SolveTotals& t = solver.solveTotals();
+        const bool dfsph = solver.params().method == PressureMethod::Dfsph && solver.runs(Stage::Pressure);
+        std::fprintf(f_, ",%s,%s,%s,%.4g,%.4g,%s,%d", optional(st.compressionAvgPct).c_str(), optional(st.compressionMaxPct).c_str(),
+                     std::string(methodName(solver.params().method)).c_str(), steps > 0 ? static_cast<double>(t.iterations) / n : 0.0,
+                     steps > 0 ? static_cast<double>(t.divergenceIterations) / n : 0.0,
+                     dfsph && steps > 0 ? optional(static_cast<double>(t.divergenceErrPct)).c_str() : "", t.cappedSteps);
         std::fprintf(f_, "\n");
         lastTime_ = time;
         return std::fflush(f_) == 0 && !std::ferror(f_);

@@ -10,7 +10,10 @@ add_library(sphsim STATIC
   solver_params.cpp
   step_control.cpp
   stages/density.cpp
+  stages/pressure_solver.cpp
   stages/pressure_wcsph.cpp
+  stages/pressure_dfsph.cpp
+  stages/pressure_pbf.cpp
   stages/viscosity.cpp
   stages/gravity.cpp
   stages/walls.cpp

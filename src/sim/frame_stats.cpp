@@ -38,13 +38,18 @@ FrameStats measure(const Solver& solver) {
     }
     if (!s.density.empty()) {
         const double rho0 = solver.params().rho0;
-        double sum = 0.0, mx = 0.0, nb = 0.0;
+        double sum = 0.0, mx = 0.0, nb = 0.0, csum = 0.0, cmax = 0.0;
         for (std::size_t i = 0; i < s.size(); ++i) {
             const double e = std::abs(s.density[i] - rho0) / rho0;
             sum += e;
             mx = std::max(mx, e);
             nb += s.neighbors[i];
+            const double c = std::max(s.density[i] / rho0 - 1.0, 0.0);
+            csum += c;
+            cmax = std::max(cmax, c);
         }
+        f.compressionAvgPct = 100.0 * csum / static_cast<double>(s.size());
+        f.compressionMaxPct = 100.0 * cmax;
         f.densityErrAvgPct = 100.0 * sum / static_cast<double>(s.size());
         f.densityErrMaxPct = 100.0 * mx;
         f.neighborsAvg = nb / static_cast<double>(s.size());

@@ -12,6 +12,11 @@ struct FrameStats {
     std::optional<double> neighborsAvg;        ///< fluid + wall neighbours within the support, self excluded
     std::optional<double> densityErrAvgPct;    ///< mean |rho - rho0| / rho0 over fluid particles, %
     std::optional<double> densityErrMaxPct;    ///< max  |rho - rho0| / rho0, %
+    /// Mean and max over the fluid of 100 max(rho / rho0 - 1, 0): compression only, the measure of the
+    /// DFSPH and PBF papers. Unlike the density error it does not count the free surface, whose
+    /// truncated kernel reads low (a block at rest has about 9 % density error and no compression).
+    std::optional<double> compressionAvgPct;
+    std::optional<double> compressionMaxPct;
     double kineticEnergyJ = 0.0;               ///< sum 1/2 m |v|^2
     double maxSpeedMps = 0.0;
     double meanHeightM = 0.0;                  ///< mean z of the fluid

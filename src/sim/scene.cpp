@@ -22,11 +22,13 @@ namespace {
 // The keys each table may hold. An unknown key is an error that lists these.
 const std::map<std::string, std::vector<std::string>, std::less<>>& allowedKeys() {
     static const std::map<std::string, std::vector<std::string>, std::less<>> keys = {
-        {"", {"name", "description", "effects", "domain", "particles", "fluid", "solver", "boundary", "camera"}},
+        {"", {"name", "description", "effects", "domain", "particles", "fluid", "solver", "dfsph", "pbf", "boundary", "camera"}},
         {"domain", {"min", "max"}},
         {"particles", {"spacing", "max_count", "outside"}},
         {"fluid", {"min", "max", "velocity", "lattice_scale"}},
-        {"solver", {"h", "B", "gamma", "rho0", "mu", "dt", "kernel", "eos", "clamp_negative_pressure", "gravity", "adaptive_dt", "cfl", "max_retries", "neighbor_form"}},
+        {"solver", {"h", "B", "gamma", "rho0", "mu", "dt", "kernel", "eos", "clamp_negative_pressure", "gravity", "adaptive_dt", "cfl", "max_retries", "neighbor_form", "method"}},
+        {"dfsph", {"tolerance_pct", "divergence_tolerance_pct", "max_iterations", "warm_start", "cfl", "max_dt"}},
+        {"pbf", {"iterations", "epsilon", "scorr_k", "scorr_n", "scorr_dq", "xsph", "cfl", "max_dt"}},
         {"boundary", {"method", "restitution", "layers"}},
         {"camera", {"eye", "target", "up", "fov_deg"}},
     };
@@ -39,6 +41,7 @@ const std::vector<std::pair<std::string, std::string>>& aliases() {
         {"h", "solver.h"},         {"B", "solver.B"},           {"mu", "solver.mu"},
         {"dt", "solver.dt"},       {"gamma", "solver.gamma"},   {"rho0", "solver.rho0"},
         {"spacing", "particles.spacing"}, {"kernel", "solver.kernel"}, {"boundary", "boundary.method"},
+        {"method", "solver.method"},
     };
     return a;
 }
@@ -339,6 +342,31 @@ Scene buildScene(toml::table& root, const std::string& label, const std::string&
         p.adaptiveDt = r.boolean(*t, "solver", "adaptive_dt", p.adaptiveDt);
         p.cfl = static_cast<float>(r.number(*t, "solver", "cfl", p.cfl, 0.01, 1.0, ""));
         p.maxRetries = static_cast<int>(r.integer(*t, "solver", "max_retries", p.maxRetries, 0, 30));
+        const std::string m = r.choice(*t, "solver", "method", "wcsph", {"wcsph", "dfsph", "pbf"});
+        p.method = m == "dfsph" ? PressureMethod::Dfsph : m == "pbf" ? PressureMethod::Pbf : PressureMethod::Wcsph;
+    }
+    if (const toml::table* t = r.table(root, "dfsph")) {
+        r.checkKeys(*t, "dfsph", "dfsph");
+        DfsphParams& d = p.dfsph;
+        d.tolerancePct = static_cast<float>(r.number(*t, "dfsph", "tolerance_pct", d.tolerancePct, 1e-4, 10.0, "%"));
+        d.divergenceTolerancePct =
+            static_cast<float>(r.number(*t, "dfsph", "divergence_tolerance_pct", d.divergenceTolerancePct, 1e-4, 10.0, "%"));
+        d.maxIterations = static_cast<int>(r.integer(*t, "dfsph", "max_iterations", d.maxIterations, 2, 1000));
+        d.warmStart = r.boolean(*t, "dfsph", "warm_start", d.warmStart);
+        d.cfl = static_cast<float>(r.number(*t, "dfsph", "cfl", d.cfl, 0.01, 1.0, ""));
+        d.maxDt = static_cast<float>(r.number(*t, "dfsph", "max_dt", d.maxDt, 1e-6, 0.05, "s"));
+    }
+    if (const toml::table* t = r.table(root, "pbf")) {
+        r.checkKeys(*t, "pbf", "pbf");
+        PbfParams& b = p.pbf;
+        b.iterations = static_cast<int>(r.integer(*t, "pbf", "iterations", b.iterations, 1, 100));
+        b.epsilon = static_cast<float>(r.number(*t, "pbf", "epsilon", b.epsilon, 1e-6, 10.0, "(of the rest gradient norm)"));
+        b.scorrK = static_cast<float>(r.number(*t, "pbf", "scorr_k", b.scorrK, 0.0, 1.0, ""));
+        b.scorrN = static_cast<float>(r.integer(*t, "pbf", "scorr_n", static_cast<std::int64_t>(b.scorrN), 1, 15));
+        b.scorrDq = static_cast<float>(r.number(*t, "pbf", "scorr_dq", b.scorrDq, 0.01, 0.9, "(of the kernel support)"));
+        b.xsph = static_cast<float>(r.number(*t, "pbf", "xsph", b.xsph, 0.0, 1.0, ""));
+        b.cfl = static_cast<float>(r.number(*t, "pbf", "cfl", b.cfl, 0.01, 4.0, ""));
+        b.maxDt = static_cast<float>(r.number(*t, "pbf", "max_dt", b.maxDt, 1e-6, 0.05, "s"));
     }
     {
         const toml::table* t = root.get_as<toml::table>("solver");
@@ -454,7 +482,7 @@ std::string Scene::setupWarning() const {
                   " (particles.outside)";
     // A fixed step beyond the explicit scheme's limits is the user's choice, but not a silent one: the
     // guard then only keeps the run finite and bounded (it halves the steps that fail), not accurate.
-    if (!params.adaptiveDt) {
+    if (!params.adaptiveDt && !params.incompressible()) {
         const auto has = [&](Effect e) { return std::find(effects.begin(), effects.end(), e) != effects.end(); };
         DtLimits l = dtLimits(params, kCflNumber);
         if (!has(Effect::Pressure)) l.cfl = std::numeric_limits<float>::infinity();  // only the stages that run limit dt
@@ -528,11 +556,25 @@ std::string Scene::describe() const {
             o << ": " << lattice << " lattice neighbours, lists below " << kListNeighborLimit;
         o << "), about " << std::lround(bytes) << " bytes per fluid particle at rest\n";
     }
+    o << "method      " << methodName(p.method);
+    if (p.method == PressureMethod::Wcsph) o << " (weakly compressible: the EOS below, an acoustic step)\n";
+    else if (p.method == PressureMethod::Dfsph)
+        o << " (divergence-free SPH: density tolerance " << fmt(p.dfsph.tolerancePct) << " %, divergence tolerance "
+          << fmt(p.dfsph.divergenceTolerancePct) << " %, at most " << p.dfsph.maxIterations << " iterations, warm start "
+          << (p.dfsph.warmStart ? "on" : "off") << ")\n";
+    else
+        o << " (position-based fluids: " << p.pbf.iterations << " iterations, epsilon " << fmt(p.pbf.epsilon) << ", s_corr k "
+          << fmt(p.pbf.scorrK) << " n " << fmt(p.pbf.scorrN) << " dq " << fmt(p.pbf.scorrDq) << ", XSPH c " << fmt(p.pbf.xsph) << ")\n";
     o << "eos         " << eosName(p.eos) << ", B = " << fmt(p.B) << " Pa, gamma = " << fmt(p.gamma) << ", rho0 = " << fmt(p.rho0)
       << " kg/m^3, sound speed " << fmt(c) << " m/s, negative pressure " << (p.clampNegativePressure ? "clamped to 0" : "kept") << "\n";
     o << "viscosity   mu = " << fmt(p.mu) << " Pa s (nu = " << fmt(p.mu / p.rho0) << " m^2/s)\n";
     o << "gravity     " << fmt(p.gravity) << " m/s^2\n";
-    if (p.adaptiveDt) {
+    if (p.incompressible()) {
+        const bool d = p.method == PressureMethod::Dfsph;
+        o << "time step   " << methodName(p.method) << "'s own: dt = min(" << fmt(d ? p.dfsph.maxDt : p.pbf.maxDt)
+          << " s, the step in which no particle moves more than " << fmt(d ? p.dfsph.cfl : p.pbf.cfl)
+          << " spacings, 0.125 h^2 / nu); solver.dt and adaptive_dt apply to wcsph\n";
+    } else if (p.adaptiveDt) {
         const DtLimits l = dtLimits(p, p.cfl);
         o << "time step   adaptive: dt = min(" << fmt(p.dt) << " s, " << fmt(p.cfl) << " h / (c + v_max) <= " << fmt(l.cfl)
           << " s, 0.125 h^2 / nu = " << fmt(l.viscous) << " s, 0.25 sqrt(h / |a|_max))\n";

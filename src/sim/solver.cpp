@@ -98,7 +98,7 @@ void Solver::setEffects(std::vector<Effect> effects) {
         wallNb_.clear();
     }
     if (runs(Stage::Pressure)) {
-        if (!pressure_) pressure_ = stages::makeWcsphPressure();
+        if (!pressure_ || pressure_->name() != methodName(params_.method)) pressure_ = stages::makePressureSolver(params_.method);
     } else {
         pressure_.reset();
     }
@@ -138,7 +138,14 @@ void Solver::setParams(const SolverParams& p) {
     SolverParams next = p;
     next.spacing = spacing;
     if (!(next == params_)) derivedFresh_ = false;  // the EOS (B, gamma, rho0) or the cap may have changed
+    const bool method = next.method != params_.method;
     params_ = next;
+    if (method && runs(Stage::Pressure)) {
+        // switched live: the new solver starts from the current state (no reset; its first step has
+        // no warm start and, for DFSPH, the divergence solve's tolerance uses the last step)
+        pressure_ = stages::makePressureSolver(params_.method);
+        derivedFresh_ = false;
+    }
     guardScale_ = 1.0f;  // new settings: the guard's earlier cut no longer applies
     goodInARow_ = 0;
     if (geometry) configureGeometry();
@@ -149,6 +156,7 @@ double Solver::stepMs() const { return std::accumulate(stageMs_.begin(), stageMs
 void Solver::resetTimers() {
     stageMs_.fill(0.0);
     timedSteps_ = 0;
+    solve_ = {};
 }
 
 void Solver::refreshDensity() {
@@ -166,6 +174,38 @@ void Solver::refreshDensity() {
         if (pressure_) pressure_->afterDensity(c);
     }
     derivedFresh_ = true;
+}
+
+void Solver::projectNewState(float dt) {
+    if (!pressure_ || !pressure_->projects() || !runs(Stage::Density)) return;
+    refreshDensity();
+    {
+        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Pressure)]);
+        stages::Context c = context();
+        pressure_->project(c, dt);
+        noteSolve();
+    }
+    clampToDomain();
+    // The projected positions keep the sort and the neighbours of the drift (PBF finds its neighbours
+    // once a step, at x*); their densities are weighed again for the guard, the stats and the next step.
+    grid_.resync(state_.position);
+    {
+        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Density)]);
+        stages::Context c = context();
+        const stages::DensityRange r = stages::computeDensity(c);
+        maxDensity_ = r.max;
+        minDensity_ = r.min;
+        pressure_->afterDensity(c);
+    }
+    derivedFresh_ = true;
+}
+
+void Solver::noteSolve() {
+    const stages::SolveReport& r = pressure_->last();
+    solve_.iterations += r.iterations;
+    solve_.divergenceIterations += r.divergenceIterations;
+    solve_.divergenceErrPct = r.divergenceErrPct;
+    if (r.capped) ++solve_.cappedSteps;
 }
 
 stages::Context Solver::context() {
@@ -194,6 +234,11 @@ void Solver::computeForces() {
     refreshDensity();
     std::fill(state_.acceleration.begin(), state_.acceleration.end(), glm::vec3(0.0f));
     stages::Context c = context();
+    if (pressure_ && runs(Stage::Pressure)) {
+        // DFSPH's divergence-free solve: it corrects the velocities before the other forces act
+        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Pressure)]);
+        pressure_->beforeForces(c, lastDt_);
+    }
     // WCSPH takes the viscous term into its loop over the pairs: one read of each neighbour per step.
     const bool fused = pressure_ && runs(Stage::Viscosity) && pressure_->fusesViscosity();
     for (Stage s : stages_) {
@@ -211,6 +256,23 @@ void Solver::computeForces() {
 }
 
 void Solver::integrate(float dt) {
+    if (pressure_ && pressure_->correctsVelocities()) {
+        // DFSPH: v* = v + a dt, the constant-density solve corrects v*, then x += v* dt
+        {
+            ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Integrate)]);
+            stages::predictVelocities(state_, dt);
+        }
+        {
+            ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Pressure)]);
+            stages::Context c = context();
+            pressure_->correctVelocities(c, dt);
+            noteSolve();
+        }
+        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Integrate)]);
+        stages::advectPositions(state_, dt);
+        if (boundary_) stages::keepOffWalls(state_, domain_, 0.5f * params_.spacing);
+        return;
+    }
     ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Integrate)]);
     stages::integrate(state_, dt);
 }
@@ -224,6 +286,8 @@ void Solver::finishStep(float dt) {
     integrate(dt);
     clampToDomain();
     derivedFresh_ = false;
+    projectNewState(dt);
+    lastDt_ = dt;
     ++steps_;
     ++timedSteps_;
 }
@@ -243,6 +307,7 @@ void Solver::sortByCell() {
     permute(state_.acceleration, order, scratchV_);
     permute(state_.mass, order, scratchF_);
     permute(state_.id, order, scratchU32_);
+    if (pressure_) pressure_->reorder(order);
     const float* x = grid_.sortedX().data();
     const float* y = grid_.sortedY().data();
     const float* z = grid_.sortedZ().data();

@@ -148,6 +148,14 @@ public:
     [[nodiscard]] double stageMs(Stage s) const { return stageMs_[static_cast<std::size_t>(s)]; }
     [[nodiscard]] double stepMs() const;
     [[nodiscard]] int timedSteps() const { return timedSteps_; }
+    /// What the iterative pressure solvers did in the same window (zero for WCSPH).
+    struct SolveTotals {
+        long iterations = 0;            ///< density solve (DFSPH) or constraint projection (PBF) iterations
+        long divergenceIterations = 0;  ///< DFSPH's divergence-free solve
+        float divergenceErrPct = 0.0f;  ///< DFSPH: average dt Drho/Dt / rho0 after the last step's solve, %
+        int cappedSteps = 0;            ///< steps where a solve stopped at its iteration cap
+    };
+    [[nodiscard]] const SolveTotals& solveTotals() const { return solve_; }
     void resetTimers();
 
     /// Changes parameters between steps. h, kernel or the boundary settings rebuild the grid, the wall
@@ -160,6 +168,10 @@ public:
 
 private:
     void runStages(float dt);
+    /// PBF: projects the drifted state (whose neighbours and density refreshDensity finds), clamps it
+    /// and weighs it again. Nothing for the other solvers.
+    void projectNewState(float dt);
+    void noteSolve();
     void computeForces();
     void finishStep(float dt);
     void integrate(float dt);
@@ -212,6 +224,8 @@ private:
     std::vector<std::uint32_t> savedId_;
     std::array<double, kStageCount> stageMs_{};
     int timedSteps_ = 0;
+    SolveTotals solve_;
+    float lastDt_ = 0.0f;  // the last good step's length (DFSPH's divergence tolerance)
     // scratch for reordering by cell
     std::vector<std::uint32_t> scratchU32_;
     std::vector<float> scratchF_;

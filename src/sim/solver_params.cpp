@@ -17,6 +17,15 @@ std::string_view neighborChoiceName(NeighborChoice c) {
     return "?";
 }
 
+std::string_view methodName(PressureMethod m) {
+    switch (m) {
+        case PressureMethod::Wcsph: return "wcsph";
+        case PressureMethod::Dfsph: return "dfsph";
+        case PressureMethod::Pbf: return "pbf";
+    }
+    return "?";
+}
+
 std::string_view eosName(Eos e) { return e == Eos::Tait ? "tait" : "ideal_gas"; }
 std::string_view boundaryName(BoundaryMethod b) { return b == BoundaryMethod::Clamp ? "clamp" : "particles"; }
 

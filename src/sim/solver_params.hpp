@@ -29,6 +29,38 @@ enum class NeighborChoice {
     Ranges,  ///< candidate ranges of the cell grid, tested in every pass
 };
 
+/// The pressure solver (solver.method): how incompressibility is bought. See stages/pressure_solver.hpp.
+enum class PressureMethod {
+    Wcsph,  ///< weakly compressible: the Tait/Cole EOS, a short acoustic step (the lecture's)
+    Dfsph,  ///< divergence-free SPH (Bender & Koschier 2015, 2017): two velocity solves, a long CFL step
+    Pbf,    ///< position-based fluids (Macklin & Mueller 2013): density constraints on positions
+};
+
+/// DFSPH's knobs (scene table [dfsph]).
+struct DfsphParams {
+    float tolerancePct = 0.1f;            ///< the density solve stops at this average compression, %
+    float divergenceTolerancePct = 0.1f;  ///< the divergence solve stops at this average dt Drho/Dt / rho0, %
+    int maxIterations = 100;              ///< per solve and step; a step that hits it is counted (cap hits)
+    bool warmStart = true;                ///< start each solve from half the previous step's pressure
+    float cfl = 0.4f;                     ///< lambda: a step moves no particle further than lambda spacings
+    float maxDt = 0.005f;                 ///< longest step, s
+    bool operator==(const DfsphParams&) const = default;
+};
+
+/// PBF's knobs (scene table [pbf]).
+struct PbfParams {
+    int iterations = 4;          ///< constraint projections per step
+    float epsilon = 0.01f;       ///< relaxation, as a fraction of the constraint's gradient norm at rest
+    float scorrK = 0.0f;         ///< tensile correction strength k (0: off; see pressure_pbf.cpp)
+    float scorrN = 4.0f;         ///< its exponent n
+    float scorrDq = 0.2f;        ///< its reference distance, as a fraction of the kernel support
+    float xsph = 0.01f;          ///< XSPH velocity smoothing c
+    float cfl = 0.8f;            ///< lambda: a step moves no particle further than lambda spacings
+    float maxDt = 1.0f / 60.0f;  ///< longest step, s (a 60 fps frame: one step per frame when slow)
+    bool operator==(const PbfParams&) const = default;
+};
+
+[[nodiscard]] std::string_view methodName(PressureMethod m);  ///< "wcsph", "dfsph", "pbf"
 [[nodiscard]] std::string_view eosName(Eos e);
 [[nodiscard]] std::string_view neighborChoiceName(NeighborChoice c);
 [[nodiscard]] std::string_view boundaryName(BoundaryMethod b);
@@ -61,6 +93,12 @@ struct SolverParams {
     float cfl = 0.25f;         ///< lambda of the adaptive CFL limit lambda h / (c + v_max)
     int maxRetries = 12;       ///< the blow-up guard's halvings in a row before it gives up (0: stop at the first bad step)
     NeighborChoice neighborForm = NeighborChoice::Auto;
+    PressureMethod method = PressureMethod::Wcsph;
+    DfsphParams dfsph;
+    PbfParams pbf;
+    /// WCSPH's step is dt (fixed, or the cap of the adaptive limits); DFSPH and PBF always take their
+    /// own CFL step, at most their maxDt.
+    [[nodiscard]] bool incompressible() const { return method != PressureMethod::Wcsph; }
     bool operator==(const SolverParams&) const = default;
 };
 

@@ -18,6 +18,7 @@
 
 #include "sim/solver.hpp"
 #include "sim/stages/context.hpp"
+#include "sim/stages/pressure_solver.hpp"
 
 namespace sph {
 
@@ -49,7 +50,8 @@ float Solver::adaptiveDt(DtLimit& limit) const {
         amax2 = std::max(amax2, glm::dot(state_.acceleration[i], state_.acceleration[i]));
     }
     const float h = params_.h, c = soundSpeed(params_);
-    float dt = params_.dt;
+    const bool incompressible = params_.incompressible() && runs(Stage::Pressure);
+    float dt = !incompressible ? params_.dt : params_.method == PressureMethod::Dfsph ? params_.dfsph.maxDt : params_.pbf.maxDt;
     limit = DtLimit::User;
     const auto tighten = [&](float candidate, DtLimit l) {
         if (candidate < dt) {
@@ -58,6 +60,14 @@ float Solver::adaptiveDt(DtLimit& limit) const {
         }
     };
     if (!std::isfinite(vmax2) || !std::isfinite(amax2)) return 0.0f;  // the caller treats it as a failed step
+    if (incompressible) {
+        // DFSPH and PBF: no sound speed; no particle may move more than lambda spacings in a step
+        // (the non-pressure acceleration included, so the step is bounded from rest too).
+        const float lambda = params_.method == PressureMethod::Dfsph ? params_.dfsph.cfl : params_.pbf.cfl;
+        tighten(stages::displacementStep(lambda, params_.spacing, std::sqrt(vmax2), std::sqrt(amax2)), DtLimit::Cfl);
+        if (runs(Stage::Viscosity) && params_.mu > 0.0f) tighten(0.125f * h * h * params_.rho0 / params_.mu, DtLimit::Viscous);
+        return dt;
+    }
     if (runs(Stage::Pressure)) tighten(params_.cfl * h / (c + std::sqrt(vmax2)), DtLimit::Cfl);
     if (runs(Stage::Viscosity) && params_.mu > 0.0f) tighten(0.125f * h * h * params_.rho0 / params_.mu, DtLimit::Viscous);
     if (amax2 > 0.0f) tighten(0.25f * std::sqrt(h / std::sqrt(amax2)), DtLimit::Force);
@@ -100,6 +110,7 @@ void Solver::restoreState() {
     state_.velocity.assign(savedVelocity_.begin(), savedVelocity_.end());
     state_.id.assign(savedId_.begin(), savedId_.end());
     derivedFresh_ = false;
+    if (pressure_) pressure_->forget();  // a warm start from the failed step would be in its order
 }
 
 float Solver::densityBound(float before) const {
@@ -138,13 +149,15 @@ int Solver::advance(double seconds) {
     float& scale = guardScale_;  // the guard's cut of dt (kept across frames), recovering slowly
     int inARow = 0;
     int& goodInARow = goodInARow_;
-    bool onPlan = !params_.adaptiveDt && scale == 1.0f;
+    // DFSPH and PBF always take their own CFL step (solver_params.hpp): never a fixed plan
+    const bool adaptive = params_.adaptiveDt || (params_.incompressible() && runs(Stage::Pressure));
+    bool onPlan = !adaptive && scale == 1.0f;
     // On the plan: exactly `planned` steps (float dt rounding must not add one). Off it: until the frame is done.
     while (onPlan ? report_.steps < planned : remaining > 1e-9 * seconds) {
         saveState();
         computeForces();
         DtLimit limit = DtLimit::User;
-        float dt = onPlan ? plannedDt : (params_.adaptiveDt ? adaptiveDt(limit) : params_.dt) * scale;
+        float dt = onPlan ? plannedDt : (adaptive ? adaptiveDt(limit) : params_.dt) * scale;
         bool last = false;
         if (!(dt > kMinDt)) {
             failure_ = dt > 0.0f ? "the time step fell below 1e-9 s (forces too large for any step)"
@@ -170,7 +183,9 @@ int Solver::advance(double seconds) {
             derivedFresh_ = false;
             // The new state's neighbours and density: checked here, used by the next step's forces.
             refreshDensity();
-            bad = checkDensity(densityBefore);
+            projectNewState(dt);  // PBF's constraint projection (nothing for the other solvers)
+            if (pressure_ && pressure_->projects()) bad = checkHealth(vmax2);
+            if (bad.empty()) bad = checkDensity(densityBefore);
         }
         if (bad.empty()) {
             ++steps_;
@@ -192,10 +207,11 @@ int Solver::advance(double seconds) {
             onPlan = false;  // the rest of the frame is sized from what is left
             goodInARow = 0;
             scale *= 0.5f;
-            if (!params_.adaptiveDt) scale = std::min(scale, dt / params_.dt * 0.5f);
+            if (!adaptive) scale = std::min(scale, dt / params_.dt * 0.5f);
             continue;
         }
         inARow = 0;
+        lastDt_ = dt;
         // A cut step grows back slowly: doubling after every good step made a too-long fixed dt fail
         // every other step (half the work thrown away, speeds riding just under the bound).
         if (scale < 1.0f && ++goodInARow >= kRecoverAfter) {
@@ -207,7 +223,9 @@ int Solver::advance(double seconds) {
         report_.dtMin = std::min(report_.dtMin, dt);
         report_.dtMax = std::max(report_.dtMax, dt);
         report_.limit = limit;
-        report_.cflNumber = dt * (report_.soundSpeed + std::sqrt(vmax2)) / params_.h;
+        // WCSPH: the acoustic CFL number; DFSPH, PBF: spacings the fastest particle moved in the step
+        report_.cflNumber = params_.incompressible() ? dt * std::sqrt(vmax2) / params_.spacing
+                                                     : dt * (report_.soundSpeed + std::sqrt(vmax2)) / params_.h;
     }
     if (report_.steps == 0) report_.dtMin = 0.0f;
     // exactly: frame k ends at k / fps, whatever rounding the float steps had (or where the guard stopped)

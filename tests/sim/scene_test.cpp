@@ -131,7 +131,7 @@ TEST(Scenes, MoreParticlesThanTheLimitIsRejected) {
 
 TEST(Scenes, UnknownOverrideKeyIsBadInput) {
     EXPECT_THAT(errorOf(kMinimal, {"solver.stiffness=3"}), HasSubstr("--set solver.stiffness=3: solver.stiffness: unknown key 'stiffness'"));
-    EXPECT_THAT(errorOf(kMinimal, {"nonsense=3"}), HasSubstr("(or an alias: h, B, mu, dt, gamma, rho0, spacing, kernel, boundary)"));
+    EXPECT_THAT(errorOf(kMinimal, {"nonsense=3"}), HasSubstr("(or an alias: h, B, mu, dt, gamma, rho0, spacing, kernel, boundary, method)"));
     EXPECT_THAT(errorOf(kMinimal, {"fluid.3.min=[0,0,0]"}), HasSubstr("there is no fluid block '3'; the scene has 1"));
     EXPECT_THAT(errorOf(kMinimal, {"B"}), HasSubstr("expected KEY=VALUE"));
 }

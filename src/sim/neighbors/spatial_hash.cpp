@@ -71,6 +71,16 @@ void SpatialHash::build(std::span<const glm::vec3> positions) {
     }
 }
 
+void SpatialHash::resync(std::span<const glm::vec3> sortedPositions) {
+    const std::size_t n = sortedPositions.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+        sx_[k] = sortedPositions[k].x;
+        sy_[k] = sortedPositions[k].y;
+        sz_[k] = sortedPositions[k].z;
+    }
+}
+
 void NeighborRanges::buildSelf(const SpatialHash& grid, float radius) {
     // The sorted particles are query points like any other: cellOf(their position) is their own cell.
     buildCross(grid, grid.sortedX().data(), grid.sortedY().data(), grid.sortedZ().data(), grid.sortedX().size(), radius);

@@ -51,6 +51,11 @@ public:
     /// belongs at sorted position k; the caller must reorder its arrays with it before querying.
     void build(std::span<const glm::vec3> positions);
 
+    /// Rewrites the sorted coordinates from positions already in sorted order that moved a little
+    /// since build() (PBF's projection), keeping the cells: queries stay valid for a displacement
+    /// small against a cell, and exact neighbour lists of build() time stay the lists in use.
+    void resync(std::span<const glm::vec3> sortedPositions);
+
     [[nodiscard]] const std::vector<std::uint32_t>& order() const { return order_; }
     [[nodiscard]] float cellSize() const { return cellSize_; }
     /// Grid size: slices along x, cells along y and z.

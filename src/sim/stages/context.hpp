@@ -104,7 +104,30 @@ void computeWallPressure(Context& c);
 /// clamped coordinates.
 std::uint64_t clampToDomain(ParticleState& s, const SolverParams& p, const Box& domain);
 
+/// Akinci's wall samples act on the fluid only through its density, and that barrier has gaps: on
+/// the wall plane, between four samples of the first sheet, a fluid particle is no closer to any
+/// sample than at its rest place half a spacing inside, so the density does not rise and nothing
+/// pushes it back. Under a column's weight the fluid's outer layers move into those gaps (the small
+/// tank's DFSPH column sank 4.6 % that way, its sides' layers on the wall planes). WCSPH has
+/// Monaghan's repulsion there; the incompressible solvers, whose long steps would make that stiff
+/// force unstable, keep particles `margin` (half a spacing: where the rest lattice sits) off each
+/// wall plane as a position constraint, removing the velocity into the wall. Not counted as clamps.
+/// Each particle's margin is a little longer, by up to kMarginSpread of it, by a fraction set by its
+/// id: particles pressed into a corner would otherwise all land on one point, and coincident
+/// particles have no pressure gradient between them to part them (376 pairs had merged in the small
+/// tank after 2 s with one common margin).
+void keepOffWalls(ParticleState& s, const Box& domain, float margin);
+inline constexpr float kMarginSpread = 0.02f;
+/// The margin of the particle with this id (see keepOffWalls): margin (1 + kMarginSpread frac(id phi)).
+[[nodiscard]] inline float particleMargin(float margin, std::uint32_t id) {
+    const float f = static_cast<float>(static_cast<double>(id) * 0.6180339887498949 - static_cast<double>(static_cast<std::uint64_t>(static_cast<double>(id) * 0.6180339887498949)));
+    return margin * (1.0f + kMarginSpread * f);
+}
+
 /// integrate.cpp. Symplectic Euler: v += a dt, then x += v dt.
 void integrate(ParticleState& s, float dt);
+/// Its two halves, for a solver that corrects the velocities between them (DFSPH).
+void predictVelocities(ParticleState& s, float dt);
+void advectPositions(ParticleState& s, float dt);
 
 }  // namespace sph::stages

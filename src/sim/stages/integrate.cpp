@@ -16,4 +16,20 @@ void integrate(ParticleState& s, float dt) {
     }
 }
 
+void predictVelocities(ParticleState& s, float dt) {
+    const std::size_t n = s.size();
+    glm::vec3* v = s.velocity.data();
+    const glm::vec3* a = s.acceleration.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) v[i] += a[i] * dt;
+}
+
+void advectPositions(ParticleState& s, float dt) {
+    const std::size_t n = s.size();
+    glm::vec3* x = s.position.data();
+    const glm::vec3* v = s.velocity.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) x[i] += v[i] * dt;
+}
+
 }  // namespace sph::stages

@@ -120,6 +120,29 @@ glm::vec3 wallRepulsion(glm::vec3 x, float D, const SolverParams& p, const Box& 
     return a;
 }
 
+void keepOffWalls(ParticleState& s, const Box& domain, float margin) {
+    const std::size_t n = s.size();
+    glm::vec3* xs = s.position.data();
+    glm::vec3* vs = s.velocity.data();
+    const std::uint32_t* ids = s.id.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 mi(particleMargin(margin, ids[i]));
+        const glm::vec3 lo = domain.min + mi, hi = domain.max - mi;
+        glm::vec3& x = xs[i];
+        glm::vec3& v = vs[i];
+        for (int a = 0; a < 3; ++a) {
+            if (x[a] < lo[a]) {
+                x[a] = lo[a];
+                v[a] = std::max(v[a], 0.0f);
+            } else if (x[a] > hi[a]) {
+                x[a] = hi[a];
+                v[a] = std::min(v[a], 0.0f);
+            }
+        }
+    }
+}
+
 std::uint64_t clampToDomain(ParticleState& s, const SolverParams& p, const Box& domain) {
     const std::size_t n = s.size();
     const float e = p.restitution;

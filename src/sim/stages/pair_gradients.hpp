@@ -1,0 +1,128 @@
+#pragma once
+// Pair loops over kernel gradients, shared by the iterative pressure solvers (DFSPH, PBF): each is
+// one span of one particle's neighbours (see Neighborhood::visit) written as an `omp simd` reduction
+// over unconditional loads, like the WCSPH pass (pressure_wcsph.cpp, wcsphSpan, says why).
+// grad W_ij = dW/dr (r_ij) x_ij / r_ij with x_ij = x_i - x_j; pairs closer than kCoincident h (and i
+// itself among candidate ranges) have no direction and contribute no gradient.
+// Closer than the gradient's peak (2h/3 for the cubic spline) |dW/dr| is held at its peak value
+// (Thomas & Couchman 1992, "Simulating the formation of a cluster of galaxies"): the spline's push
+// otherwise weakens as two particles close in, and with a hundred neighbours (a support of 3
+// spacings) the incompressible solvers paired particles up until they coincided (143 pairs in the
+// small tank within 2 s). Mueller's spiky gradient has no such dip (peak 0: unchanged).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "sim/stages/context.hpp"
+#include "sim/stages/viscosity.hpp"
+
+namespace sph::stages {
+
+/// sum_j grad W_ij, sum_j |grad W_ij|^2 and sum_j W_ij (unit masses) over one span.
+struct GradientSums {
+    float gx, gy, gz, g2, w;
+};
+
+template <class Exact, class K>
+GradientSums gradientSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+                          const float* __restrict px, const float* __restrict py, const float* __restrict pz, float xi,
+                          float yi, float zi, float s2, float eps2) {
+    const float rp = k.gradientPeak();
+    float gx = 0.0f, gy = 0.0f, gz = 0.0f, g2 = 0.0f, w = 0.0f;
+#pragma omp simd reduction(+ : gx, gy, gz, g2, w)
+    for (std::size_t n = b; n < e; ++n) {
+        const auto j = spanIndex<Exact>(idx, n);
+        const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const bool near = Exact::value || r2 < s2;
+        const bool in = near & (r2 > eps2);
+        const float r = std::sqrt(r2);
+        const float wk = k.density(r2);
+        const float f = in ? k.gradient(std::max(r, rp)) / r : 0.0f;
+        gx += f * dx;
+        gy += f * dy;
+        gz += f * dz;
+        g2 += f * f * r2;
+        w += near ? wk : 0.0f;
+    }
+    return {gx, gy, gz, g2, w};
+}
+
+/// sum_b Psi_b grad W_ib and sum_b Psi_b W_ib over one span of wall samples (g2 unused: walls do not move).
+template <class Exact, class K>
+GradientSums wallGradientSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+                              const float* __restrict wx, const float* __restrict wy, const float* __restrict wz,
+                              const float* __restrict psi, float xi, float yi, float zi, float s2, float eps2) {
+    const float rp = k.gradientPeak();
+    float gx = 0.0f, gy = 0.0f, gz = 0.0f, w = 0.0f;
+#pragma omp simd reduction(+ : gx, gy, gz, w)
+    for (std::size_t n = b; n < e; ++n) {
+        const auto j = spanIndex<Exact>(idx, n);
+        const float dx = xi - wx[j], dy = yi - wy[j], dz = zi - wz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const float psij = psi[j];
+        const bool near = Exact::value || r2 < s2;
+        const bool in = near & (r2 > eps2);
+        const float r = std::sqrt(r2);
+        const float wk = k.density(r2);
+        const float f = in ? psij * k.gradient(std::max(r, rp)) / r : 0.0f;
+        gx += f * dx;
+        gy += f * dy;
+        gz += f * dz;
+        w += near ? psij * wk : 0.0f;
+    }
+    return {gx, gy, gz, 0.0f, w};
+}
+
+/// sum_j (v_i - v_j) . grad W_ij over one span (unit masses): the density change rate's fluid part.
+template <class Exact, class K>
+float divergenceSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+                     const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                     const float* __restrict vx, const float* __restrict vy, const float* __restrict vz, float xi,
+                     float yi, float zi, float ui, float vi, float wi, float s2, float eps2) {
+    const float rp = k.gradientPeak();
+    float d = 0.0f;
+#pragma omp simd reduction(+ : d)
+    for (std::size_t n = b; n < e; ++n) {
+        const auto j = spanIndex<Exact>(idx, n);
+        const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const float uj = vx[j], vj = vy[j], wj = vz[j];
+        const bool in = (Exact::value || r2 < s2) & (r2 > eps2);
+        const float r = std::sqrt(r2);
+        const float f = in ? k.gradient(std::max(r, rp)) / r : 0.0f;
+        d += f * ((ui - uj) * dx + (vi - vj) * dy + (wi - wj) * dz);
+    }
+    return d;
+}
+
+/// sum_j (c_i + c_j) grad W_ij over one span (unit masses).
+template <class Exact, class K>
+Vec3Sum symmetricGradientSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+                              const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                              const float* __restrict coef, float xi, float yi, float zi, float ci, float s2, float eps2) {
+    const float rp = k.gradientPeak();
+    float gx = 0.0f, gy = 0.0f, gz = 0.0f;
+#pragma omp simd reduction(+ : gx, gy, gz)
+    for (std::size_t n = b; n < e; ++n) {
+        const auto j = spanIndex<Exact>(idx, n);
+        const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const float cj = coef[j];
+        const bool in = (Exact::value || r2 < s2) & (r2 > eps2);
+        const float r = std::sqrt(r2);
+        const float f = in ? (ci + cj) * k.gradient(std::max(r, rp)) / r : 0.0f;
+        gx += f * dx;
+        gy += f * dy;
+        gz += f * dz;
+    }
+    return {gx, gy, gz};
+}
+
+/// Sum of n floats in an order that does not depend on the thread count (fixed blocks in double, then
+/// the blocks in order): a solver's convergence test must not flip with the number of threads.
+[[nodiscard]] double orderedSum(const std::vector<float>& a, std::size_t n);
+
+}  // namespace sph::stages

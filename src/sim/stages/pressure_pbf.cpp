@@ -1,0 +1,272 @@
+// PBF: position-based fluids (Macklin & Mueller 2013, "Position based fluids", SIGGRAPH), with Akinci
+// wall samples in the density (Psi_b; the walls do not move), in the notation of
+// ../shared/reference/solvers.md.
+//
+// The controller has already drifted the particles, x* = x + dt (v + dt a_ext), and found the
+// neighbours and densities of x*. Then, `iterations` times (Jacobi, on the neighbours of x*):
+//   C_i = max(rho_i / rho0 - 1, 0)   (only compression: the constraint is one-sided, as in FleX and
+//                                     SPlisHSPlasH, so the free surface is not pulled together)
+//   lambda_i = -C_i / (|sum_j (m/rho0) grad W_ij + sum_b (Psi_b/rho0) grad W_ib|^2
+//                      + sum_j |(m/rho0) grad W_ij|^2 + eps S0)
+//   dx_i = sum_j (m/rho0) (lambda_i + lambda_j + s_corr,ij) grad W_ij + sum_b (Psi_b/rho0) lambda_i grad W_ib
+//   x*_i += dx_i, clamped into the domain.
+// S0 is the denominator's value for a particle of the rest lattice, so `epsilon` is a dimensionless
+// relaxation (Macklin's epsilon depends on their units). The tensile correction
+//   s_corr,ij = -k (W_ij / W(dq))^n / S0
+// is in the same units as lambda (k = 0.1 pushes a pair at |x_ij| = dq apart like a 10 % compression);
+// with the one-sided constraint the fluid does not clump, so it is off by default and offered as the
+// paper's knob. Then v = v* + (x*_final - x*) / dt, and XSPH smoothing
+//   v_i += c sum_j (m / rho_j) (v_j - v_i) W_ij.
+// Vorticity confinement (the paper's other addition) is left out: it injects energy, and the demo's
+// scenes are viscous enough to need it nowhere.
+#include <algorithm>
+#include <cmath>
+
+#include "sim/stages/pair_gradients.hpp"
+#include "sim/stages/pressure_solver.hpp"
+
+namespace sph::stages {
+
+namespace {
+
+/// sum_j (l_i + l_j + s_corr(W_ij)) grad W_ij (unit masses) over one span.
+template <class Exact, class K>
+Vec3Sum displacementSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+                         const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                         const float* __restrict lambda, float xi, float yi, float zi, float li, float s2, float eps2,
+                         float scorrK, float invWq, int scorrN) {
+    const float rp = k.gradientPeak();  // see pair_gradients.hpp
+    float gx = 0.0f, gy = 0.0f, gz = 0.0f;
+    const int n1 = scorrN & 1, n2 = scorrN & 2, n4 = scorrN & 4, n8 = scorrN & 8;
+#pragma omp simd reduction(+ : gx, gy, gz)
+    for (std::size_t n = b; n < e; ++n) {
+        const auto j = spanIndex<Exact>(idx, n);
+        const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const float lj = lambda[j];
+        const bool in = (Exact::value || r2 < s2) & (r2 > eps2);
+        const float r = std::sqrt(r2);
+        // (W / W(dq))^n by squaring, branch-free: n is 1 .. 15
+        const float t = k.density(r2) * invWq, t2 = t * t, t4 = t2 * t2, t8 = t4 * t4;
+        const float pw = (n1 ? t : 1.0f) * (n2 ? t2 : 1.0f) * (n4 ? t4 : 1.0f) * (n8 ? t8 : 1.0f);
+        const float f = in ? (li + lj - scorrK * pw) * k.gradient(std::max(r, rp)) / r : 0.0f;
+        gx += f * dx;
+        gy += f * dy;
+        gz += f * dz;
+    }
+    return {gx, gy, gz};
+}
+
+/// sum_j V_j W_ij (v_j - v_i) over one span (XSPH).
+template <class Exact, class K>
+Vec3Sum xsphSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+                 const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                 const float* __restrict vx, const float* __restrict vy, const float* __restrict vz,
+                 const float* __restrict vol, float xi, float yi, float zi, float ui, float vi, float wi, float s2) {
+    float sx = 0.0f, sy = 0.0f, sz = 0.0f;
+#pragma omp simd reduction(+ : sx, sy, sz)
+    for (std::size_t n = b; n < e; ++n) {
+        const auto j = spanIndex<Exact>(idx, n);
+        const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const float volj = vol[j], uj = vx[j], vj = vy[j], wj = vz[j], wk = k.density(r2);
+        const float w = (Exact::value || r2 < s2) ? volj * wk : 0.0f;
+        sx += w * (uj - ui);
+        sy += w * (vj - vi);
+        sz += w * (wj - wi);
+    }
+    return {sx, sy, sz};
+}
+
+class PbfPressure final : public PressureSolver {
+public:
+    [[nodiscard]] std::string_view name() const override { return "pbf"; }
+    void afterDensity(Context& c) override {
+        // The constraint's "pressure": what a WCSPH fluid this compressed would feel, for the colour
+        // map and the stats (PBF itself has none); the Tait EOS with the scene's B, clamped at 0.
+        const std::size_t n = c.size();
+        const SolverParams& p = c.params;
+        const float* rho = c.state.density.data();
+        float* pr = c.state.pressure.data();
+        for (std::size_t i = 0; i < n; ++i) pr[i] = std::max(eosPressure(p, rho[i] / p.rho0), 0.0f);
+    }
+    void addForces(Context&, bool) override {}
+    [[nodiscard]] bool fusesViscosity() const override { return false; }
+    [[nodiscard]] bool projects() const override { return true; }
+
+    void project(Context& c, float dt) override {
+        last_ = {};
+        withKernel(c.params.kernel, c.params.h, [&](const auto& k) { solve(c, k, dt); });
+    }
+
+private:
+    template <class K>
+    void solve(Context& c, const K& k, float dt) {
+        const PbfParams& p = c.params.pbf;
+        const std::size_t n = c.size();
+        const float s2 = c.support * c.support;
+        const float eps2 = (kCoincident * c.params.h) * (kCoincident * c.params.h);
+        const float m = c.particleMass, rho0 = c.params.rho0, mr = m / rho0;
+        const BoundaryParticles* wall = c.boundary;
+        const float* wx = wall ? wall->grid.sortedX().data() : nullptr;
+        const float* wy = wall ? wall->grid.sortedY().data() : nullptr;
+        const float* wz = wall ? wall->grid.sortedZ().data() : nullptr;
+        const float* psi = wall ? wall->psi.data() : nullptr;
+        const Neighborhood& fluid = c.fluid;
+        const Neighborhood* walls = c.walls;
+        const bool self = fluid.holdsSelf();
+        const float w0 = k.density(0.0f);
+        const float S0 = static_cast<float>(mr * mr * latticeGradientSquareSum(c.params.kernel, c.params.h, c.params.spacing));
+        const float eps = p.epsilon * S0;
+        // Jacobi relaxation: without it the stiffest pressure mode overshoots (pressure_solver.hpp)
+        if (!(c.params.kernel == relaxKernel_ && c.params.h == relaxH_ && c.params.spacing == relaxSpacing_)) {
+            relaxKernel_ = c.params.kernel;
+            relaxH_ = c.params.h;
+            relaxSpacing_ = c.params.spacing;
+            omega_ = jacobiRelaxation(c.params.kernel, c.params.h, c.params.spacing);
+        }
+        const float omega = omega_;
+        // relaxed more where a particle has more neighbours than the lattice (see pressure_dfsph.cpp)
+        const int lattice = latticeNeighborCount(c.support, c.params.spacing);
+        const std::uint16_t* nb = c.state.neighbors.data();
+        const float dq = p.scorrDq * c.support;
+        const float invWq = 1.0f / std::max(k.density(dq * dq), 1e-30f);
+        const float scorrK = p.scorrK / S0;
+        const int scorrN = std::clamp(static_cast<int>(std::lround(p.scorrN)), 1, 15);
+        // with wall samples, half a spacing off the wall planes (keepOffWalls, context.hpp says why)
+        const float margin = c.boundary ? 0.5f * c.params.spacing : 0.0f;
+        const std::uint32_t* ids = c.state.id.data();
+        // x* as SoA (the grid's sorted copy), moved in place by the iterations
+        x_.assign(c.grid.sortedX().begin(), c.grid.sortedX().end());
+        y_.assign(c.grid.sortedY().begin(), c.grid.sortedY().end());
+        z_.assign(c.grid.sortedZ().begin(), c.grid.sortedZ().end());
+        x0_ = x_;
+        y0_ = y_;
+        z0_ = z_;
+        lambda_.resize(n);
+        rho_.resize(n);
+        nx_.resize(n);
+        ny_.resize(n);
+        nz_.resize(n);
+        float* px = x_.data();
+        float* py = y_.data();
+        float* pz = z_.data();
+        float* lambda = lambda_.data();
+        float* rhoOut = rho_.data();
+        for (int it = 0; it < p.iterations; ++it) {
+#pragma omp parallel for schedule(dynamic, 256)
+            for (std::size_t i = 0; i < n; ++i) {
+                const float xi = px[i], yi = py[i], zi = pz[i];
+                GradientSums g{0.0f, 0.0f, 0.0f, 0.0f, self ? 0.0f : w0};
+                fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                    const GradientSums d = gradientSpan<decltype(exact)>(k, idx, b, e, px, py, pz, xi, yi, zi, s2, eps2);
+                    g.gx += d.gx;
+                    g.gy += d.gy;
+                    g.gz += d.gz;
+                    g.g2 += d.g2;
+                    g.w += d.w;
+                });
+                float rho = m * g.w;
+                float sx = mr * g.gx, sy = mr * g.gy, sz = mr * g.gz;
+                if (walls) {
+                    walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                        const GradientSums d = wallGradientSpan<decltype(exact)>(k, idx, b, e, wx, wy, wz, psi, xi, yi, zi, s2, eps2);
+                        sx += d.gx / rho0;
+                        sy += d.gy / rho0;
+                        sz += d.gz / rho0;
+                        rho += d.w;
+                    });
+                }
+                const float C = std::max(rho / rho0 - 1.0f, 0.0f);
+                const float crowd = std::min(1.0f, static_cast<float>(lattice) / static_cast<float>(std::max<int>(nb[i], 1)));
+                lambda[i] = -omega * crowd * C / (sx * sx + sy * sy + sz * sz + mr * mr * g.g2 + eps);
+                rhoOut[i] = rho;
+                // the wall part of dx_i is lambda_i times the wall gradient sum: keep it for pass 2
+                nx_[i] = sx - mr * g.gx;
+                ny_[i] = sy - mr * g.gy;
+                nz_[i] = sz - mr * g.gz;
+            }
+            dx_.resize(n);
+            dy_.resize(n);
+            dz_.resize(n);
+#pragma omp parallel for schedule(dynamic, 256)
+            for (std::size_t i = 0; i < n; ++i) {
+                const float xi = px[i], yi = py[i], zi = pz[i], li = lambda[i];
+                Vec3Sum g{0.0f, 0.0f, 0.0f};
+                fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                    const Vec3Sum d = displacementSpan<decltype(exact)>(k, idx, b, e, px, py, pz, lambda, xi, yi, zi, li, s2, eps2,
+                                                                         scorrK, invWq, scorrN);
+                    g.x += d.x;
+                    g.y += d.y;
+                    g.z += d.z;
+                });
+                dx_[i] = mr * g.x + li * nx_[i];
+                dy_[i] = mr * g.y + li * ny_[i];
+                dz_[i] = mr * g.z + li * nz_[i];
+            }
+#pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < n; ++i) {
+                const glm::vec3 mi(particleMargin(margin, ids[i]));
+                const glm::vec3 lo = c.domain.min + mi, hi = c.domain.max - mi;
+                px[i] = std::clamp(px[i] + dx_[i], lo.x, hi.x);
+                py[i] = std::clamp(py[i] + dy_[i], lo.y, hi.y);
+                pz[i] = std::clamp(pz[i] + dz_[i], lo.z, hi.z);
+            }
+        }
+        last_.iterations = p.iterations;
+        // v = v* + (x_final - x*) / dt, then XSPH on the new velocities (Jacobi: read old, write new)
+        const float invDt = 1.0f / dt;
+        glm::vec3* v = c.state.velocity.data();
+        glm::vec3* x = c.state.position.data();
+        vx_.resize(n);
+        vy_.resize(n);
+        vz_.resize(n);
+        vol_.resize(n);
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            vx_[i] = v[i].x + (px[i] - x0_[i]) * invDt;
+            vy_[i] = v[i].y + (py[i] - y0_[i]) * invDt;
+            vz_[i] = v[i].z + (pz[i] - z0_[i]) * invDt;
+            vol_[i] = p.iterations > 0 ? m / rhoOut[i] : m / rho0;
+            x[i] = {px[i], py[i], pz[i]};
+        }
+        const float cx = p.xsph;
+        const float* vx = vx_.data();
+        const float* vy = vy_.data();
+        const float* vz = vz_.data();
+        const float* vol = vol_.data();
+#pragma omp parallel for schedule(dynamic, 256)
+        for (std::size_t i = 0; i < n; ++i) {
+            const float xi = px[i], yi = py[i], zi = pz[i], ui = vx[i], vi = vy[i], wi = vz[i];
+            Vec3Sum s{0.0f, 0.0f, 0.0f};
+            if (cx > 0.0f) {
+                fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                    const Vec3Sum d = xsphSpan<decltype(exact)>(k, idx, b, e, px, py, pz, vx, vy, vz, vol, xi, yi, zi, ui, vi, wi, s2);
+                    s.x += d.x;
+                    s.y += d.y;
+                    s.z += d.z;
+                });
+            }
+            v[i] = {ui + cx * s.x, vi + cx * s.y, wi + cx * s.z};
+        }
+    }
+
+    KernelKind relaxKernel_ = KernelKind::CubicSpline;
+    float relaxH_ = -1.0f, relaxSpacing_ = -1.0f, omega_ = 1.0f;
+    std::vector<float> x_, y_, z_, x0_, y0_, z0_, lambda_, rho_, nx_, ny_, nz_, dx_, dy_, dz_, vx_, vy_, vz_, vol_;
+};
+
+}  // namespace
+
+std::unique_ptr<PressureSolver> makePbfPressure() { return std::make_unique<PbfPressure>(); }
+
+std::unique_ptr<PressureSolver> makePressureSolver(PressureMethod m) {
+    switch (m) {
+        case PressureMethod::Dfsph: return makeDfsphPressure();
+        case PressureMethod::Pbf: return makePbfPressure();
+        case PressureMethod::Wcsph: break;
+    }
+    return makeWcsphPressure();
+}
+
+}  // namespace sph::stages
