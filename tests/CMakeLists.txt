@@ -12,6 +12,7 @@ add_executable(sim_tests
   sim/hydrostatic_test.cpp
   sim/dam_break_test.cpp
   sim/hard_cases_test.cpp
+  sim/pressure_solvers_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE sphsim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE

@@ -82,6 +82,35 @@ TEST(Cli, HeadlessWritesOneStatsRowPerFrameWithOnlyTheStagesThatRan) {
     fs::remove_all(out);
 }
 
+// The pressure solvers' columns come after all the older ones (scripts index those by position).
+TEST(Cli, StatsCsvAppendsCompressionAndTheSolversIterations) {
+    const fs::path out = tempDir("dfsph");
+    const Result r = run("--headless dam_break --frames 3 --set method=dfsph --set particles.spacing=0.02 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::istringstream csv(slurp(out / "stats.csv"));
+    std::string header, line, last;
+    std::getline(csv, header);
+    EXPECT_THAT(header, ::testing::EndsWith(",retries,compression_avg_pct,compression_max_pct,method,solver_iterations,"
+                                            "divergence_iterations,divergence_err_pct,solver_capped_steps"));
+    while (std::getline(csv, line)) last = line;
+    // the last row: the method, at least the two density iterations DFSPH always takes, no cap hit
+    std::vector<std::string> cells;
+    for (std::size_t b = 0;;) {
+        const auto e = last.find(',', b);
+        cells.push_back(last.substr(b, e == std::string::npos ? std::string::npos : e - b));
+        if (e == std::string::npos) break;
+        b = e + 1;
+    }
+    ASSERT_GE(cells.size(), 7u);
+    const std::size_t n = cells.size();
+    EXPECT_EQ(cells[n - 5], "dfsph");
+    EXPECT_GE(std::stod(cells[n - 4]), 2.0);
+    EXPECT_GE(std::stod(cells[n - 3]), 1.0);
+    EXPECT_LT(std::stod(cells[n - 7]), 0.2) << "average compression, % (tolerance 0.1 %)";
+    EXPECT_EQ(cells[n - 1], "0");
+    fs::remove_all(out);
+}
+
 TEST(Cli, PlyExportIsBinaryLittleEndianWithTheAgreedProperties) {
     const fs::path out = tempDir("ply");
     const Result r = run("--headless droplet --frames 4 --export-every 2 --out " + out.string());

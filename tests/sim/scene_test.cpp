@@ -117,6 +117,23 @@ TEST(Scenes, UnknownKernelListsTheKernels) {
                 HasSubstr("--set kernel=wendland: solver.kernel: 'wendland' is not known; allowed: cubic_spline, muller, gaussian"));
 }
 
+TEST(Scenes, PressureSolverMethodAndItsKnobs) {
+    const Scene d = parseScene(kMinimal, "m.toml", {"method=dfsph", "dfsph.tolerance_pct=0.01", "dfsph.warm_start=false"});
+    EXPECT_EQ(d.params.method, PressureMethod::Dfsph);
+    EXPECT_FLOAT_EQ(d.params.dfsph.tolerancePct, 0.01f);
+    EXPECT_FALSE(d.params.dfsph.warmStart);
+    EXPECT_THAT(d.describe(), HasSubstr("method      dfsph (divergence-free SPH: density tolerance 0.01 %"));
+    const Scene p = parseScene(kMinimal, "m.toml", {"solver.method=pbf", "pbf.iterations=8", "pbf.scorr_k=0.1"});
+    EXPECT_EQ(p.params.method, PressureMethod::Pbf);
+    EXPECT_EQ(p.params.pbf.iterations, 8);
+    EXPECT_THAT(p.describe(), HasSubstr("time step   pbf's own"));
+    EXPECT_EQ(parseScene(kMinimal, "m.toml").params.method, PressureMethod::Wcsph);  // the lecture's, by default
+    EXPECT_THAT(errorOf(kMinimal, {"method=sph"}), HasSubstr("--set method=sph: solver.method: 'sph' is not known; allowed: wcsph, dfsph, pbf"));
+    EXPECT_THAT(errorOf(kMinimal, {"pbf.iterations=0"}), HasSubstr("pbf.iterations: 0 is out of range; allowed: 1 .. 100"));
+    EXPECT_THAT(errorOf(kMinimal, {"dfsph.tolerance_pct=50"}), HasSubstr("dfsph.tolerance_pct: 50 is out of range; allowed: 0.0001 .. 10 %"));
+    EXPECT_THAT(errorOf(kMinimal, {"dfsph.omega=1"}), HasSubstr("unknown key 'omega'; allowed in [dfsph]: tolerance_pct, divergence_tolerance_pct, max_iterations, warm_start, cfl, max_dt"));
+}
+
 TEST(Scenes, BlockOutsideTheDomainIsRejected) {
     const std::string e = errorOf(kMinimal, {"fluid.0.max=[1.5, 0.5, 0.5]"});
     EXPECT_THAT(e, HasSubstr("fluid.0: block"));

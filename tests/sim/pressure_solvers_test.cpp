@@ -1,0 +1,154 @@
+// The pressure solvers beside WCSPH (src/sim/stages/pressure_dfsph.cpp, pressure_pbf.cpp): the same
+// invariants for every method, thread-count independence, DFSPH's warm start and iteration cap, the
+// live switch, and the shared pieces (the CFL step, the Jacobi relaxation).
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "sim/frame_stats.hpp"
+#include "sim/stages/pressure_solver.hpp"
+#include "test_support.hpp"
+
+using namespace sph;
+
+namespace {
+
+Solver runScene(const std::string& path, const std::vector<std::string>& overrides, int frames, int threads) {
+    omp_set_num_threads(threads);
+    Solver solver(loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/" + path + ".toml", overrides).setup());
+    for (int f = 0; f < frames && !solver.failed(); ++f) solver.advance(1.0 / 60.0);
+    omp_set_num_threads(omp_get_num_procs());
+    return solver;
+}
+
+template <class T>
+bool sameBytes(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+}  // namespace
+
+TEST(PressureSolvers, RunsAreBitIdenticalForOneAndTwoThreadsWithEachMethod) {
+    for (const char* method : {"dfsph", "pbf"}) {
+        const std::vector<std::string> o{"particles.spacing=0.04", std::string("method=") + method};
+        const Solver a = runScene("splash", o, 20, 1), b = runScene("splash", o, 20, 2);
+        ASSERT_FALSE(a.failed()) << a.failure();
+        ASSERT_GT(a.stepCount(), 20u) << method;
+        EXPECT_EQ(a.stepCount(), b.stepCount()) << method;
+        EXPECT_EQ(a.solveTotals().iterations, b.solveTotals().iterations) << method;
+        EXPECT_TRUE(sameBytes(a.state().position, b.state().position)) << method;
+        EXPECT_TRUE(sameBytes(a.state().velocity, b.state().velocity)) << method;
+        EXPECT_TRUE(sameBytes(a.state().density, b.state().density)) << method;
+        EXPECT_TRUE(sameBytes(a.state().pressure, b.state().pressure)) << method;
+    }
+}
+
+// Every hard case (assets/scenes/hard) with DFSPH and with PBF: finite, inside the domain, under the
+// guard's speed bound, densities in the guard's band, and the guard never gave up.
+TEST(PressureSolvers, EveryHardCaseKeepsItsInvariantsWithEachMethod) {
+    for (const char* name : {"compressed", "corner_crash", "empty", "h_max", "h_min", "lecture_stiff", "outside", "single", "viscous"}) {
+        for (const char* method : {"dfsph", "pbf"}) {
+            const std::string label = std::string(name) + " with " + method;
+            // the viscous case's step is the viscous limit (0.1 ms): a few frames say enough
+            const int frames = std::string(name) == "viscous" ? 6 : 45;
+            Solver s(loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/hard/" + name + ".toml", {std::string("method=") + method}).setup());
+            bool finite = true, inside = true;
+            double maxSpeed = 0.0, maxDensity = 0.0;
+            for (int f = 1; f <= frames && !s.failed(); ++f) {
+                s.advance(1.0 / 60.0);
+                const ParticleState& st = s.state();
+                for (std::size_t i = 0; i < st.size(); ++i) {
+                    const glm::vec3 x = st.position[i], v = st.velocity[i];
+                    finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
+                    inside = inside && s.domain().contains(x);
+                    maxSpeed = std::max(maxSpeed, static_cast<double>(glm::length(v)));
+                    // the compressed case starts at 1,000 rho0: DFSPH takes one frame to come apart, PBF
+                    // (whose steps are longer and relaxed where crowded) three
+                    if (f > 3) maxDensity = std::max(maxDensity, static_cast<double>(st.density[i]));
+                }
+            }
+            EXPECT_FALSE(s.failed()) << label << ": " << s.failure();
+            EXPECT_TRUE(finite) << label;
+            EXPECT_TRUE(inside) << label;
+            EXPECT_LT(maxSpeed, s.speedBound()) << label;
+            if (s.state().size() > 0) EXPECT_LT(maxDensity, s.densityBound(0.0f)) << label;
+        }
+    }
+}
+
+// The warm start (half the previous step's pressure) saves DFSPH iterations on the dam break, and
+// both solves still meet their tolerances.
+TEST(PressureSolvers, DfsphWarmStartLowersTheIterationCountOnTheDamBreak) {
+    const Solver warm = runScene("dam_break", {"method=dfsph"}, 20, omp_get_num_procs());
+    const Solver cold = runScene("dam_break", {"method=dfsph", "dfsph.warm_start=false"}, 20, omp_get_num_procs());
+    ASSERT_FALSE(warm.failed());
+    ASSERT_FALSE(cold.failed());
+    const double itWarm = static_cast<double>(warm.solveTotals().iterations + warm.solveTotals().divergenceIterations) / warm.timedSteps();
+    const double itCold = static_cast<double>(cold.solveTotals().iterations + cold.solveTotals().divergenceIterations) / cold.timedSteps();
+    std::printf("DFSPH dam break: %.2f iterations per step with warm start, %.2f without\n", itWarm, itCold);
+    EXPECT_LT(itWarm, 0.8 * itCold);
+    EXPECT_EQ(warm.solveTotals().cappedSteps, 0);
+}
+
+// A tolerance the cap does not allow: every step stops at max_iterations, says so, and goes no further.
+TEST(PressureSolvers, DfsphHonoursAndReportsItsIterationCap) {
+    const Solver s = runScene("dam_break", {"method=dfsph", "dfsph.tolerance_pct=0.0001", "dfsph.max_iterations=3"}, 6, omp_get_num_procs());
+    ASSERT_FALSE(s.failed()) << s.failure();
+    const int steps = s.timedSteps();
+    ASSERT_GT(steps, 0);
+    EXPECT_EQ(s.solveTotals().iterations, 3L * steps) << "three density iterations in every step";
+    EXPECT_EQ(s.solveTotals().cappedSteps, steps);
+    // and with its default cap the same scene meets its tolerance in every step
+    const Solver d = runScene("dam_break", {"method=dfsph"}, 6, omp_get_num_procs());
+    EXPECT_EQ(d.solveTotals().cappedSteps, 0);
+    EXPECT_LT(d.solveTotals().iterations, 100L * d.timedSteps());
+}
+
+// Switching the method between frames keeps the particles and goes on (the panel's live switch).
+TEST(PressureSolvers, TheMethodSwitchesLiveWithoutAReset) {
+    Scene scene = test::shippedScene("splash", {"particles.spacing=0.04"});
+    Solver s(scene.setup());
+    for (int f = 0; f < 10; ++f) s.advance(1.0 / 60.0);
+    const std::size_t n = s.state().size();
+    for (PressureMethod m : {PressureMethod::Dfsph, PressureMethod::Pbf, PressureMethod::Wcsph}) {
+        SolverParams p = s.params();
+        p.method = m;
+        const double t = s.time();
+        s.setParams(p);
+        for (int f = 0; f < 10; ++f) s.advance(1.0 / 60.0);
+        ASSERT_FALSE(s.failed()) << methodName(m) << ": " << s.failure();
+        EXPECT_EQ(s.state().size(), n);
+        EXPECT_NEAR(s.time(), t + 10.0 / 60.0, 1e-9);
+        const FrameStats st = measure(s);
+        EXPECT_LT(*st.compressionAvgPct, 3.0) << methodName(m);
+        for (const glm::vec3& x : s.state().position) ASSERT_TRUE(s.domain().contains(x));
+    }
+}
+
+// The incompressible solvers' CFL step: v dt + a dt^2 = lambda d exactly at the bound.
+TEST(PressureSolvers, TheDisplacementStepMovesTheFastestParticleLambdaSpacings) {
+    const float lambda = 0.4f, d = 0.025f;
+    for (const auto& [v, a] : std::vector<std::pair<float, float>>{{0.0f, 9.81f}, {3.0f, 0.0f}, {3.0f, 9.81f}, {40.0f, 1e4f}}) {
+        const float dt = stages::displacementStep(lambda, d, v, a);
+        EXPECT_NEAR(v * dt + a * dt * dt, lambda * d, 1e-5f * lambda * d) << "v " << v << " a " << a;
+    }
+    EXPECT_TRUE(std::isinf(stages::displacementStep(lambda, d, 0.0f, 0.0f)));
+}
+
+// The Jacobi spectral radius grows with the neighbourhood (README: 2.8 at 2 spacings, 7.5 at 3): the
+// relaxation keeps the relaxed radius at kJacobiTarget, unrelaxed where it is small already.
+TEST(PressureSolvers, TheRelaxationScalesTheStiffestModeToTheTarget) {
+    const double r2 = stages::jacobiSpectralRadius(KernelKind::CubicSpline, 1.0f, 1.0f);
+    const double r3 = stages::jacobiSpectralRadius(KernelKind::CubicSpline, 1.5f, 1.0f);
+    EXPECT_GT(r2, 2.0);  // an unrelaxed Jacobi step would diverge already at 2 spacings
+    EXPECT_GT(r3, 2.0 * r2);
+    EXPECT_NEAR(stages::jacobiRelaxation(KernelKind::CubicSpline, 1.5f, 1.0f) * r3, stages::kJacobiTarget, 1e-4);
+    // the six axis neighbours of a support of 1.2 spacings: the mode of period four spacings along the
+    // diagonal, k = (pi/2, pi/2, pi/2), answers twice what the diagonal D predicts
+    EXPECT_NEAR(stages::jacobiSpectralRadius(KernelKind::Muller, 1.2f, 1.0f), 2.0, 1e-6);
+}
