@@ -18,19 +18,19 @@ target_link_libraries(sim_tests PRIVATE sphsim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE
   SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}"
   SPHDEMO_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/assets/reference")
-gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # Command-line tests: run the real sphdemo binary.
 add_executable(app_tests app/cli_test.cpp)
 target_link_libraries(app_tests PRIVATE GTest::gtest_main)
 target_compile_definitions(app_tests PRIVATE SPHDEMO_BIN="$<TARGET_FILE:sphdemo>" SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
 add_dependencies(app_tests sphdemo)
-gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # The surface room: marching cubes and the colour field.
 add_executable(surface_tests surface/marching_cubes_test.cpp)
 target_link_libraries(surface_tests PRIVATE sphsurface GTest::gtest_main)
-gtest_discover_tests(surface_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(surface_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # Render tests: the render room in-process (EGL), golden frames and frame properties through the binary.
 add_executable(render_tests render/renderer_test.cpp render/golden_test.cpp render/image_support.cpp)
@@ -38,13 +38,13 @@ target_link_libraries(render_tests PRIVATE sphapp GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE SPHDEMO_BIN="$<TARGET_FILE:sphdemo>"
   SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}" SPHDEMO_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden")
 add_dependencies(render_tests sphdemo)
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # The app room's pieces in-process (solver thread, panel rules).
 add_executable(app_unit_tests app/sim_runner_test.cpp)
 target_link_libraries(app_unit_tests PRIVATE sphapp GTest::gtest_main)
 target_compile_definitions(app_unit_tests PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
-gtest_discover_tests(app_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(app_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # The accuracy study's directions: one process for all its cases, so the (11 s) tiny study runs once
 # instead of once per discovered test.
@@ -52,14 +52,14 @@ add_executable(study_tests app/study_test.cpp)
 target_link_libraries(study_tests PRIVATE sphapp GTest::gmock GTest::gtest_main)
 target_compile_definitions(study_tests PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
 add_test(NAME Study.TinyStudyTradesGoTheExpectedWay COMMAND study_tests)
-set_tests_properties(Study.TinyStudyTradesGoTheExpectedWay PROPERTIES TIMEOUT 600)
+set_tests_properties(Study.TinyStudyTradesGoTheExpectedWay PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # The window under Xvfb.
 add_executable(window_tests app/window_test.cpp render/image_support.cpp)
 target_link_libraries(window_tests PRIVATE GTest::gmock GTest::gtest_main glm::glm PkgConfig::STB)
 target_compile_definitions(window_tests PRIVATE SPHDEMO_BIN="$<TARGET_FILE:sphdemo>")
 add_dependencies(window_tests sphdemo)
-gtest_discover_tests(window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 if(SPHDEMO_BUILD_BENCH)
   add_subdirectory(bench)

@@ -120,6 +120,7 @@ void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, s
     out.clamps = solver.clampCount();
     out.report = solver.report();
     out.retries = solver.retryCount();
+    out.solve = solver.solveTotals();
     out.params = solver.params();
     out.effects = solver.effects();
 }

@@ -61,6 +61,7 @@ struct Snapshot {
     std::uint64_t clamps = 0;
     StepReport report;             ///< the frame's steps: the binding dt limit, CFL number, retries
     std::uint64_t retries = 0;     ///< guard retries since the start
+    Solver::SolveTotals solve;     ///< the frame's pressure-solver iterations (DFSPH, PBF)
     SolverParams params;
     std::vector<Effect> effects;
     // The surface, when SurfaceSettings::enabled

@@ -358,7 +358,7 @@ int runHeadless(const Options& o, const Scene& scene) {
     if (pngs) std::printf(", %d PNG frame(s) %dx%d", pngs->framesWritten(), o.width, o.height);
     if (video) std::printf(", video %s", o.video.c_str());
     const double simulated = o.frames / o.fps;
-    std::printf("; %.2f s simulated in %.2f s: %.2fx real time\n", simulated, loopSeconds,
+    std::printf("; %.2f s simulated in %.2f s: %.3gx real time\n", simulated, loopSeconds,
                 loopSeconds > 0.0 ? simulated / loopSeconds : 0.0);
     return 0;
 }

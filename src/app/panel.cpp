@@ -18,6 +18,8 @@ constexpr float kMaxDt_s = 0.01f;
 const char* const kKernelLabels[] = {"cubic spline", "Mueller (poly6/spiky/visc.)", "Gaussian"};
 const char* const kEosLabels[] = {"Tait  p = B((rho/rho0)^g - 1)", "ideal gas  p = B/rho0 (rho - rho0)"};
 const char* const kBoundaryLabels[] = {"clamp (lecture)", "wall particles (Akinci 2012)"};
+const char* const kMethodLabels[] = {"WCSPH (the lecture's: EOS, short step)", "DFSPH (divergence-free, long step)",
+                                     "PBF (position-based, game speed)"};
 
 void sectionHeader(const char* text) {
     ImGui::Spacing();
@@ -69,7 +71,7 @@ void PanelHistory::push(const Snapshot& s, const std::string& scene, double fram
         v.push_back(x);
     };
     if (s.steps == 0) return;  // a republished frame (paused, edited) adds no point in time
-    add(densityErr_, static_cast<float>(s.stats.densityErrAvgPct.value_or(0.0)));
+    add(compression_, static_cast<float>(s.stats.compressionAvgPct.value_or(0.0)));
     add(msPerStep_, static_cast<float>(s.msPerStep));
     msPerSimS_ = frameSeconds > 0.0 ? s.msPerStep * s.steps / frameSeconds : 0.0;
     // The setting this frame ran with: a known one gets the frame, a new one is appended (the oldest
@@ -85,7 +87,7 @@ void PanelHistory::push(const Snapshot& s, const std::string& scene, double fram
     if (k != current_) haveEnergy0_ = false;
     current_ = k;
     TriedSetting& t = tried_[static_cast<std::size_t>(k)];
-    t.errorSum += s.stats.densityErrAvgPct.value_or(0.0);
+    t.errorSum += s.stats.compressionAvgPct.value_or(0.0);
     t.costSum += msPerSimS_;
     ++t.frames;
     energy_ = s.stats.totalEnergyJ();
@@ -98,7 +100,7 @@ void PanelHistory::push(const Snapshot& s, const std::string& scene, double fram
 }
 
 void PanelHistory::clear() {
-    densityErr_.clear();
+    compression_.clear();
     msPerStep_.clear();
     haveEnergy0_ = false;
 }
@@ -109,10 +111,34 @@ std::optional<double> PanelHistory::energyDriftPctPerS() const {
 }
 
 std::string TriedSetting::label() const {
-    char b[256];
-    std::snprintf(b, sizeof b, "%s: h %.3g mm, B %.3g Pa, mu %.3g Pa s, dt %s %.3g ms, %s, %s walls, spacing %.3g mm", scene.c_str(),
+    char b[320], m[96] = "";
+    if (params.method == PressureMethod::Dfsph)
+        std::snprintf(m, sizeof m, "dfsph (tolerance %.3g %%), ", params.dfsph.tolerancePct);
+    else if (params.method == PressureMethod::Pbf)
+        std::snprintf(m, sizeof m, "pbf (%d iterations), ", params.pbf.iterations);
+    std::snprintf(b, sizeof b, "%s: %sh %.3g mm, B %.3g Pa, mu %.3g Pa s, dt %s %.3g ms, %s, %s walls, spacing %.3g mm", scene.c_str(), m,
                   1e3 * params.h, params.B, params.mu, params.adaptiveDt ? "<=" : "=", 1e3 * params.dt,
                   std::string(kernelName(params.kernel)).c_str(), std::string(boundaryName(params.boundary)).c_str(), 1e3 * params.spacing);
+    return b;
+}
+
+std::string liveDemoAdvice(const PanelHistory& h, const std::string& scene) {
+    // the cheapest-measured setting of each method on this scene
+    const TriedSetting* best[3] = {nullptr, nullptr, nullptr};
+    for (const TriedSetting& t : h.tried()) {
+        if (t.scene != scene || t.frames < 3 || !(t.cost() > 0.0)) continue;
+        const TriedSetting*& b = best[static_cast<int>(t.params.method)];
+        if (!b || t.cost() < b->cost()) b = &t;
+    }
+    const TriedSetting* w = best[static_cast<int>(PressureMethod::Wcsph)];
+    const TriedSetting* d = best[static_cast<int>(PressureMethod::Dfsph)];
+    if (!w || !d) return "";
+    const bool dfsph = d->cost() < w->cost();
+    const TriedSetting* a = dfsph ? d : w;
+    const TriedSetting* o = dfsph ? w : d;
+    char b[256];
+    std::snprintf(b, sizeof b, "for a live demo pick %s: %.3g\u00d7 less time per simulated second than %s here, compression %.2g %% vs %.2g %%",
+                  dfsph ? "DFSPH" : "WCSPH", o->cost() / a->cost(), dfsph ? "WCSPH" : "DFSPH", a->error(), o->error());
     return b;
 }
 
@@ -134,7 +160,7 @@ SettingCost costOfSetting(const SolverParams& p, double frameSeconds) {
 
 namespace {
 
-/// Log-log scatter of density error against cost for the settings tried; the current one highlighted.
+/// Log-log scatter of average compression against cost for the settings tried; the current one highlighted.
 void drawTradeoffPlot(const PanelHistory& h, float fontScale) {
     const std::vector<TriedSetting>& t = h.tried();
     if (t.empty()) return;
@@ -154,12 +180,12 @@ void drawTradeoffPlot(const PanelHistory& h, float fontScale) {
     };
     widen(x0, x1);
     widen(y0, y1);
-    ImGui::TextDisabled("error vs cost, %zu setting(s) tried", t.size());
+    ImGui::TextDisabled("compression vs cost, %zu setting(s) tried", t.size());
     const float w = ImGui::GetContentRegionAvail().x, hgt = 84.0f * fontScale;
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("tradeoff", ImVec2(w, hgt));
     const bool hovered = ImGui::IsItemHovered();
-    if (hovered) ImGui::SetTooltip("x: ms of solver per simulated second, y: density error avg (log-log)");
+    if (hovered) ImGui::SetTooltip("x: ms of solver per simulated second, y: average compression (log-log)");
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const float left = p0.x + 44.0f * fontScale, right = p0.x + w - 6.0f, top = p0.y + 4.0f, bottom = p0.y + hgt - 16.0f * fontScale;
     const auto X = [&](double v) { return left + static_cast<float>((std::log10(v) - x0) / (x1 - x0)) * (right - left); };
@@ -199,7 +225,7 @@ void drawTradeoffPlot(const PanelHistory& h, float fontScale) {
     }
     if (hovered && nearest >= 0 && best < 400.0f * fontScale * fontScale) {
         const TriedSetting& s = t[static_cast<std::size_t>(nearest)];
-        ImGui::SetTooltip("%s\ndensity error %.3g %% avg, %.4g ms of solver per simulated s (%d frames)", s.label().c_str(), s.error(), s.cost(), s.frames);
+        ImGui::SetTooltip("%s\ncompression %.3g %% avg, %.4g ms of solver per simulated s (%d frames)", s.label().c_str(), s.error(), s.cost(), s.frames);
     }
 }
 
@@ -276,44 +302,89 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     sectionHeader("Solver (live)");
     const float spacing = in.sceneSpacing_m;
     SolverParams p = params;
+    int method = static_cast<int>(p.method);
+    if (ImGui::Combo("method", &method, kMethodLabels, 3)) p.method = static_cast<PressureMethod>(method);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The pressure solver: how incompressibility is bought. Switches live, keeping the particles.");
     float hMm = p.h * 1e3f;
     char fmt[64];
     std::snprintf(fmt, sizeof fmt, "%%.2f mm (%.2f spacings)", p.h / spacing);
     if (ImGui::SliderFloat("h", &hMm, 1e3f * spacing, 2.5e3f * spacing, fmt)) p.h = hMm * 1e-3f;
-    float B = p.B;
-    if (ImGui::SliderFloat("B", &B, 1.0f, 1e7f, "%.4g Pa", ImGuiSliderFlags_Logarithmic)) p.B = B;
     float mu = p.mu;
     if (ImGui::SliderFloat("mu", &mu, 0.0f, 1000.0f, "%.4g Pa s", ImGuiSliderFlags_Logarithmic)) p.mu = mu;
-    const DtLimits lim = dtLimits(p);
-    // With the adaptive step, dt is only the largest step allowed; a fixed dt must respect the limits itself.
-    const float dtMax = p.adaptiveDt ? kMaxDt_s : std::max(kMinDt_s, std::min({lim.tightest(), kMaxDt_s}));
-    float dtMs = p.dt * 1e3f;
-    if (ImGui::SliderFloat("dt", &dtMs, 1e3f * kMinDt_s, 1e3f * dtMax, "%.4g ms", ImGuiSliderFlags_Logarithmic)) {
-        p.dt = std::clamp(dtMs * 1e-3f, kMinDt_s, dtMax);
-    }
-    float gamma = p.gamma;
-    if (ImGui::SliderFloat("gamma", &gamma, 1.0f, 7.0f, "%.2f")) p.gamma = gamma;
     float rho0 = p.rho0;
     if (ImGui::SliderFloat("rho0", &rho0, 500.0f, 2000.0f, "%.0f kg/m^3")) p.rho0 = rho0;
     int kernel = static_cast<int>(p.kernel);
     if (ImGui::Combo("kernel", &kernel, kKernelLabels, 3)) p.kernel = static_cast<KernelKind>(kernel);
-    int eos = static_cast<int>(p.eos);
-    if (ImGui::Combo("EOS", &eos, kEosLabels, 2)) p.eos = static_cast<Eos>(eos);
     int boundary = static_cast<int>(p.boundary);
     if (ImGui::Combo("walls", &boundary, kBoundaryLabels, 2)) p.boundary = static_cast<BoundaryMethod>(boundary);
-    bool adaptive = p.adaptiveDt;
-    if (ImGui::Checkbox("adaptive dt", &adaptive)) p.adaptiveDt = adaptive;
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("dt = min(dt, %.2f h/(c+v), h^2/(8 nu), 0.25 sqrt(h/|a|)) each step", p.cfl);
-    if (!p.adaptiveDt) {
-        const std::string notice = keepDtStable(p);  // a fixed dt must respect the limits itself
-        if (!notice.empty()) out.notice = notice;
+    if (p.method == PressureMethod::Wcsph) {
+        float B = p.B;
+        if (ImGui::SliderFloat("B", &B, 1.0f, 1e7f, "%.4g Pa", ImGuiSliderFlags_Logarithmic)) p.B = B;
+        const DtLimits lim = dtLimits(p);
+        // With the adaptive step, dt is only the largest step allowed; a fixed dt must respect the limits itself.
+        const float dtMax = p.adaptiveDt ? kMaxDt_s : std::max(kMinDt_s, std::min({lim.tightest(), kMaxDt_s}));
+        float dtMs = p.dt * 1e3f;
+        if (ImGui::SliderFloat("dt", &dtMs, 1e3f * kMinDt_s, 1e3f * dtMax, "%.4g ms", ImGuiSliderFlags_Logarithmic)) {
+            p.dt = std::clamp(dtMs * 1e-3f, kMinDt_s, dtMax);
+        }
+        float gamma = p.gamma;
+        if (ImGui::SliderFloat("gamma", &gamma, 1.0f, 7.0f, "%.2f")) p.gamma = gamma;
+        int eos = static_cast<int>(p.eos);
+        if (ImGui::Combo("EOS", &eos, kEosLabels, 2)) p.eos = static_cast<Eos>(eos);
+        bool adaptive = p.adaptiveDt;
+        if (ImGui::Checkbox("adaptive dt", &adaptive)) p.adaptiveDt = adaptive;
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("dt = min(dt, %.2f h/(c+v), h^2/(8 nu), 0.25 sqrt(h/|a|)) each step", p.cfl);
+        if (!p.adaptiveDt) {
+            const std::string notice = keepDtStable(p);  // a fixed dt must respect the limits itself
+            if (!notice.empty()) out.notice = notice;
+        }
+    } else if (p.method == PressureMethod::Dfsph) {
+        DfsphParams& d = p.dfsph;
+        ImGui::SliderFloat("tolerance", &d.tolerancePct, 1e-3f, 5.0f, "%.3g %% avg compression", ImGuiSliderFlags_Logarithmic);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("The density solve iterates until the predicted average compression is below this");
+        ImGui::SliderFloat("div. tolerance", &d.divergenceTolerancePct, 1e-3f, 5.0f, "%.3g %% per step", ImGuiSliderFlags_Logarithmic);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("The divergence-free solve iterates until dt Drho/Dt / rho0 averages below this");
+        ImGui::SliderInt("max iterations", &d.maxIterations, 2, 1000, "%d", ImGuiSliderFlags_Logarithmic);
+        ImGui::Checkbox("warm start", &d.warmStart);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Start each solve from half the last step's pressure: fewer iterations");
+        ImGui::SliderFloat("CFL", &d.cfl, 0.05f, 1.0f, "%.2f spacings per step");
+        float maxDtMs = d.maxDt * 1e3f;
+        if (ImGui::SliderFloat("max dt", &maxDtMs, 0.1f, 20.0f, "%.3g ms", ImGuiSliderFlags_Logarithmic)) d.maxDt = maxDtMs * 1e-3f;
+    } else {
+        PbfParams& b = p.pbf;
+        ImGui::SliderInt("iterations", &b.iterations, 1, 100, "%d", ImGuiSliderFlags_Logarithmic);
+        ImGui::SliderFloat("relaxation eps", &b.epsilon, 1e-4f, 1.0f, "%.3g", ImGuiSliderFlags_Logarithmic);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("epsilon: a fraction of the constraint gradient's norm at rest; larger is softer");
+        ImGui::SliderFloat("s_corr k", &b.scorrK, 0.0f, 0.5f, "%.3f");
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Tensile correction -k (W/W(dq))^n: 0.1 pushes a pair at dq apart like a 10 %% compression");
+        int n = static_cast<int>(b.scorrN);
+        if (ImGui::SliderInt("s_corr n", &n, 1, 8)) b.scorrN = static_cast<float>(n);
+        ImGui::SliderFloat("s_corr dq", &b.scorrDq, 0.05f, 0.5f, "%.2f of the support");
+        ImGui::SliderFloat("XSPH c", &b.xsph, 0.0f, 0.5f, "%.3f");
+        ImGui::SliderFloat("CFL", &b.cfl, 0.05f, 4.0f, "%.2f spacings per step");
+        float maxDtMs = b.maxDt * 1e3f;
+        if (ImGui::SliderFloat("max dt", &maxDtMs, 0.1f, 50.0f, "%.3g ms", ImGuiSliderFlags_Logarithmic)) b.maxDt = maxDtMs * 1e-3f;
     }
     if (!(p == params)) {
         params = p;
         out.paramsChanged = true;
     }
     const float c = soundSpeed(params);
-    if (params.adaptiveDt) {
+    if (params.incompressible()) {
+        // The CFL step and the iterations are the price: both are measured, not predicted.
+        if (s.steps > 0) {
+            const double n = std::max(1, s.steps);
+            ImGui::TextDisabled("last frame: %d steps (dt >= %.3g ms, limit %s), %.1f iterations/step%s", s.steps, 1e3 * s.report.dtMin,
+                                std::string(dtLimitName(s.report.limit)).c_str(), s.solve.iterations / n,
+                                params.method == PressureMethod::Dfsph ? "" : "");
+            if (params.method == PressureMethod::Dfsph)
+                ImGui::TextDisabled("divergence solve %.1f iterations/step, error %.3g %%", s.solve.divergenceIterations / n, s.solve.divergenceErrPct);
+            if (s.solve.cappedSteps > 0)
+                ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f), "%d step(s) stopped at the iteration cap", s.solve.cappedSteps);
+        }
+        ImGui::TextDisabled("= %.1f ms of solver per frame (%.2f ms/step)", std::max(1, s.steps) * s.msPerStep, s.msPerStep);
+    } else if (params.adaptiveDt) {
         // What the setting costs: the step the limits allow and the steps a frame needs for it.
         const SettingCost cost = costOfSetting(params, in.frameSeconds);
         const int perFrame = cost.stepsPerFrame;
@@ -337,14 +408,22 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     if (in.history && s.steps > 0) {
         const double ms = in.history->msPerSimSecond();
         ImGui::Text("costs %.3g %s per simulated s, %d steps/frame", ms >= 1000.0 ? ms / 1000.0 : ms, ms >= 1000.0 ? "s" : "ms", s.steps);
-        if (s.stats.densityErrAvgPct) {
-            ImGui::Text("buys density error %.2f %% avg, %.1f %% max", *s.stats.densityErrAvgPct, *s.stats.densityErrMaxPct);
+        if (s.stats.compressionAvgPct) {
+            ImGui::Text("buys compression %.3g %% avg, %.3g %% max", *s.stats.compressionAvgPct, *s.stats.compressionMaxPct);
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("100 max(rho/rho0 - 1, 0) over the fluid: how far it is squeezed (the free surface, whose\n"
+                                  "kernel reads low, does not count as it does in the density error, %.2f %% avg)",
+                                  s.stats.densityErrAvgPct.value_or(0.0));
             if (const std::optional<double> drift = in.history->energyDriftPctPerS())
                 ImGui::Text("     energy drift %+.2f %% per simulated s", *drift);
             if (ImGui::IsItemHovered())
                 ImGui::SetTooltip("energy: KE + gravity PE + EOS energy, change since this setting started, per simulated second.\n"
                                   "Viscosity lowers it; a rise means the time step adds energy.");
         }
+        const std::string advice = liveDemoAdvice(*in.history, in.sceneName);
+        if (!advice.empty()) ImGui::TextColored(ImVec4(0.55f, 0.9f, 0.55f, 1.0f), "%s", advice.c_str());
+        else if (in.sceneName == "lecture")
+            ImGui::TextWrapped("For a live demo: run WCSPH, then switch the method to DFSPH; the panel then says which to pick.");
     }
 
     ImGui::Text("effects");
@@ -413,8 +492,9 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     } else {
         ImGui::Text("%zu particles", s.stats.particles);
     }
-    if (s.stats.densityErrAvgPct) {
-        ImGui::Text("density error %.3f %% avg, %.3f %% max", *s.stats.densityErrAvgPct, *s.stats.densityErrMaxPct);
+    if (s.stats.compressionAvgPct) {
+        ImGui::Text("compression %.3f %% avg, %.3f %% max", *s.stats.compressionAvgPct, *s.stats.compressionMaxPct);
+        ImGui::TextDisabled("density error %.3f %% avg, %.3f %% max", *s.stats.densityErrAvgPct, *s.stats.densityErrMaxPct);
     }
     ImGui::Text("max speed %.3f m/s   KE %.4g J", s.stats.maxSpeedMps, s.stats.kineticEnergyJ);
     if (s.hasSurface) {
@@ -444,7 +524,7 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
         ImGui::PlotLines(label, v.data(), static_cast<int>(v.size()), 0, overlay, 0.0f, std::max(hi * 1.1f, 1e-6f),
                          ImVec2(ImGui::GetContentRegionAvail().x * 0.72f, 42.0f * ImGui::GetFontSize() / 15.0f));
     };
-    plot("density err", in.history->densityErrorPct(), "%");
+    plot("compression", in.history->compressionPct(), "%");
     plot("ms/step", in.history->msPerStep(), "ms");
     drawTradeoffPlot(*in.history, ImGui::GetFontSize() / 15.0f);
     ImGui::End();

@@ -27,7 +27,7 @@ struct ViewSettings {
 struct TriedSetting {
     std::string scene;
     SolverParams params;
-    double errorSum = 0.0, costSum = 0.0;  ///< density error avg (%) and ms of solver per simulated second
+    double errorSum = 0.0, costSum = 0.0;  ///< average compression (%) and ms of solver per simulated second
     int frames = 0;
     [[nodiscard]] double error() const { return frames ? errorSum / frames : 0.0; }
     [[nodiscard]] double cost() const { return frames ? costSum / frames : 0.0; }
@@ -44,7 +44,8 @@ public:
     void push(const Snapshot& s, const std::string& scene = "", double frameSeconds = 1.0 / 60.0);
     /// Forgets the plots and the energy reference (a reset); the tried settings stay.
     void clear();
-    [[nodiscard]] const std::vector<float>& densityErrorPct() const { return densityErr_; }
+    /// Average compression, 100 max(rho / rho0 - 1, 0), per frame (FrameStats::compressionAvgPct).
+    [[nodiscard]] const std::vector<float>& compressionPct() const { return compression_; }
     [[nodiscard]] const std::vector<float>& msPerStep() const { return msPerStep_; }
     [[nodiscard]] const std::vector<TriedSetting>& tried() const { return tried_; }
     [[nodiscard]] int current() const { return current_; }  ///< index into tried(), -1 before the first frame
@@ -53,7 +54,7 @@ public:
     [[nodiscard]] double msPerSimSecond() const { return msPerSimS_; }
 
 private:
-    std::vector<float> densityErr_, msPerStep_;
+    std::vector<float> compression_, msPerStep_;
     std::vector<TriedSetting> tried_;
     int current_ = -1;
     double energy0_ = 0.0, time0_ = 0.0, energy_ = 0.0, time_ = 0.0;
@@ -69,6 +70,11 @@ struct SettingCost {
     std::string text;
 };
 [[nodiscard]] SettingCost costOfSetting(const SolverParams& p, double frameSeconds);
+
+/// Which pressure solver to show a class for a scene, from the two this session has measured on it
+/// (WCSPH and DFSPH; "" until both ran): "for a live demo pick DFSPH: 14x less time per simulated
+/// second, compression 0.1 % vs 2.3 %".
+[[nodiscard]] std::string liveDemoAdvice(const PanelHistory& h, const std::string& scene);
 
 /// What the panel shows and does not edit.
 struct PanelInput {

@@ -545,7 +545,7 @@ std::string Scene::describe() const {
       << " m, about " << std::lround(neighbours) << " neighbours in the lattice\n";
     {
         const int lattice = latticeNeighborCount(support, p.spacing);
-        const NeighborForm form = p.neighborForm == NeighborChoice::Auto ? chooseNeighborForm(support, p.spacing)
+        const NeighborForm form = p.neighborForm == NeighborChoice::Auto ? chooseNeighborForm(support, p.spacing, p.incompressible())
                                   : p.neighborForm == NeighborChoice::Lists ? NeighborForm::Lists
                                                                             : NeighborForm::Ranges;
         // lists: offsets + one 32-bit index per pair; ranges: nine (begin, end) pairs and a count
@@ -553,7 +553,9 @@ std::string Scene::describe() const {
         o << "neighbours  " << (form == NeighborForm::Lists ? "exact lists" : "candidate ranges") << " ("
           << neighborChoiceName(p.neighborForm);
         if (p.neighborForm == NeighborChoice::Auto)
-            o << ": " << lattice << " lattice neighbours, lists below " << kListNeighborLimit;
+            o << ": " << lattice << " lattice neighbours, lists below "
+              << (p.incompressible() ? kListNeighborLimitIterative : kListNeighborLimit)
+              << (p.incompressible() ? " for an iterative solver" : "");
         o << "), about " << std::lround(bytes) << " bytes per fluid particle at rest\n";
     }
     o << "method      " << methodName(p.method);

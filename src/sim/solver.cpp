@@ -111,7 +111,7 @@ void Solver::configureGeometry() {
     derivedFresh_ = false;
     support_ = kernelSupport(params_.kernel, params_.h);
     particleMass_ = static_cast<float>(params_.rho0 / latticeKernelSum(params_.kernel, params_.h, params_.spacing));
-    form_ = params_.neighborForm == NeighborChoice::Auto    ? chooseNeighborForm(support_, params_.spacing)
+    form_ = params_.neighborForm == NeighborChoice::Auto    ? chooseNeighborForm(support_, params_.spacing, params_.incompressible())
             : params_.neighborForm == NeighborChoice::Lists ? NeighborForm::Lists
                                                             : NeighborForm::Ranges;
     state_.mass.assign(state_.size(), particleMass_);
@@ -133,7 +133,7 @@ void Solver::configureGeometry() {
 void Solver::setParams(const SolverParams& p) {
     const bool geometry = p.h != params_.h || p.kernel != params_.kernel || p.boundary != params_.boundary ||
                           p.boundaryLayers != params_.boundaryLayers || p.rho0 != params_.rho0 ||
-                          p.neighborForm != params_.neighborForm;
+                          p.neighborForm != params_.neighborForm || p.method != params_.method;
     const float spacing = params_.spacing;
     SolverParams next = p;
     next.spacing = spacing;

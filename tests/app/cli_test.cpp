@@ -238,7 +238,8 @@ TEST(Cli, RenderPointsWritesOnePngPerFrameAtTheRequestedSize) {
         EXPECT_EQ(be32(20), 64u);
     }
     EXPECT_FALSE(fs::exists(dir / "frame_00004.png"));
-    EXPECT_THAT(slurp(dir / "stats.csv"), HasSubstr(",color,color_min,color_max\n"));
+    // the colour columns follow the older ones; the pressure solvers' come last
+    EXPECT_THAT(slurp(dir / "stats.csv"), HasSubstr(",retries,color,color_min,color_max,compression_avg_pct,"));
     // No temporary files are left behind.
     for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().extension() != ".part", true) << e.path();
     fs::remove_all(dir);

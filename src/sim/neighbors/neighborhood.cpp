@@ -17,8 +17,9 @@ int latticeNeighborCount(float support, float spacing) {
     return count - 1;
 }
 
-NeighborForm chooseNeighborForm(float support, float spacing) {
-    return latticeNeighborCount(support, spacing) < kListNeighborLimit ? NeighborForm::Lists : NeighborForm::Ranges;
+NeighborForm chooseNeighborForm(float support, float spacing, bool iterative) {
+    const int limit = iterative ? kListNeighborLimitIterative : kListNeighborLimit;
+    return latticeNeighborCount(support, spacing) < limit ? NeighborForm::Lists : NeighborForm::Ranges;
 }
 
 }  // namespace sph

@@ -28,7 +28,13 @@ enum class NeighborForm { Lists, Ranges };
 /// 27 neighbours, 1.7x at 74, 1.4x at 133 and 1.1x at 225 (257 in the lattice); ranges win by 6 % at
 /// 435 (515 in the lattice) and 18 % at 795 (README, "Performance").
 inline constexpr int kListNeighborLimit = 350;
-[[nodiscard]] NeighborForm chooseNeighborForm(float support, float spacing);
+/// The same for the iterative pressure solvers (DFSPH, PBF), which read the neighbours 8 to 20 times a
+/// step, not twice: the list is written once and read that often. Measured on the lecture with DFSPH
+/// (955 lattice, 795 actual neighbours, 2 threads): lists 505 ms a step, ranges 850 to 1,100 ms; the
+/// lists take 3.8 kB per particle there (243 MB at 64,000 particles).
+inline constexpr int kListNeighborLimitIterative = 1000;
+/// Lists below the limit for the method's number of passes, ranges from there.
+[[nodiscard]] NeighborForm chooseNeighborForm(float support, float spacing, bool iterative = false);
 
 class Neighborhood {
 public:

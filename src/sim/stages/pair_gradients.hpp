@@ -76,6 +76,34 @@ GradientSums wallGradientSpan(const K k, const std::uint32_t* __restrict idx, st
     return {gx, gy, gz, 0.0f, w};
 }
 
+/// sum_j w_j W_ij over one span, w_j = weight[j] or, for weight = nullptr, 1.
+template <class Exact, class K>
+float kernelSumSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+                    const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                    const float* __restrict weight, float xi, float yi, float zi, float s2) {
+    float w = 0.0f;
+    if (weight) {
+#pragma omp simd reduction(+ : w)
+        for (std::size_t n = b; n < e; ++n) {
+            const auto j = spanIndex<Exact>(idx, n);
+            const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+            const float r2 = dx * dx + dy * dy + dz * dz;
+            const float wj = weight[j], wk = k.density(r2);
+            w += (Exact::value || r2 < s2) ? wj * wk : 0.0f;
+        }
+    } else {
+#pragma omp simd reduction(+ : w)
+        for (std::size_t n = b; n < e; ++n) {
+            const auto j = spanIndex<Exact>(idx, n);
+            const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+            const float r2 = dx * dx + dy * dy + dz * dz;
+            const float wk = k.density(r2);
+            w += (Exact::value || r2 < s2) ? wk : 0.0f;
+        }
+    }
+    return w;
+}
+
 /// sum_j (v_i - v_j) . grad W_ij over one span (unit masses): the density change rate's fluid part.
 template <class Exact, class K>
 float divergenceSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,

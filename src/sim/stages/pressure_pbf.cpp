@@ -30,7 +30,7 @@ namespace sph::stages {
 namespace {
 
 /// sum_j (l_i + l_j + s_corr(W_ij)) grad W_ij (unit masses) over one span.
-template <class Exact, class K>
+template <class Exact, bool Scorr, class K>
 Vec3Sum displacementSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
                          const float* __restrict px, const float* __restrict py, const float* __restrict pz,
                          const float* __restrict lambda, float xi, float yi, float zi, float li, float s2, float eps2,
@@ -46,10 +46,13 @@ Vec3Sum displacementSpan(const K k, const std::uint32_t* __restrict idx, std::ui
         const float lj = lambda[j];
         const bool in = (Exact::value || r2 < s2) & (r2 > eps2);
         const float r = std::sqrt(r2);
-        // (W / W(dq))^n by squaring, branch-free: n is 1 .. 15
-        const float t = k.density(r2) * invWq, t2 = t * t, t4 = t2 * t2, t8 = t4 * t4;
-        const float pw = (n1 ? t : 1.0f) * (n2 ? t2 : 1.0f) * (n4 ? t4 : 1.0f) * (n8 ? t8 : 1.0f);
-        const float f = in ? (li + lj - scorrK * pw) * k.gradient(std::max(r, rp)) / r : 0.0f;
+        float sc = 0.0f;
+        if constexpr (Scorr) {
+            // (W / W(dq))^n by squaring, branch-free: n is 1 .. 15
+            const float t = k.density(r2) * invWq, t2 = t * t, t4 = t2 * t2, t8 = t4 * t4;
+            sc = scorrK * (n1 ? t : 1.0f) * (n2 ? t2 : 1.0f) * (n4 ? t4 : 1.0f) * (n8 ? t8 : 1.0f);
+        }
+        const float f = in ? (li + lj - sc) * k.gradient(std::max(r, rp)) / r : 0.0f;
         gx += f * dx;
         gy += f * dy;
         gz += f * dz;
@@ -144,6 +147,7 @@ private:
         y0_ = y_;
         z0_ = z_;
         lambda_.resize(n);
+        scale_.resize(n);
         rho_.resize(n);
         nx_.resize(n);
         ny_.resize(n);
@@ -154,37 +158,56 @@ private:
         float* lambda = lambda_.data();
         float* rhoOut = rho_.data();
         for (int it = 0; it < p.iterations; ++it) {
+            // Pass 1: densities and lambda. The constraint gradients (the denominator and the wall
+            // sum) are those of x* in every iteration: the positions move by a fraction of a spacing
+            // during the projection, and from the second iteration on the pass is a kernel sum only.
+            const bool first = it == 0;
 #pragma omp parallel for schedule(dynamic, 256)
             for (std::size_t i = 0; i < n; ++i) {
                 const float xi = px[i], yi = py[i], zi = pz[i];
-                GradientSums g{0.0f, 0.0f, 0.0f, 0.0f, self ? 0.0f : w0};
-                fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-                    const GradientSums d = gradientSpan<decltype(exact)>(k, idx, b, e, px, py, pz, xi, yi, zi, s2, eps2);
-                    g.gx += d.gx;
-                    g.gy += d.gy;
-                    g.gz += d.gz;
-                    g.g2 += d.g2;
-                    g.w += d.w;
-                });
-                float rho = m * g.w;
-                float sx = mr * g.gx, sy = mr * g.gy, sz = mr * g.gz;
-                if (walls) {
-                    walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-                        const GradientSums d = wallGradientSpan<decltype(exact)>(k, idx, b, e, wx, wy, wz, psi, xi, yi, zi, s2, eps2);
-                        sx += d.gx / rho0;
-                        sy += d.gy / rho0;
-                        sz += d.gz / rho0;
-                        rho += d.w;
+                float rho;
+                if (first) {
+                    GradientSums g{0.0f, 0.0f, 0.0f, 0.0f, self ? 0.0f : w0};
+                    fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                        const GradientSums d = gradientSpan<decltype(exact)>(k, idx, b, e, px, py, pz, xi, yi, zi, s2, eps2);
+                        g.gx += d.gx;
+                        g.gy += d.gy;
+                        g.gz += d.gz;
+                        g.g2 += d.g2;
+                        g.w += d.w;
                     });
+                    rho = m * g.w;
+                    float bx = 0.0f, by = 0.0f, bz = 0.0f;
+                    if (walls) {
+                        walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                            const GradientSums d = wallGradientSpan<decltype(exact)>(k, idx, b, e, wx, wy, wz, psi, xi, yi, zi, s2, eps2);
+                            bx += d.gx / rho0;
+                            by += d.gy / rho0;
+                            bz += d.gz / rho0;
+                            rho += d.w;
+                        });
+                    }
+                    const float sx = mr * g.gx + bx, sy = mr * g.gy + by, sz = mr * g.gz + bz;
+                    const float crowd = std::min(1.0f, static_cast<float>(lattice) / static_cast<float>(std::max<int>(nb[i], 1)));
+                    scale_[i] = omega * crowd / (sx * sx + sy * sy + sz * sz + mr * mr * g.g2 + eps);
+                    // the wall part of dx_i is lambda_i times the wall gradient sum: kept for pass 2
+                    nx_[i] = bx;
+                    ny_[i] = by;
+                    nz_[i] = bz;
+                } else {
+                    float w = self ? 0.0f : w0;
+                    fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                        w += kernelSumSpan<decltype(exact)>(k, idx, b, e, px, py, pz, nullptr, xi, yi, zi, s2);
+                    });
+                    rho = m * w;
+                    if (walls) {
+                        walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                            rho += kernelSumSpan<decltype(exact)>(k, idx, b, e, wx, wy, wz, psi, xi, yi, zi, s2);
+                        });
+                    }
                 }
-                const float C = std::max(rho / rho0 - 1.0f, 0.0f);
-                const float crowd = std::min(1.0f, static_cast<float>(lattice) / static_cast<float>(std::max<int>(nb[i], 1)));
-                lambda[i] = -omega * crowd * C / (sx * sx + sy * sy + sz * sz + mr * mr * g.g2 + eps);
+                lambda[i] = -std::max(rho / rho0 - 1.0f, 0.0f) * scale_[i];
                 rhoOut[i] = rho;
-                // the wall part of dx_i is lambda_i times the wall gradient sum: keep it for pass 2
-                nx_[i] = sx - mr * g.gx;
-                ny_[i] = sy - mr * g.gy;
-                nz_[i] = sz - mr * g.gz;
             }
             dx_.resize(n);
             dy_.resize(n);
@@ -194,8 +217,10 @@ private:
                 const float xi = px[i], yi = py[i], zi = pz[i], li = lambda[i];
                 Vec3Sum g{0.0f, 0.0f, 0.0f};
                 fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-                    const Vec3Sum d = displacementSpan<decltype(exact)>(k, idx, b, e, px, py, pz, lambda, xi, yi, zi, li, s2, eps2,
-                                                                         scorrK, invWq, scorrN);
+                    const Vec3Sum d = scorrK > 0.0f ? displacementSpan<decltype(exact), true>(k, idx, b, e, px, py, pz, lambda, xi, yi, zi, li,
+                                                                                             s2, eps2, scorrK, invWq, scorrN)
+                                                    : displacementSpan<decltype(exact), false>(k, idx, b, e, px, py, pz, lambda, xi, yi, zi, li,
+                                                                                              s2, eps2, scorrK, invWq, scorrN);
                     g.x += d.x;
                     g.y += d.y;
                     g.z += d.z;
@@ -253,7 +278,7 @@ private:
 
     KernelKind relaxKernel_ = KernelKind::CubicSpline;
     float relaxH_ = -1.0f, relaxSpacing_ = -1.0f, omega_ = 1.0f;
-    std::vector<float> x_, y_, z_, x0_, y0_, z0_, lambda_, rho_, nx_, ny_, nz_, dx_, dy_, dz_, vx_, vy_, vz_, vol_;
+    std::vector<float> x_, y_, z_, x0_, y0_, z0_, lambda_, scale_, rho_, nx_, ny_, nz_, dx_, dy_, dz_, vx_, vy_, vz_, vol_;
 };
 
 }  // namespace

@@ -118,7 +118,8 @@ TEST(NeighborLists, SolverNeighbourCountsMatchBruteForceAfterTheFluidHasMovedAcr
     // rebuilds); the neighbour count of each particle (fluid and wall samples within the support, self
     // excluded) must then be what a brute-force search over the final positions finds, in both forms.
     for (const char* form : {"lists", "ranges"}) {
-        const Solver s = run("splash", {"particles.spacing=0.04", std::string("solver.neighbor_form=") + form}, 40, 2);
+        // WCSPH at the former default's 2.6 spacings: many short steps, many sorts
+        const Solver s = run("splash", {"particles.spacing=0.04", "solver.h=0.052", "method=wcsph", std::string("solver.neighbor_form=") + form}, 40, 2);
         ASSERT_GT(s.stepCount(), 500u);
         ASSERT_FALSE(s.failed()) << s.failure();
         const ParticleState& st = s.state();
@@ -140,7 +141,7 @@ TEST(NeighborLists, SolverNeighbourCountsMatchBruteForceAfterTheFluidHasMovedAcr
 
 TEST(NeighborLists, RunsAreBitIdenticalForOneAndTwoThreadsInBothForms) {
     for (const char* form : {"lists", "ranges"}) {
-        const std::vector<std::string> o{"particles.spacing=0.04", std::string("solver.neighbor_form=") + form};
+        const std::vector<std::string> o{"particles.spacing=0.04", "solver.h=0.052", "method=wcsph", std::string("solver.neighbor_form=") + form};
         const Solver a = run("splash", o, 12, 1), b = run("splash", o, 12, 2);
         ASSERT_GT(a.stepCount(), 100u);
         EXPECT_EQ(a.stepCount(), b.stepCount()) << form;
@@ -157,4 +158,7 @@ TEST(NeighborLists, TheAutomaticFormIsListsForSmallNeighbourhoodsAndRangesForThe
     EXPECT_EQ(chooseNeighborForm(0.055f, 0.018f), NeighborForm::Lists);   // lecture with Mueller's kernels
     EXPECT_EQ(chooseNeighborForm(0.072f, 0.018f), NeighborForm::Lists);   // 4 spacings: 257 < 350
     EXPECT_EQ(chooseNeighborForm(0.09f, 0.018f), NeighborForm::Ranges);   // 5 spacings: 515
+    // the iterative solvers read the neighbours 8-20 times a step: lists up to 1,000
+    EXPECT_EQ(chooseNeighborForm(0.11f, 0.018f, true), NeighborForm::Lists);    // the lecture with DFSPH: 955
+    EXPECT_EQ(chooseNeighborForm(0.126f, 0.018f, true), NeighborForm::Ranges);  // 7 spacings: 1,419
 }
