@@ -52,6 +52,7 @@ struct TankResult {
     unsigned long long retries = 0;
     bool failed = false;
     double maxSpeed = 0.0;  ///< m/s, over every frame of the run
+    double compressionPct = 0.0;  ///< average compression over the averaged frames, %
 };
 
 TankResult runTank(const StudyPlan& plan, const fs::path& assets, const std::vector<std::string>& sets) {
@@ -70,8 +71,10 @@ TankResult runTank(const StudyPlan& plan, const fs::path& assets, const std::vec
         const auto t0 = Clock::now();
         s.advance(1.0 / 60.0);
         wallMs += msSince(t0);
-        r.maxSpeed = std::max(r.maxSpeed, measure(s).maxSpeedMps);
+        const FrameStats fs = measure(s);
+        r.maxSpeed = std::max(r.maxSpeed, fs.maxSpeedMps);
         if (f <= frames - averaged) continue;
+        r.compressionPct += fs.compressionAvgPct.value_or(0.0);
         const ParticleState& st = s.state();
         const std::size_t n = st.size();
         std::vector<std::size_t> byZ(n);
@@ -102,6 +105,7 @@ TankResult runTank(const StudyPlan& plan, const fs::path& assets, const std::vec
         ++sampled;
     }
     if (sampled > 0) {
+        r.compressionPct /= sampled;
         r.bottomErrPct /= sampled;
         r.pressureErrPct /= sampled;
     }
@@ -159,6 +163,10 @@ StudyPlan studyPlan(const std::string& size) {
         p.damBreakTMax = 1.0;
         p.surfaceSteps = {1.0, 0.25};
         p.ballRadiusM = 0.05f;
+        p.wcsphStiffness = {1e3, 1e5};
+        p.dfsphTolerancePct = {1.0, 0.01};
+        p.pbfIterations = {2, 16};
+        p.solverDamBreakSpacing = 0.02;
         return p;
     }
     // The shipped tank narrowed to 0.1 x 0.1 m (10 x 10 x 20 = 2,000 particles), depth 0.2 m.
@@ -171,6 +179,9 @@ StudyPlan studyPlan(const std::string& size) {
         p.stiffness = {1e3, 1e4, 1e5, 1e6};
         p.dts = {1.6e-3, 8e-4, 4e-4, 2e-4, 1e-4, 5e-5};
         p.spacings = {0.02, 0.014, 0.01};
+        p.wcsphStiffness = {1e3, 1e4, 1e5, 1e6};
+        p.dfsphTolerancePct = {1.0, 0.1, 0.01};
+        p.pbfIterations = {2, 4, 8, 16};
         return p;
     }
     if (size != "full") throw std::invalid_argument("unknown study size " + size + "; allowed: tiny, quick, full");
@@ -180,6 +191,10 @@ StudyPlan studyPlan(const std::string& size) {
     p.dts = {3.2e-3, 1.6e-3, 8e-4, 4e-4, 2e-4, 1e-4, 5e-5, 2.5e-5};
     p.spacings = {0.02, 0.014, 0.01, 0.007};
     p.surfaceSteps = {2.0, 1.0, 0.5, 0.25, 0.125};
+    p.wcsphStiffness = {1e3, 3e3, 1e4, 3e4, 1e5, 3e5, 1e6};
+    p.dfsphTolerancePct = {1.0, 0.3, 0.1, 0.03, 0.01};
+    p.pbfIterations = {2, 4, 8, 16, 32};
+    p.solverDamBreakSpacing = 0.01;
     return p;
 }
 
@@ -231,6 +246,64 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
             add(row);
         }
     }
+    // The pressure solvers: each method's accuracy knob, on the tank (at rest: compression against
+    // time) and on the dam break (compression and the surge front against Martin & Moyce).
+    {
+        struct Knob {
+            std::string method, parameter, value;
+            std::vector<std::string> sets;
+        };
+        std::vector<Knob> knobs;
+        for (double B : plan.wcsphStiffness)
+            knobs.push_back({"wcsph", "solver.B", num(B), {"method=wcsph", "B=" + num(B), "dt=0.01", "solver.adaptive_dt=true"}});
+        for (double t : plan.dfsphTolerancePct)
+            knobs.push_back({"dfsph", "dfsph.tolerance_pct", num(t), {"method=dfsph", "dfsph.tolerance_pct=" + num(t)}});
+        for (int it : plan.pbfIterations)
+            knobs.push_back({"pbf", "pbf.iterations", std::to_string(it), {"method=pbf", "pbf.iterations=" + std::to_string(it)}});
+        const std::vector<SurgePoint> measured =
+            knobs.empty() ? std::vector<SurgePoint>{} : readSurgeFront(assets / "reference" / "martin_moyce_1952_surge_front.csv");
+        for (const Knob& k : knobs) {
+            const TankResult t = runTank(plan, assets, k.sets);
+            StudyRow row = tankRow("pressure_solver", k.parameter, k.value, t, false);
+            row.method = k.method;
+            row.errorName = "average compression";
+            row.error = t.compressionPct;
+            row.compressionPct = t.compressionPct;
+            add(row);
+        }
+        for (const Knob& k : knobs) {
+            std::vector<std::string> sets = k.sets;
+            sets.push_back("spacing=" + num(plan.solverDamBreakSpacing));
+            sets.push_back("h=" + num(1.2 * plan.solverDamBreakSpacing));
+            const Scene scene = loadScene(assets / "scenes" / "dam_break.toml", sets);
+            Solver s(scene.setup());
+            const auto t0 = Clock::now();
+            double compression = 0.0;
+            int frames = 0;
+            // frames of 1/120 s: no method's own step is cut by the sampling
+            const SurgeComparison c = compareSurgeFront(s, measured, 0.2, plan.damBreakTMax, 0.175, 1.0 / 120.0, [&] {
+                compression += measure(s).compressionAvgPct.value_or(0.0);
+                ++frames;
+            });
+            const double ms = msSince(t0);
+            StudyRow row;
+            row.study = "pressure_solver";
+            row.scene = "dam_break";
+            row.parameter = k.parameter;
+            row.value = k.value;
+            row.method = k.method;
+            row.errorName = "average compression";
+            row.compressionPct = frames ? compression / frames : 0.0;
+            row.error = row.compressionPct;
+            row.surgeErrPct = 100.0 * c.rmsRelError;
+            row.msPerSimS = s.time() > 0.0 ? ms / s.time() : 0.0;
+            row.steps = static_cast<long long>(s.stepCount());
+            row.particles = s.state().size();
+            row.stable = !s.failed() && s.retryCount() == 0;
+            row.retries = s.retryCount();
+            add(row);
+        }
+    }
     // Marching-cubes step on a lattice ball: volume against N s^3 (the surface issue's measure).
     if (!plan.surfaceSteps.empty()) {
         const float spacing = 0.01f, h = 1.3f * spacing;
@@ -268,14 +341,19 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
 
 std::string studyCsv(const std::vector<StudyRow>& rows) {
     std::ostringstream o;
-    o << "study,scene,parameter,value,error_measure,error_pct,wall_ms_per_sim_s,steps,particles,threads,stable,retries,max_speed_mps\n";
+    o << "study,scene,parameter,value,error_measure,error_pct,wall_ms_per_sim_s,steps,particles,threads,stable,retries,max_speed_mps,"
+         "method,compression_avg_pct,surge_err_pct\n";
     char b[128], v[32];
     for (const StudyRow& r : rows) {
         std::snprintf(b, sizeof b, "%.6g,%.6g,", r.error, r.msPerSimS);
         v[0] = '\0';  // empty where the sweep does not measure it
         if (std::isfinite(r.maxSpeedMps)) std::snprintf(v, sizeof v, "%.4g", r.maxSpeedMps);
         o << r.study << ",\"" << r.scene << "\"," << r.parameter << "," << r.value << ",\"" << r.errorName << "\"," << b << r.steps << ","
-          << r.particles << "," << r.threads << "," << (r.stable ? 1 : 0) << "," << r.retries << "," << v << "\n";
+          << r.particles << "," << r.threads << "," << (r.stable ? 1 : 0) << "," << r.retries << "," << v << "," << r.method << ",";
+        if (std::isfinite(r.compressionPct)) o << num(r.compressionPct);
+        o << ",";
+        if (std::isfinite(r.surgeErrPct)) o << num(r.surgeErrPct);
+        o << "\n";
     }
     return o.str();
 }
@@ -326,6 +404,65 @@ std::string tradeSentence(const StudyRow& a, const StudyRow& b, const std::strin
     return o.str();
 }
 
+/// A method's wall time per simulated second at average compression c, interpolated log-log between
+/// its two runs that bracket c; NaN when c is outside what its runs reached.
+double costAtCompression(const std::vector<const StudyRow*>& runs, double c) {
+    std::vector<std::pair<double, double>> pts;  // (compression, cost)
+    for (const StudyRow* r : runs)
+        if (r->stable && r->compressionPct > 0.0 && r->msPerSimS > 0.0) pts.emplace_back(r->compressionPct, r->msPerSimS);
+    std::sort(pts.begin(), pts.end());
+    for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+        const auto [c0, t0] = pts[k];
+        const auto [c1, t1] = pts[k + 1];
+        if (c < c0 || c > c1) continue;
+        if (c1 == c0) return std::min(t0, t1);
+        const double w = std::log(c / c0) / std::log(c1 / c0);
+        return std::exp(std::log(t0) + w * (std::log(t1) - std::log(t0)));
+    }
+    if (pts.size() == 1 && std::abs(pts[0].first - c) <= 1e-12) return pts[0].second;
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+/// "at 0.1 % average compression DFSPH costs x12 less time than WCSPH (...)" for the runs of one scene.
+std::string solverComparison(const std::vector<const StudyRow*>& runs, const std::string& method, const std::string& against) {
+    std::vector<const StudyRow*> a, b;
+    for (const StudyRow* r : runs) {
+        if (r->method == method) a.push_back(r);
+        if (r->method == against) b.push_back(r);
+    }
+    const auto range = [](const std::vector<const StudyRow*>& v, double& lo, double& hi) {
+        lo = 1e300;
+        hi = 0.0;
+        for (const StudyRow* r : v)
+            if (r->stable && r->compressionPct > 0.0) {
+                lo = std::min(lo, r->compressionPct);
+                hi = std::max(hi, r->compressionPct);
+            }
+        return hi > 0.0;
+    };
+    double alo, ahi, blo, bhi;
+    if (!range(a, alo, ahi) || !range(b, blo, bhi)) return "";
+    const double lo = std::max(alo, blo), hi = std::min(ahi, bhi);
+    if (lo > hi) {
+        char t[256];
+        std::snprintf(t, sizeof t, "%s and %s reach no common compression (%s: %s .. %s, %s: %s .. %s)", method.c_str(), against.c_str(),
+                      method.c_str(), pct(alo).c_str(), pct(ahi).c_str(), against.c_str(), pct(blo).c_str(), pct(bhi).c_str());
+        return t;
+    }
+    // the most accurate level both reach, or 0.1 % when both span it
+    const double c = (lo <= 0.1 && 0.1 <= hi) ? 0.1 : lo;
+    const double ta = costAtCompression(a, c), tb = costAtCompression(b, c);
+    if (!std::isfinite(ta) || !std::isfinite(tb)) return "";
+    std::string up = method;
+    for (char& ch : up) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    std::string upb = against;
+    for (char& ch : upb) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    std::ostringstream o;
+    o << "at " << pct(c) << " average compression " << up << " costs " << (ta <= tb ? times(tb / ta) + " less" : times(ta / tb) + " more")
+      << " time than " << upb << " (" << cost(ta) << " against " << cost(tb) << " per simulated second, interpolated between runs)";
+    return o.str();
+}
+
 }  // namespace
 
 std::string studySummary(const std::vector<StudyRow>& rows) {
@@ -365,6 +502,25 @@ std::string studySummary(const std::vector<StudyRow>& rows) {
     pair("kernel", "Kernel at equal h, hydrostatic tank");
     pair("boundary", "Boundary method, hydrostatic tank");
     numeric("surface_step", "Marching-cubes grid step (fractions of h), lattice ball", "step/h");
+    const auto solvers = sweep(rows, "pressure_solver");
+    for (const char* scene : {"hydrostatic (narrowed tank)", "dam_break"}) {
+        std::vector<const StudyRow*> runs;
+        for (const StudyRow* r : solvers)
+            if (r->scene == scene) runs.push_back(r);
+        if (runs.empty()) continue;
+        o << "Pressure solver, " << scene << " (average compression against time; each method's accuracy knob):\n";
+        for (const StudyRow* r : runs) {
+            o << "  " << r->method << " " << r->parameter << " = " << r->value << ": compression " << pct(r->compressionPct) << " at "
+              << cost(r->msPerSimS) << " per simulated second";
+            if (std::isfinite(r->surgeErrPct)) o << ", surge-front error " << pct(r->surgeErrPct);
+            if (!r->stable) o << " (not stable: " << r->retries << " retries)";
+            o << "\n";
+        }
+        for (const char* m : {"dfsph", "pbf"}) {
+            const std::string line = solverComparison(runs, m, "wcsph");
+            if (!line.empty()) o << "  " << line << ".\n";
+        }
+    }
     return o.str();
 }
 
@@ -400,6 +556,26 @@ std::string studyGnuplot(const std::vector<StudyRow>& rows) {
         o << "set terminal pngcairo noenhanced size 640,420 font 'DejaVu Sans,10'\nset output 'study_" << p.study << ".png'\n";
         plot(p);
         o << "unset output\n";
+    }
+    // The pressure solvers: one curve per method and scene, compression against time (log-log).
+    if (!sweep(rows, "pressure_solver").empty()) {
+        o << "set terminal pngcairo noenhanced size 760,480 font 'DejaVu Sans,10'\nset output 'study_pressure_solver.png'\n"
+          << "set title 'Pressure solvers: average compression against time (tank: solid, dam break: dashed)'\n"
+          << "set logscale xy\nset xlabel 'wall ms per simulated second'\nset ylabel 'average compression (%)'\nset key outside right\n"
+          << "plot ";
+        const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c"};
+        const char* methods[] = {"wcsph", "dfsph", "pbf"};
+        bool first = true;
+        for (int m = 0; m < 3; ++m) {
+            for (const char* scene : {"hydrostatic (narrowed tank)", "dam_break"}) {
+                const bool tank = scene[0] == 'h';
+                o << (first ? "" : ", ") << "'study.csv' every ::1 using (strcol(1) eq 'pressure_solver' && strcol(14) eq '" << methods[m]
+                  << "' && strcol(2) eq '" << scene << "' ? $7 : 1/0):15 with linespoints lw 2 pt 7 dt " << (tank ? 1 : 2)
+                  << " lc rgb '" << colours[m] << "' title '" << methods[m] << (tank ? ", tank" : ", dam break") << "'";
+                first = false;
+            }
+        }
+        o << "\nunset logscale\nunset key\n";
     }
     o << "set terminal pngcairo noenhanced size 1500,900 font 'DejaVu Sans,10'\nset output 'study.png'\nset multiplot layout 2,3 title 'What accuracy costs in time (sphdemo study accuracy)'\n";
     for (const Panel& p : panels) plot(p);

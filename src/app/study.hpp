@@ -27,6 +27,9 @@ struct StudyRow {
     bool stable = true;      ///< no guard retry, no failure
     unsigned long long retries = 0;
     double maxSpeedMps = std::numeric_limits<double>::quiet_NaN();  ///< fastest particle of the run (tank sweeps)
+    std::string method;      ///< the pressure solver of the run (wcsph, dfsph, pbf)
+    double compressionPct = std::numeric_limits<double>::quiet_NaN();  ///< average compression of the run's end, %
+    double surgeErrPct = std::numeric_limits<double>::quiet_NaN();     ///< dam-break runs: surge-front error, %
 };
 
 /// How much of each sweep to run.
@@ -42,6 +45,11 @@ struct StudyPlan {
     std::vector<double> surfaceSteps;      ///< marching-cubes steps as fractions of h
     float ballRadiusM = 0.1f;              ///< the lattice ball the surface sweep reconstructs
     bool kernels = true, boundaries = true;
+    /// The pressure-solver sweep: each method's accuracy knob on the tank and on the dam break.
+    std::vector<double> wcsphStiffness;     ///< B, Pa
+    std::vector<double> dfsphTolerancePct;  ///< dfsph.tolerance_pct
+    std::vector<int> pbfIterations;         ///< pbf.iterations
+    double solverDamBreakSpacing = 0.014;   ///< m (h = 1.2 spacings)
 };
 
 /// The plans: "tiny" (the test's, seconds), "quick" (the README's figures, < 10 min on 2 cores),
@@ -55,7 +63,9 @@ struct StudyPlan {
 
 /// study.csv's text: a header and one line per row.
 [[nodiscard]] std::string studyCsv(const std::vector<StudyRow>& rows);
-/// Sentences a student can follow ("halving the density error costs x2.1 in time"), one per sweep.
+/// Sentences a student can follow ("halving the density error costs x2.1 in time"), one per sweep; for
+/// the pressure solvers "at 0.1 % average compression DFSPH costs x12 less time than WCSPH" (measured:
+/// interpolated between each method's runs, log-log, at a compression both reached).
 [[nodiscard]] std::string studySummary(const std::vector<StudyRow>& rows);
 /// A gnuplot script that draws DIR/study_<study>.png for every sweep from DIR/study.csv.
 [[nodiscard]] std::string studyGnuplot(const std::vector<StudyRow>& rows);

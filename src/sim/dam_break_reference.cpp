@@ -25,16 +25,18 @@ std::vector<SurgePoint> readSurgeFront(const std::filesystem::path& csv) {
     return pts;
 }
 
-SurgeComparison compareSurgeFront(Solver& s, const std::vector<SurgePoint>& measured, double a, double tMax, double shift) {
+SurgeComparison compareSurgeFront(Solver& s, const std::vector<SurgePoint>& measured, double a, double tMax, double shift,
+                                  double frameS, const std::function<void()>& afterFrame) {
     const double g = std::abs(s.params().gravity.z), spacing = s.params().spacing, x0 = s.domain().min.x;
     const double tScale = std::sqrt(2.0 * g / a);  // T = t * tScale
     std::vector<SurgePoint> sim{{0.0, 1.0}};
-    const double frame = 1.0 / 600.0;
+    const double frame = frameS;
     for (int f = 1; f * frame * tScale <= tMax - shift + 0.05 && !s.failed(); ++f) {
         s.advance(frame);
         float front = static_cast<float>(x0);
         for (const glm::vec3& x : s.state().position) front = std::max(front, x.x);
         sim.push_back({f * frame * tScale, (front - x0 + 0.5 * spacing) / a});
+        if (afterFrame) afterFrame();
     }
     const auto simZ = [&](double T) {
         for (std::size_t k = 1; k < sim.size(); ++k)

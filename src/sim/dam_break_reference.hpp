@@ -4,6 +4,7 @@
 // The measured points are in assets/reference/martin_moyce_1952_surge_front.csv.
 
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "sim/solver.hpp"
@@ -31,7 +32,11 @@ struct SurgeComparison {
 /// leading particle's x plus half a spacing (Z = 1 at t = 0). shift: Martin & Moyce's gate took time
 /// to clear, so their clock runs ahead of an instantaneous release; the customary +0.175 in T is used
 /// (the simulation at T is compared with the measurement at T + shift).
+/// frameS: the sampling interval (each a call of advance, so also the longest step: 1/600 s keeps the
+/// front's curve fine; the iterative solvers' own steps are longer, so their runs sample at 1/120 s).
+/// afterFrame, if set, is called after each.
 [[nodiscard]] SurgeComparison compareSurgeFront(Solver& solver, const std::vector<SurgePoint>& measured, double a,
-                                                double tMax = 3.0, double shift = 0.175);
+                                                double tMax = 3.0, double shift = 0.175, double frameS = 1.0 / 600.0,
+                                                const std::function<void()>& afterFrame = {});
 
 }  // namespace sph

@@ -114,3 +114,29 @@ TEST(Study, CsvHasOneLinePerRunAndTheIssuesColumns) {
     EXPECT_THAT(summary, HasSubstr("halving the error costs x"));
     EXPECT_THAT(studyGnuplot(tinyStudy()), HasSubstr("set output 'study_stiffness.png'"));
 }
+
+// The pressure-solver sweep: for each method and scene, its accuracy knob (B, the tolerance, the
+// iterations) buys less compression with more time; and the summary compares them at one compression.
+TEST(Study, EachPressureSolversKnobBuysCompressionWithTime) {
+    const auto r = sweep("pressure_solver");
+    ASSERT_EQ(r.size(), 12u) << "two runs per method on the tank and on the dam break";
+    for (const char* scene : {"hydrostatic (narrowed tank)", "dam_break"}) {
+        for (const char* method : {"wcsph", "dfsph", "pbf"}) {
+            std::vector<StudyRow> runs;
+            for (const StudyRow& x : r)
+                if (x.scene == scene && x.method == method) runs.push_back(x);
+            ASSERT_EQ(runs.size(), 2u) << scene << " " << method;
+            const std::string label = std::string(scene) + ", " + method;
+            EXPECT_TRUE(runs[0].stable && runs[1].stable) << label;
+            EXPECT_LT(runs[1].compressionPct, 0.5 * runs[0].compressionPct) << label << ": the tighter setting compresses less";
+            EXPECT_GT(runs[1].msPerSimS, runs[0].msPerSimS) << label << ": and costs more";
+            if (std::string(scene) == "dam_break") {
+                EXPECT_LT(runs[1].surgeErrPct, 15.0) << label;
+            }
+        }
+    }
+    EXPECT_THAT(studySummary(tinyStudy()), HasSubstr("average compression DFSPH costs x"));
+    EXPECT_THAT(studySummary(tinyStudy()), HasSubstr("average compression PBF costs x"));
+    EXPECT_THAT(studyGnuplot(tinyStudy()), HasSubstr("set output 'study_pressure_solver.png'"));
+    EXPECT_THAT(studyCsv(tinyStudy()), HasSubstr(",method,compression_avg_pct,surge_err_pct\n"));
+}

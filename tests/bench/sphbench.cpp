@@ -7,6 +7,7 @@
 //   Step/Lecture, Step/LectureMuller   one full solver step of the lecture preset (cubic spline,
 //       ~800 neighbours in 2h; Mueller kernels, ~110 in h), with per-stage times as counters.
 //   Step/Block64k   the lecture's 40^3 block at a working resolution: cubic spline with h = spacing
+//   Step/Block64kDfsph, Step/Block64kPbf   the same block and dt with DFSPH and PBF (counter iterations)
 //       (support 2 spacings, 26 fluid neighbours), wall particles, B = 5e4, mu = 0.01, fixed dt 1 ms.
 //   Step/Form/<lists|ranges>/support:<S>   the lecture block (cubic spline, B = 5e4, fixed dt) with the
 //       support at S spacings (26 to ~800 neighbours), each neighbour form forced: the measurement behind
@@ -26,6 +27,7 @@
 #include <benchmark/benchmark.h>
 #include <nanoflann.hpp>
 
+#include "sim/frame_stats.hpp"
 #include "sim/scene.hpp"
 #include "surface/color_field.hpp"
 #include "sim/neighbors/neighbor_lists.hpp"
@@ -221,6 +223,10 @@ void step(benchmark::State& state, const std::vector<std::string>& overrides, in
     // what the step's neighbourhoods hold (fluid, wall and wall-fluid lists, or the candidate ranges)
     state.counters["neighbor_bytes_per_particle"] = static_cast<double>(solver.neighborBytes()) / particles;
     state.counters["lists"] = solver.neighborForm() == NeighborForm::Lists ? 1.0 : 0.0;
+    // the iterative pressure solvers: iterations a step takes, and what they buy
+    state.counters["iterations"] = static_cast<double>(solver.solveTotals().iterations) / n;
+    state.counters["divergence_iterations"] = static_cast<double>(solver.solveTotals().divergenceIterations) / n;
+    state.counters["compression_avg_pct"] = measure(solver).compressionAvgPct.value_or(0.0);
 }
 
 // The lecture's 64,000 particles at rest (its initial lattice), surface at grid step h / divisor.
@@ -272,6 +278,15 @@ void registerAll() {
                                      std::vector<std::string>{"h=0.018", "B=50000", "mu=0.01", "dt=0.001", "boundary=particles",
                                                               "solver.adaptive_dt=false"},
                                      threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+        // the same block and step with the two iterative pressure solvers (their own CFL step would be
+        // longer: the README compares them per simulated second too)
+        for (const char* method : {"dfsph", "pbf"}) {
+            const std::string name = std::string("Step/Block64k") + (method[0] == 'd' ? "Dfsph" : "Pbf") + t;
+            benchmark::RegisterBenchmark(name.c_str(), step,
+                                         std::vector<std::string>{"h=0.018", "B=50000", "mu=0.01", "dt=0.001", "boundary=particles",
+                                                                  "solver.adaptive_dt=false", std::string("method=") + method},
+                                         threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+        }
         for (const char* form : {"lists", "ranges"})
             for (float support : {2.0f, 2.6f, 3.2f, 4.0f, 5.0f, 6.1f}) {
                 char hs[32], label[96];

@@ -40,7 +40,8 @@ void expectSurgeFront(const std::vector<std::string>& overrides, double toleranc
     const std::vector<SurgePoint> measured = readSurgeFront(std::string(SPHDEMO_REFERENCE_DIR) + "/martin_moyce_1952_surge_front.csv");
     const Scene scene = test::shippedScene("dam_break", overrides);
     Solver s(scene.setup());
-    const SurgeComparison c = compareSurgeFront(s, measured, 0.2);
+    // sampled at 1/120 s: the iterative solvers take their own, longer steps (1/600 s would cut them)
+    const SurgeComparison c = compareSurgeFront(s, measured, 0.2, 3.0, 0.175, 1.0 / 120.0);
     for (std::size_t k = 0; k < c.measured.size(); ++k) {
         const SurgePoint& m = c.measured[k];
         const double z = c.simulatedZ[k];
