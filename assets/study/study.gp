@@ -54,6 +54,16 @@ set logscale y
 set yrange [*:*]
 plot 'study.csv' every ::1 using (strcol(1) eq 'surface_step' ? $7 : 1/0):6 with linespoints ls 1, '' every ::1 using (strcol(1) eq 'surface_step' ? $7 : 1/0):6:4 with labels offset char 1,1 font ',9', '' every ::1 using (strcol(1) eq 'surface_step' && $11 == 0 ? $7 : 1/0):6 with points ls 2
 unset output
+set terminal pngcairo noenhanced size 760,480 font 'DejaVu Sans,10'
+set output 'study_pressure_solver.png'
+set title 'Pressure solvers: average compression against time (tank: solid, dam break: dashed)'
+set logscale xy
+set xlabel 'wall ms per simulated second'
+set ylabel 'average compression (%)'
+set key outside right
+plot 'study.csv' every ::1 using (strcol(1) eq 'pressure_solver' && strcol(14) eq 'wcsph' && strcol(2) eq 'hydrostatic (narrowed tank)' ? $7 : 1/0):15 with linespoints lw 2 pt 7 dt 1 lc rgb '#1f77b4' title 'wcsph, tank', 'study.csv' every ::1 using (strcol(1) eq 'pressure_solver' && strcol(14) eq 'wcsph' && strcol(2) eq 'dam_break' ? $7 : 1/0):15 with linespoints lw 2 pt 7 dt 2 lc rgb '#1f77b4' title 'wcsph, dam break', 'study.csv' every ::1 using (strcol(1) eq 'pressure_solver' && strcol(14) eq 'dfsph' && strcol(2) eq 'hydrostatic (narrowed tank)' ? $7 : 1/0):15 with linespoints lw 2 pt 7 dt 1 lc rgb '#d62728' title 'dfsph, tank', 'study.csv' every ::1 using (strcol(1) eq 'pressure_solver' && strcol(14) eq 'dfsph' && strcol(2) eq 'dam_break' ? $7 : 1/0):15 with linespoints lw 2 pt 7 dt 2 lc rgb '#d62728' title 'dfsph, dam break', 'study.csv' every ::1 using (strcol(1) eq 'pressure_solver' && strcol(14) eq 'pbf' && strcol(2) eq 'hydrostatic (narrowed tank)' ? $7 : 1/0):15 with linespoints lw 2 pt 7 dt 1 lc rgb '#2ca02c' title 'pbf, tank', 'study.csv' every ::1 using (strcol(1) eq 'pressure_solver' && strcol(14) eq 'pbf' && strcol(2) eq 'dam_break' ? $7 : 1/0):15 with linespoints lw 2 pt 7 dt 2 lc rgb '#2ca02c' title 'pbf, dam break'
+unset logscale
+unset key
 set terminal pngcairo noenhanced size 1500,900 font 'DejaVu Sans,10'
 set output 'study.png'
 set multiplot layout 2,3 title 'What accuracy costs in time (sphdemo study accuracy)'

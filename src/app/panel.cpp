@@ -18,8 +18,7 @@ constexpr float kMaxDt_s = 0.01f;
 const char* const kKernelLabels[] = {"cubic spline", "Mueller (poly6/spiky/visc.)", "Gaussian"};
 const char* const kEosLabels[] = {"Tait  p = B((rho/rho0)^g - 1)", "ideal gas  p = B/rho0 (rho - rho0)"};
 const char* const kBoundaryLabels[] = {"clamp (lecture)", "wall particles (Akinci 2012)"};
-const char* const kMethodLabels[] = {"WCSPH (the lecture's: EOS, short step)", "DFSPH (divergence-free, long step)",
-                                     "PBF (position-based, game speed)"};
+const char* const kMethodLabels[] = {"WCSPH (the lecture's EOS)", "DFSPH (divergence-free)", "PBF (position-based)"};
 
 void sectionHeader(const char* text) {
     ImGui::Spacing();
@@ -375,9 +374,10 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
         // The CFL step and the iterations are the price: both are measured, not predicted.
         if (s.steps > 0) {
             const double n = std::max(1, s.steps);
-            ImGui::TextDisabled("last frame: %d steps (dt >= %.3g ms, limit %s), %.1f iterations/step%s", s.steps, 1e3 * s.report.dtMin,
-                                std::string(dtLimitName(s.report.limit)).c_str(), s.solve.iterations / n,
-                                params.method == PressureMethod::Dfsph ? "" : "");
+            ImGui::TextDisabled("last frame: %d steps, dt >= %.3g ms (%s)", s.steps, 1e3 * s.report.dtMin,
+                                std::string(dtLimitName(s.report.limit)).c_str());
+            ImGui::TextDisabled("%.1f %s iterations per step", s.solve.iterations / n,
+                                params.method == PressureMethod::Dfsph ? "density-solve" : "constraint");
             if (params.method == PressureMethod::Dfsph)
                 ImGui::TextDisabled("divergence solve %.1f iterations/step, error %.3g %%", s.solve.divergenceIterations / n, s.solve.divergenceErrPct);
             if (s.solve.cappedSteps > 0)

@@ -76,7 +76,9 @@ TEST(PressureSolvers, EveryHardCaseKeepsItsInvariantsWithEachMethod) {
             EXPECT_TRUE(finite) << label;
             EXPECT_TRUE(inside) << label;
             EXPECT_LT(maxSpeed, s.speedBound()) << label;
-            if (s.state().size() > 0) EXPECT_LT(maxDensity, s.densityBound(0.0f)) << label;
+            if (s.state().size() > 0) {
+                EXPECT_LT(maxDensity, s.densityBound(0.0f)) << label;
+            }
         }
     }
 }

@@ -72,6 +72,12 @@ private:
     std::chrono::steady_clock::time_point t0_;
 };
 
+/// Loops that do a few operations per particle (gravity, integration, the clamp) run on one thread
+/// below this many particles: at 5,760 a parallel region's fork and join cost more than the loop, and
+/// when the drawing shares the cores (the window, llvmpipe) a woken thread can take a scheduler
+/// quantum: the panel showed 2.7 ms a step for the gravity stage's 5,760 additions.
+inline constexpr std::size_t kParallelBelow = 32768;
+
 /// Below this distance (a fraction of h) two particles count as coincident: the direction x_ij / r is
 /// then meaningless, and the pressure pass uses a fixed axis with a sign set by the particles' ids, so
 /// F_ij = -F_ji still holds and the pair is pushed apart with a finite force.

@@ -9,7 +9,7 @@ void integrate(ParticleState& s, float dt) {
     glm::vec3* x = s.position.data();
     glm::vec3* v = s.velocity.data();
     const glm::vec3* a = s.acceleration.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelBelow)
     for (std::size_t i = 0; i < n; ++i) {
         v[i] += a[i] * dt;
         x[i] += v[i] * dt;
@@ -20,7 +20,7 @@ void predictVelocities(ParticleState& s, float dt) {
     const std::size_t n = s.size();
     glm::vec3* v = s.velocity.data();
     const glm::vec3* a = s.acceleration.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelBelow)
     for (std::size_t i = 0; i < n; ++i) v[i] += a[i] * dt;
 }
 
@@ -28,7 +28,7 @@ void advectPositions(ParticleState& s, float dt) {
     const std::size_t n = s.size();
     glm::vec3* x = s.position.data();
     const glm::vec3* v = s.velocity.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelBelow)
     for (std::size_t i = 0; i < n; ++i) x[i] += v[i] * dt;
 }
 

@@ -309,7 +309,7 @@ private:
         const std::size_t n = total.size();
         const float* cf = coef_.data();
         float* t = total.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelBelow)
         for (std::size_t i = 0; i < n; ++i) t[i] += cf[i];
     }
 
@@ -319,7 +319,7 @@ private:
         vy_.resize(n);
         vz_.resize(n);
         const glm::vec3* v = c.state.velocity.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelBelow)
         for (std::size_t i = 0; i < n; ++i) {
             vx_[i] = v[i].x;
             vy_[i] = v[i].y;
@@ -330,7 +330,7 @@ private:
     void scatter(Context& c) const {
         const std::size_t n = c.size();
         glm::vec3* v = c.state.velocity.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelBelow)
         for (std::size_t i = 0; i < n; ++i) v[i] = {vx_[i], vy_[i], vz_[i]};
     }
 

@@ -229,7 +229,7 @@ private:
                 dy_[i] = mr * g.y + li * ny_[i];
                 dz_[i] = mr * g.z + li * nz_[i];
             }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelBelow)
             for (std::size_t i = 0; i < n; ++i) {
                 const glm::vec3 mi(particleMargin(margin, ids[i]));
                 const glm::vec3 lo = c.domain.min + mi, hi = c.domain.max - mi;
@@ -247,7 +247,7 @@ private:
         vy_.resize(n);
         vz_.resize(n);
         vol_.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelBelow)
         for (std::size_t i = 0; i < n; ++i) {
             vx_[i] = v[i].x + (px[i] - x0_[i]) * invDt;
             vy_[i] = v[i].y + (py[i] - y0_[i]) * invDt;

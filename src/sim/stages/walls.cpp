@@ -125,7 +125,7 @@ void keepOffWalls(ParticleState& s, const Box& domain, float margin) {
     glm::vec3* xs = s.position.data();
     glm::vec3* vs = s.velocity.data();
     const std::uint32_t* ids = s.id.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelBelow)
     for (std::size_t i = 0; i < n; ++i) {
         const glm::vec3 mi(particleMargin(margin, ids[i]));
         const glm::vec3 lo = domain.min + mi, hi = domain.max - mi;
@@ -151,7 +151,7 @@ std::uint64_t clampToDomain(ParticleState& s, const SolverParams& p, const Box& 
     glm::vec3* xs = s.position.data();
     glm::vec3* vs = s.velocity.data();
     std::uint64_t clamps = 0;
-#pragma omp parallel for schedule(static) reduction(+ : clamps)
+#pragma omp parallel for schedule(static) reduction(+ : clamps) if (n > kParallelBelow)
     for (std::size_t i = 0; i < n; ++i) {
         glm::vec3& x = xs[i];
         glm::vec3& v = vs[i];
