@@ -1,5 +1,7 @@
 #include "app/cli.hpp"
 
+#include <filesystem>
+
 #include <algorithm>
 #include <cstdio>
 #include <iterator>
@@ -85,6 +87,13 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
                 k.find_first_not_of("0123456789", at + 1) != std::string::npos) {
                 throw CLI::ValidationError("--press", "'" + k + "' is not KEY@FRAME with KEY one of P, S, R, V, space, Tab, Esc");
             }
+        }
+        if (!o.out.empty()) {
+            // An existing file where the output folder should be is bad input, found before any work.
+            std::error_code ec;
+            const auto st = std::filesystem::status(o.out, ec);
+            if (!ec && std::filesystem::exists(st) && !std::filesystem::is_directory(st))
+                throw CLI::ValidationError("--out", "'" + o.out + "' exists and is not a folder; allowed: a folder, or a path to create one at");
         }
         if (!o.renderGiven && (o.ui || o.sizeGiven || !o.video.empty())) o.render = "points";
         if (!o.headless && o.render == "none") o.render = "points";  // the window always draws something

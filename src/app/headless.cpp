@@ -217,7 +217,7 @@ int runHeadless(const Options& o, const Scene& scene) {
         std::cerr << "sphdemo: " << ffmpegMissingMessage() << "\n";
         return 1;
     }
-    const fs::path dir = o.out.empty() ? fs::path("out") / scene.name : fs::path(o.out);
+    const fs::path dir = o.out.empty() ? fs::path("out") / scene.folderName() : fs::path(o.out);
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir)) {

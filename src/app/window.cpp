@@ -81,7 +81,7 @@ struct Demo {
     enum class Drag { None, Orbit, Pan } drag = Drag::None;
     double lastX = 0.0, lastY = 0.0;
 
-    [[nodiscard]] fs::path outDir() const { return options.out.empty() ? fs::path("out") / scene.name : fs::path(options.out); }
+    [[nodiscard]] fs::path outDir() const { return options.out.empty() ? fs::path("out") / scene.folderName() : fs::path(options.out); }
 
     void say(const std::string& text) {
         message = text;

@@ -451,6 +451,25 @@ glm::ivec3 FluidBlock::counts(float spacing) const {
     return n;
 }
 
+std::string Scene::folderName() const {
+    std::string out;
+    bool gap = false;
+    for (const char ch : name) {
+        const unsigned char c = static_cast<unsigned char>(ch);
+        const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+        if (keep) {
+            if (gap && !out.empty()) out += '_';
+            out += static_cast<char>(c);
+            gap = false;
+        } else {
+            gap = true;
+        }
+        if (out.size() >= 64) break;
+    }
+    if (out.size() > 64) out.resize(64);
+    return out.empty() ? "scene" : out;
+}
+
 std::size_t Scene::particleCount() const {
     std::size_t total = 0;
     for (const FluidBlock& b : blocks) {

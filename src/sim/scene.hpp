@@ -56,6 +56,10 @@ struct Scene {
     std::vector<Effect> effects;
     OutsidePolicy outside = OutsidePolicy::Error;
 
+    /// The folder name built from `name` for out/<folder>: letters, digits, '-' and '_' kept, every
+    /// other run of characters one '_', at most 64 characters, "scene" if nothing is left. A scene's
+    /// name never chooses where files go ("../../x", "/etc", control characters: all stay in out/).
+    [[nodiscard]] std::string folderName() const;
     /// Lattice points of the blocks (before dropping any outside the domain).
     [[nodiscard]] std::size_t particleCount() const;
     /// What the user should know before the run ("" if nothing): why setup() dropped or moved particles,

@@ -35,14 +35,8 @@ void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::ve
 double latticeKernelSum(KernelKind kernel, float h, float spacing) {
     double sum = 0.0;
     withKernel(kernel, h, [&](const auto& k) {
-        const float support = k.support();
-        const int n = static_cast<int>(std::ceil(support / spacing)) + 1;
-        for (int z = -n; z <= n; ++z)
-            for (int y = -n; y <= n; ++y)
-                for (int x = -n; x <= n; ++x) {
-                    const double r = spacing * std::sqrt(static_cast<double>(x * x + y * y + z * z));
-                    if (r < support) sum += k.density(static_cast<float>(r * r));
-                }
+        sum = k.density(0.0f);  // the particle itself
+        forEachLatticeNeighbor(k.support(), spacing, [&](int, int, int, double r) { sum += k.density(static_cast<float>(r * r)); });
     });
     return sum;
 }

@@ -82,6 +82,37 @@ TEST(Cli, HeadlessWritesOneStatsRowPerFrameWithOnlyTheStagesThatRan) {
     fs::remove_all(out);
 }
 
+// A scene named "../../escape" writes into out/escape below the working folder, nowhere else.
+TEST(Cli, ASceneNameCannotWriteOutsideOut) {
+    const fs::path dir = tempDir("contained");
+    fs::create_directories(dir / "work" / "deeper");
+    {
+        std::ofstream f(dir / "work" / "deeper" / "evil.toml");
+        f << "name = \"../../escape\"\neffects = [\"gravity\"]\n[domain]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\n"
+             "[[fluid]]\nmin = [0, 0, 0]\nmax = [0.2, 0.2, 0.2]\n[particles]\nspacing = 0.05\n";
+    }
+    const fs::path work = dir / "work" / "deeper";
+    const Result r = sph::test::runCommand("cd '" + work.string() + "' && " + std::string(SPHDEMO_BIN) + " --headless evil.toml --frames 2");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(work / "out" / "escape" / "stats.csv"));
+    EXPECT_FALSE(fs::exists(dir / "escape"));
+    EXPECT_FALSE(fs::exists(dir / "work" / "escape"));
+    fs::remove_all(dir);
+}
+
+// --out naming an existing file is bad input: exit 2, one line, nothing written.
+TEST(Cli, OutIsAnExistingFileIsBadInput) {
+    const fs::path dir = tempDir("outfile");
+    fs::create_directories(dir);
+    { std::ofstream(dir / "taken") << "x"; }
+    const Result r = run("--headless free_fall --frames 2 --out " + (dir / "taken").string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("--out: '" + (dir / "taken").string() + "' exists and is not a folder"));
+    EXPECT_EQ(slurp(dir / "taken"), "x");
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
+    fs::remove_all(dir);
+}
+
 // The pressure solvers' columns come after all the older ones (scripts index those by position).
 TEST(Cli, StatsCsvAppendsCompressionAndTheSolversIterations) {
     const fs::path out = tempDir("dfsph");

@@ -134,6 +134,29 @@ TEST(Scenes, PressureSolverMethodAndItsKnobs) {
     EXPECT_THAT(errorOf(kMinimal, {"dfsph.omega=1"}), HasSubstr("unknown key 'omega'; allowed in [dfsph]: tolerance_pct, divergence_tolerance_pct, max_iterations, warm_start, cfl, max_dt"));
 }
 
+// A scene's name never chooses where files go: the output folder is built from a safe form of it.
+TEST(Scenes, TheOutputFolderNameIsASafeFormOfTheSceneName) {
+    const auto folder = [](const std::string& name) {
+        Scene s;
+        s.name = name;
+        return s.folderName();
+    };
+    EXPECT_EQ(folder("dam_break"), "dam_break");
+    EXPECT_EQ(folder("../../elsewhere"), "elsewhere");
+    EXPECT_EQ(folder("/etc/passwd"), "etc_passwd");
+    EXPECT_EQ(folder("C:\\Windows"), "C_Windows");
+    EXPECT_EQ(folder(""), "scene");
+    EXPECT_EQ(folder(".."), "scene");
+    EXPECT_EQ(folder("a\nb\tc\x01" "d"), "a_b_c_d");
+    EXPECT_EQ(folder("Wave tank (2 m)"), "Wave_tank_2_m");
+    EXPECT_EQ(folder(std::string(500, 'x')).size(), 64u);
+    for (const std::string& n : std::vector<std::string>{"../../x", "/abs", "..", "a/../../b", std::string(300, '/')}) {
+        const std::string f = folder(n);
+        EXPECT_EQ(f.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_"), std::string::npos) << n;
+        EXPECT_FALSE(f.empty());
+    }
+}
+
 TEST(Scenes, BlockOutsideTheDomainIsRejected) {
     const std::string e = errorOf(kMinimal, {"fluid.0.max=[1.5, 0.5, 0.5]"});
     EXPECT_THAT(e, HasSubstr("fluid.0: block"));

@@ -11,6 +11,7 @@
 // spacings, ~800) the lists outgrow the caches (200 MB at 64,000 particles, 4x that once the soft
 // fluid has compressed) and the contiguous rows win. chooseNeighborForm() applies the measured rule.
 
+#include <cmath>
 #include <cstdint>
 #include <type_traits>
 
@@ -20,6 +21,19 @@
 namespace sph {
 
 enum class NeighborForm { Lists, Ranges };
+
+/// Calls f(i, j, k, r) for every point (i, j, k) spacing of the infinite cubic lattice with
+/// 0 < r < support (r in metres, double): a particle's neighbours at rest, itself left out.
+template <class F>
+void forEachLatticeNeighbor(float support, float spacing, F&& f) {
+    const int n = static_cast<int>(std::ceil(support / spacing)) + 1;
+    for (int z = -n; z <= n; ++z)
+        for (int y = -n; y <= n; ++y)
+            for (int x = -n; x <= n; ++x) {
+                const double r = spacing * std::sqrt(static_cast<double>(x * x + y * y + z * z));
+                if (r > 0.0 && r < support) f(x, y, z, r);
+            }
+}
 
 /// Lattice neighbours (self excluded) of a particle at rest: lattice points within `support` of one.
 [[nodiscard]] int latticeNeighborCount(float support, float spacing);

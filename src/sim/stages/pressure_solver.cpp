@@ -21,18 +21,10 @@ float displacementStep(float lambda, float spacing, float vmax, float amax) {
 double latticeGradientSquareSum(KernelKind kernel, float h, float spacing) {
     double sum = 0.0;
     withKernel(kernel, h, [&](const auto& k) {
-        const float support = k.support();
-        const int n = static_cast<int>(std::ceil(support / spacing)) + 1;
-        for (int z = -n; z <= n; ++z)
-            for (int y = -n; y <= n; ++y)
-                for (int x = -n; x <= n; ++x) {
-                    if (x == 0 && y == 0 && z == 0) continue;
-                    const double r = spacing * std::sqrt(static_cast<double>(x * x + y * y + z * z));
-                    if (r < support) {
-                        const double g = k.gradient(std::max(static_cast<float>(r), k.gradientPeak()));  // as the solvers use it
-                        sum += g * g;
-                    }
-                }
+        forEachLatticeNeighbor(k.support(), spacing, [&](int, int, int, double r) {
+            const double g = k.gradient(std::max(static_cast<float>(r), k.gradientPeak()));  // as the solvers use it
+            sum += g * g;
+        });
     });
     return sum;
 }
@@ -44,17 +36,11 @@ double jacobiSpectralRadius(KernelKind kernel, float h, float spacing) {
     std::vector<Term> terms;
     double norm = 0.0;
     withKernel(kernel, h, [&](const auto& k) {
-        const float support = k.support();
-        const int n = static_cast<int>(std::ceil(support / spacing)) + 1;
-        for (int z = -n; z <= n; ++z)
-            for (int y = -n; y <= n; ++y)
-                for (int x = -n; x <= n; ++x) {
-                    const double r = std::sqrt(static_cast<double>(x * x + y * y + z * z));
-                    if (r == 0.0 || r * spacing >= support) continue;
-                    const double f = k.gradient(std::max(static_cast<float>(r * spacing), k.gradientPeak())) / (r * spacing);
-                    terms.push_back({double(x), double(y), double(z), f * x * spacing, f * y * spacing, f * z * spacing});
-                    norm += f * f * r * r * spacing * spacing;
-                }
+        forEachLatticeNeighbor(k.support(), spacing, [&](int x, int y, int z, double r) {
+            const double f = k.gradient(std::max(static_cast<float>(r), k.gradientPeak())) / r;
+            terms.push_back({double(x), double(y), double(z), f * x * spacing, f * y * spacing, f * z * spacing});
+            norm += f * f * r * r;
+        });
     });
     if (norm <= 0.0) return 1.0;
     // The lattice is symmetric under axis permutations and sign flips: wave vectors with
