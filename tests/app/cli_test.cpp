@@ -100,6 +100,15 @@ TEST(Cli, ASceneNameCannotWriteOutsideOut) {
     fs::remove_all(dir);
 }
 
+// A headless run ends with its real-time factor: simulated seconds per wall second, start-up excluded.
+TEST(Cli, HeadlessEndsWithTheRealTimeFactor) {
+    const fs::path out = tempDir("realtime");
+    const Result r = run("--headless free_fall --frames 30 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_THAT(r.output, ::testing::ContainsRegex("; 0\\.50 s simulated in [0-9.]+ s: [0-9.e+-]+x real time\n$"));
+    fs::remove_all(out);
+}
+
 // --out naming an existing file is bad input: exit 2, one line, nothing written.
 TEST(Cli, OutIsAnExistingFileIsBadInput) {
     const fs::path dir = tempDir("outfile");
