@@ -128,19 +128,7 @@ public:
 private:
     enum class Solve { Divergence, Density };
 
-    /// The Jacobi relaxation for this kernel, h and spacing (jacobiRelaxation), cached.
-    float relaxation(const Context& c) {
-        const SolverParams& p = c.params;
-        if (!(p.kernel == relaxKernel_ && p.h == relaxH_ && p.spacing == relaxSpacing_)) {
-            relaxKernel_ = p.kernel;
-            relaxH_ = p.h;
-            relaxSpacing_ = p.spacing;
-            omega_ = jacobiRelaxation(p.kernel, p.h, p.spacing);
-        }
-        return omega_;
-    }
-    KernelKind relaxKernel_ = KernelKind::CubicSpline;
-    float relaxH_ = -1.0f, relaxSpacing_ = -1.0f, omega_ = 1.0f;
+    RestLattice rest_;  // the relaxation and the lattice constants, per kernel, h and spacing
 
     template <class K>
     void factors(Context& c, const K& k) {
@@ -168,10 +156,11 @@ private:
         const Neighborhood* walls = c.walls;
         const float m = c.particleMass;
         // Below this the denominator is no more than rounding of an isolated particle's: no correction.
-        const float tiny = 1e-6f * static_cast<float>(m * m * latticeGradientSquareSum(c.params.kernel, c.params.h, c.params.spacing));
+        const RestLattice& rest = rest_.of(c.params, c.support);
+        const float tiny = 1e-6f * static_cast<float>(m * m * rest.gradientSquareSum);
         // "Enough neighbours" for the divergence solve: half the lattice's (the free surface's spray
         // and thin sheets are left to the density solve, as in the papers).
-        const int lattice = latticeNeighborCount(c.support, c.params.spacing);
+        const int lattice = rest.neighbors;
         const int enough = lattice / 2;
         const std::uint16_t* nb = c.state.neighbors.data();
 #pragma omp parallel for schedule(dynamic, 256)
@@ -225,7 +214,7 @@ private:
         const float* vz = vz_.data();
         const float* rho = c.state.density.data();
         const float m = c.particleMass, rho0 = c.params.rho0;
-        const float omega = relaxation(c);
+        const float omega = rest_.of(c.params, c.support).relaxation;
         const float capPressure = eosPressure(c.params, eosCapRatio(c.params, c.domain.max.z - c.domain.min.z));
         const Neighborhood& fluid = c.fluid;
         float* coef = coef_.data();

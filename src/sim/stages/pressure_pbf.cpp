@@ -119,18 +119,13 @@ private:
         const Neighborhood* walls = c.walls;
         const bool self = fluid.holdsSelf();
         const float w0 = k.density(0.0f);
-        const float S0 = static_cast<float>(mr * mr * latticeGradientSquareSum(c.params.kernel, c.params.h, c.params.spacing));
+        const RestLattice& rest = rest_.of(c.params, c.support);
+        const float S0 = static_cast<float>(mr * mr * rest.gradientSquareSum);
         const float eps = p.epsilon * S0;
         // Jacobi relaxation: without it the stiffest pressure mode overshoots (pressure_solver.hpp)
-        if (!(c.params.kernel == relaxKernel_ && c.params.h == relaxH_ && c.params.spacing == relaxSpacing_)) {
-            relaxKernel_ = c.params.kernel;
-            relaxH_ = c.params.h;
-            relaxSpacing_ = c.params.spacing;
-            omega_ = jacobiRelaxation(c.params.kernel, c.params.h, c.params.spacing);
-        }
-        const float omega = omega_;
+        const float omega = rest.relaxation;
         // relaxed more where a particle has more neighbours than the lattice (see pressure_dfsph.cpp)
-        const int lattice = latticeNeighborCount(c.support, c.params.spacing);
+        const int lattice = rest.neighbors;
         const std::uint16_t* nb = c.state.neighbors.data();
         const float dq = p.scorrDq * c.support;
         const float invWq = 1.0f / std::max(k.density(dq * dq), 1e-30f);
@@ -276,8 +271,7 @@ private:
         }
     }
 
-    KernelKind relaxKernel_ = KernelKind::CubicSpline;
-    float relaxH_ = -1.0f, relaxSpacing_ = -1.0f, omega_ = 1.0f;
+    RestLattice rest_;  // the relaxation and the lattice constants, per kernel, h and spacing
     std::vector<float> x_, y_, z_, x0_, y0_, z0_, lambda_, scale_, rho_, nx_, ny_, nz_, dx_, dy_, dz_, vx_, vy_, vz_, vol_;
 };
 

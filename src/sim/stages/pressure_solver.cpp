@@ -67,6 +67,18 @@ float jacobiRelaxation(KernelKind kernel, float h, float spacing) {
     return static_cast<float>(std::min(1.0, kJacobiTarget / std::max(jacobiSpectralRadius(kernel, h, spacing), 1e-9)));
 }
 
+const RestLattice& RestLattice::of(const SolverParams& p, float support) {
+    if (!(p.kernel == kernel_ && p.h == h_ && p.spacing == spacing_)) {
+        kernel_ = p.kernel;
+        h_ = p.h;
+        spacing_ = p.spacing;
+        relaxation = jacobiRelaxation(p.kernel, p.h, p.spacing);
+        gradientSquareSum = latticeGradientSquareSum(p.kernel, p.h, p.spacing);
+        neighbors = latticeNeighborCount(support, p.spacing);
+    }
+    return *this;
+}
+
 double orderedSum(const std::vector<float>& a, std::size_t n) {
     constexpr std::size_t kBlock = 4096;
     const std::size_t blocks = (n + kBlock - 1) / kBlock;

@@ -98,4 +98,18 @@ inline constexpr double kJacobiTarget = 1.5;
 /// min(1, kJacobiTarget / jacobiSpectralRadius).
 [[nodiscard]] float jacobiRelaxation(KernelKind kernel, float h, float spacing);
 
+/// What the iterative solvers need of the rest lattice, computed once per kernel, h and spacing.
+class RestLattice {
+public:
+    /// The constants for these parameters (recomputed only when kernel, h or spacing change).
+    const RestLattice& of(const SolverParams& p, float support);
+    float relaxation = 1.0f;       ///< jacobiRelaxation
+    double gradientSquareSum = 0;  ///< latticeGradientSquareSum, 1/m^8
+    int neighbors = 0;             ///< latticeNeighborCount
+
+private:
+    KernelKind kernel_ = KernelKind::CubicSpline;
+    float h_ = -1.0f, spacing_ = -1.0f;
+};
+
 }  // namespace sph::stages
