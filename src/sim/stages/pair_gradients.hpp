@@ -50,6 +50,62 @@ GradientSums gradientSpan(const K k, const std::uint32_t* __restrict idx, std::u
     return {gx, gy, gz, g2, w};
 }
 
+/// gradientSpan over an exact list that also writes each pair's grad W_ij (unit mass) to gx[n], gy[n],
+/// gz[n] for the list's entries n (the caller offsets the arrays so that entry b lands at its slot).
+template <class K>
+GradientSums gradientStoreSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+                               const float* __restrict px, const float* __restrict py, const float* __restrict pz, float xi,
+                               float yi, float zi, float eps2, float* __restrict ox, float* __restrict oy, float* __restrict oz) {
+    const float rp = k.gradientPeak();
+    float gx = 0.0f, gy = 0.0f, gz = 0.0f, g2 = 0.0f;
+#pragma omp simd reduction(+ : gx, gy, gz, g2)
+    for (std::size_t n = b; n < e; ++n) {
+        const std::uint32_t j = idx[n];
+        const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const float r = std::sqrt(r2);
+        const float f = r2 > eps2 ? k.gradient(std::max(r, rp)) / r : 0.0f;
+        const float ux = f * dx, uy = f * dy, uz = f * dz;
+        ox[n] = ux;
+        oy[n] = uy;
+        oz[n] = uz;
+        gx += ux;
+        gy += uy;
+        gz += uz;
+        g2 += f * f * r2;
+    }
+    return {gx, gy, gz, g2, 0.0f};
+}
+
+/// divergenceSpan from stored gradients (gradientStoreSpan): sum_j (v_i - v_j) . g_n.
+inline float divergenceCachedSpan(const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+                                  const float* __restrict vx, const float* __restrict vy, const float* __restrict vz,
+                                  const float* __restrict gx, const float* __restrict gy, const float* __restrict gz, float ui,
+                                  float vi, float wi) {
+    float d = 0.0f;
+#pragma omp simd reduction(+ : d)
+    for (std::size_t n = b; n < e; ++n) {
+        const std::uint32_t j = idx[n];
+        d += gx[n] * (ui - vx[j]) + gy[n] * (vi - vy[j]) + gz[n] * (wi - vz[j]);
+    }
+    return d;
+}
+
+/// symmetricGradientSpan from stored gradients: sum_j (c_i + c_j) g_n.
+inline Vec3Sum symmetricCachedSpan(const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+                                   const float* __restrict coef, const float* __restrict gx, const float* __restrict gy,
+                                   const float* __restrict gz, float ci) {
+    float sx = 0.0f, sy = 0.0f, sz = 0.0f;
+#pragma omp simd reduction(+ : sx, sy, sz)
+    for (std::size_t n = b; n < e; ++n) {
+        const float c = ci + coef[idx[n]];
+        sx += c * gx[n];
+        sy += c * gy[n];
+        sz += c * gz[n];
+    }
+    return {sx, sy, sz};
+}
+
 /// sum_b Psi_b grad W_ib and sum_b Psi_b W_ib over one span of wall samples (g2 unused: walls do not move).
 template <class Exact, class K>
 GradientSums wallGradientSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,

@@ -129,6 +129,12 @@ private:
     enum class Solve { Divergence, Density };
 
     RestLattice rest_;  // the relaxation and the lattice constants, per kernel, h and spacing
+    /// Each pair's grad W_ij of the step (lists form), read by every iteration: offset_[i] is where
+    /// particle i's list starts in cgx_, cgy_, cgz_.
+    static constexpr std::size_t kCacheBytes = std::size_t{256} << 20;
+    bool cached_ = false;
+    std::vector<std::size_t> offset_;
+    std::vector<float> cgx_, cgy_, cgz_;
 
     template <class K>
     void factors(Context& c, const K& k) {
@@ -163,12 +169,39 @@ private:
         const int lattice = rest.neighbors;
         const int enough = lattice / 2;
         const std::uint16_t* nb = c.state.neighbors.data();
+        // The positions do not move during the two solves: with exact lists each pair's gradient is
+        // computed here once and read by every iteration (12 bytes a pair; not beyond kCacheBytes).
+        cached_ = false;
+        if (fluid.form() == NeighborForm::Lists) {
+            const NeighborLists& l = fluid.lists();
+            offset_.resize(n + 1);
+            offset_[0] = 0;
+            for (std::size_t i = 0; i < n; ++i) offset_[i + 1] = offset_[i] + (l.end(i) - l.begin(i));
+            const std::size_t pairs = offset_[n];
+            cached_ = pairs * 3 * sizeof(float) <= kCacheBytes;
+            if (cached_) {
+                cgx_.resize(pairs);
+                cgy_.resize(pairs);
+                cgz_.resize(pairs);
+            }
+        }
+        const bool cached = cached_;
 #pragma omp parallel for schedule(dynamic, 256)
         for (std::size_t i = 0; i < n; ++i) {
             const float xi = px[i], yi = py[i], zi = pz[i];
             GradientSums g{0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
             fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-                const GradientSums d = gradientSpan<decltype(exact)>(k, idx, b, e, px, py, pz, xi, yi, zi, s2, eps2);
+                GradientSums d;
+                if constexpr (decltype(exact)::value) {
+                    if (cached) {
+                        const std::size_t o = offset_[i] - b;  // entry n of the list lands at offset_[i] + n - b
+                        d = gradientStoreSpan(k, idx, b, e, px, py, pz, xi, yi, zi, eps2, cgx_.data() + o, cgy_.data() + o, cgz_.data() + o);
+                    } else {
+                        d = gradientSpan<decltype(exact)>(k, idx, b, e, px, py, pz, xi, yi, zi, s2, eps2);
+                    }
+                } else {
+                    d = gradientSpan<decltype(exact)>(k, idx, b, e, px, py, pz, xi, yi, zi, s2, eps2);
+                }
                 g.gx += d.gx;
                 g.gy += d.gy;
                 g.gz += d.gz;
@@ -216,6 +249,7 @@ private:
         const float m = c.particleMass, rho0 = c.params.rho0;
         const float omega = rest_.of(c.params, c.support).relaxation;
         const float capPressure = eosPressure(c.params, eosCapRatio(c.params, c.domain.max.z - c.domain.min.z));
+        const bool cached = cached_;
         const Neighborhood& fluid = c.fluid;
         float* coef = coef_.data();
         float* err = err_.data();
@@ -224,6 +258,13 @@ private:
             const float xi = px[i], yi = py[i], zi = pz[i], ui = vx[i], vi = vy[i], wi = vz[i];
             float d = 0.0f;
             fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                if constexpr (decltype(exact)::value) {
+                    if (cached) {
+                        const std::size_t o = offset_[i] - b;
+                        d += divergenceCachedSpan(idx, b, e, vx, vy, vz, cgx_.data() + o, cgy_.data() + o, cgz_.data() + o, ui, vi, wi);
+                        return;
+                    }
+                }
                 d += divergenceSpan<decltype(exact)>(k, idx, b, e, px, py, pz, vx, vy, vz, xi, yi, zi, ui, vi, wi, s2, eps2);
             });
             d = m * d + ui * gbx_[i] + vi * gby_[i] + wi * gbz_[i];
@@ -263,6 +304,7 @@ private:
         const float m = c.particleMass;
         const Neighborhood& fluid = c.fluid;
         const bool bounded = c.boundary != nullptr;
+        const bool cached = cached_;
         const float margin = 0.5f * c.params.spacing;
         const std::uint32_t* ids = c.state.id.data();
         const float invDt = 1.0f / dt;
@@ -275,7 +317,17 @@ private:
             const float xi = px[i], yi = py[i], zi = pz[i];
             Vec3Sum g{0.0f, 0.0f, 0.0f};
             fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-                const Vec3Sum d = symmetricGradientSpan<decltype(exact)>(k, idx, b, e, px, py, pz, cf, xi, yi, zi, ci, s2, eps2);
+                Vec3Sum d;
+                if constexpr (decltype(exact)::value) {
+                    if (cached) {
+                        const std::size_t o = offset_[i] - b;
+                        d = symmetricCachedSpan(idx, b, e, cf, cgx_.data() + o, cgy_.data() + o, cgz_.data() + o, ci);
+                    } else {
+                        d = symmetricGradientSpan<decltype(exact)>(k, idx, b, e, px, py, pz, cf, xi, yi, zi, ci, s2, eps2);
+                    }
+                } else {
+                    d = symmetricGradientSpan<decltype(exact)>(k, idx, b, e, px, py, pz, cf, xi, yi, zi, ci, s2, eps2);
+                }
                 g.x += d.x;
                 g.y += d.y;
                 g.z += d.z;
