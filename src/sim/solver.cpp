@@ -159,6 +159,10 @@ void Solver::refreshDensity() {
         ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Neighbors)]);
         sortByCell();
     }
+    weigh();
+}
+
+void Solver::weigh() {
     {
         ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Density)]);
         stages::Context c = context();
@@ -183,15 +187,7 @@ void Solver::projectNewState(float dt) {
     // The projected positions keep the sort and the neighbours of the drift (PBF finds its neighbours
     // once a step, at x*); their densities are weighed again for the guard, the stats and the next step.
     grid_.resync(state_.position);
-    {
-        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Density)]);
-        stages::Context c = context();
-        const stages::DensityRange r = stages::computeDensity(c);
-        maxDensity_ = r.max;
-        minDensity_ = r.min;
-        pressure_->afterDensity(c);
-    }
-    derivedFresh_ = true;
+    weigh();
 }
 
 void Solver::noteSolve() {

@@ -184,6 +184,8 @@ private:
     /// the current positions, unless already done for them (derivedFresh_): a step's new state is
     /// sorted and weighed once, checked by the guard and reused by the next step's forces.
     void refreshDensity();
+    /// Density and the pressure solver's state of the sorted positions and their neighbours.
+    void weigh();
     /// "" if the densities of the new state are within densityBound(before), else why not.
     [[nodiscard]] std::string checkDensity(float before) const;
     void saveState();

@@ -47,6 +47,24 @@ struct Context {
     [[nodiscard]] bool runs(Stage s) const { return running[static_cast<std::size_t>(s)]; }
     [[nodiscard]] bool has(Effect e) const;
     [[nodiscard]] std::size_t size() const { return state.size(); }
+
+    // What every pair loop starts from.
+    struct Coordinates {
+        const float *x, *y, *z;
+    };
+    struct WallArrays {
+        const float *x = nullptr, *y = nullptr, *z = nullptr, *psi = nullptr;
+    };
+    /// The fluid's sorted coordinates (grid.sortedX() ...).
+    [[nodiscard]] Coordinates fluidXYZ() const { return {grid.sortedX().data(), grid.sortedY().data(), grid.sortedZ().data()}; }
+    /// The wall samples' sorted coordinates and Psi_b, all null without wall particles.
+    [[nodiscard]] WallArrays wallArrays() const {
+        if (!boundary) return {};
+        return {boundary->grid.sortedX().data(), boundary->grid.sortedY().data(), boundary->grid.sortedZ().data(), boundary->psi.data()};
+    }
+    [[nodiscard]] float support2() const { return support * support; }
+    /// Squared distance below which two particles count as coincident (kCoincident h)^2.
+    [[nodiscard]] float coincident2() const;
 };
 
 /// Calls f with the kernel set of `kind`: the hot loops are compiled once per kernel family.
@@ -82,6 +100,7 @@ inline constexpr std::size_t kParallelBelow = 32768;
 /// then meaningless, and the pressure pass uses a fixed axis with a sign set by the particles' ids, so
 /// F_ij = -F_ji still holds and the pair is pushed apart with a finite force.
 inline constexpr float kCoincident = 1e-5f;
+inline float Context::coincident2() const { return (kCoincident * params.h) * (kCoincident * params.h); }
 
 // ---- the stages (one file each) ----
 

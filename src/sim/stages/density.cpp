@@ -55,16 +55,10 @@ DensitySum densitySpan(const K k, const std::uint32_t* __restrict idx, std::uint
 template <class K>
 DensityRange densityPass(Context& c, const K& k) {
     const std::size_t n = c.size();
-    const float s2 = c.support * c.support;
-    const float* px = c.grid.sortedX().data();
-    const float* py = c.grid.sortedY().data();
-    const float* pz = c.grid.sortedZ().data();
+    const float s2 = c.support2();
+    const auto [px, py, pz] = c.fluidXYZ();
     const float m = c.particleMass;
-    const BoundaryParticles* wall = c.boundary;
-    const float* wx = wall ? wall->grid.sortedX().data() : nullptr;
-    const float* wy = wall ? wall->grid.sortedY().data() : nullptr;
-    const float* wz = wall ? wall->grid.sortedZ().data() : nullptr;
-    const float* psi = wall ? wall->psi.data() : nullptr;
+    const auto [wx, wy, wz, psi] = c.wallArrays();
     const Neighborhood& fluid = c.fluid;
     const Neighborhood* walls = c.walls;
     const bool self = fluid.holdsSelf();

@@ -148,16 +148,10 @@ private:
         err_.resize(n);
         density_.resize(n, 0.0f);
         divergence_.resize(n, 0.0f);
-        const float s2 = c.support * c.support;
-        const float eps2 = (kCoincident * c.params.h) * (kCoincident * c.params.h);
-        const float* px = c.grid.sortedX().data();
-        const float* py = c.grid.sortedY().data();
-        const float* pz = c.grid.sortedZ().data();
-        const BoundaryParticles* wall = c.boundary;
-        const float* wx = wall ? wall->grid.sortedX().data() : nullptr;
-        const float* wy = wall ? wall->grid.sortedY().data() : nullptr;
-        const float* wz = wall ? wall->grid.sortedZ().data() : nullptr;
-        const float* psi = wall ? wall->psi.data() : nullptr;
+        const float s2 = c.support2();
+        const float eps2 = c.coincident2();
+        const auto [px, py, pz] = c.fluidXYZ();
+        const auto [wx, wy, wz, psi] = c.wallArrays();
         const Neighborhood& fluid = c.fluid;
         const Neighborhood* walls = c.walls;
         const float m = c.particleMass;
@@ -237,11 +231,9 @@ private:
     double rates(Context& c, const K& k, float dt, Solve solve) {
         const float* total = solve == Solve::Divergence ? divergence_.data() : density_.data();
         const std::size_t n = c.size();
-        const float s2 = c.support * c.support;
-        const float eps2 = (kCoincident * c.params.h) * (kCoincident * c.params.h);
-        const float* px = c.grid.sortedX().data();
-        const float* py = c.grid.sortedY().data();
-        const float* pz = c.grid.sortedZ().data();
+        const float s2 = c.support2();
+        const float eps2 = c.coincident2();
+        const auto [px, py, pz] = c.fluidXYZ();
         const float* vx = vx_.data();
         const float* vy = vy_.data();
         const float* vz = vz_.data();
@@ -295,11 +287,9 @@ private:
     template <class K>
     void update(Context& c, const K& k, const std::vector<float>& coefficients, float s, float dt) {
         const std::size_t n = c.size();
-        const float s2 = c.support * c.support;
-        const float eps2 = (kCoincident * c.params.h) * (kCoincident * c.params.h);
-        const float* px = c.grid.sortedX().data();
-        const float* py = c.grid.sortedY().data();
-        const float* pz = c.grid.sortedZ().data();
+        const float s2 = c.support2();
+        const float eps2 = c.coincident2();
+        const auto [px, py, pz] = c.fluidXYZ();
         const float* cf = coefficients.data();
         const float m = c.particleMass;
         const Neighborhood& fluid = c.fluid;

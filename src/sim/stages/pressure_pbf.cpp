@@ -107,14 +107,10 @@ private:
     void solve(Context& c, const K& k, float dt) {
         const PbfParams& p = c.params.pbf;
         const std::size_t n = c.size();
-        const float s2 = c.support * c.support;
-        const float eps2 = (kCoincident * c.params.h) * (kCoincident * c.params.h);
+        const float s2 = c.support2();
+        const float eps2 = c.coincident2();
         const float m = c.particleMass, rho0 = c.params.rho0, mr = m / rho0;
-        const BoundaryParticles* wall = c.boundary;
-        const float* wx = wall ? wall->grid.sortedX().data() : nullptr;
-        const float* wy = wall ? wall->grid.sortedY().data() : nullptr;
-        const float* wz = wall ? wall->grid.sortedZ().data() : nullptr;
-        const float* psi = wall ? wall->psi.data() : nullptr;
+        const auto [wx, wy, wz, psi] = c.wallArrays();
         const Neighborhood& fluid = c.fluid;
         const Neighborhood* walls = c.walls;
         const bool self = fluid.holdsSelf();

@@ -90,11 +90,9 @@ void pressurePass(Context& c, const K& k) {
     if (c.boundary) computeWallPressure(c);
     if constexpr (Visc) gatherVelocities(c);
     const std::size_t n = c.size();
-    const float s2 = c.support * c.support;
-    const float eps2 = (kCoincident * c.params.h) * (kCoincident * c.params.h);
-    const float* px = c.grid.sortedX().data();
-    const float* py = c.grid.sortedY().data();
-    const float* pz = c.grid.sortedZ().data();
+    const float s2 = c.support2();
+    const float eps2 = c.coincident2();
+    const auto [px, py, pz] = c.fluidXYZ();
     const float m = c.particleMass;
     const float* q = c.work.q.data();
     const float* vx = Visc ? c.work.vx.data() : nullptr;
@@ -105,10 +103,7 @@ void pressurePass(Context& c, const K& k) {
     const std::uint32_t* id = c.state.id.data();
     glm::vec3* acc = c.state.acceleration.data();
     const BoundaryParticles* wall = c.boundary;
-    const float* wx = wall ? wall->grid.sortedX().data() : nullptr;
-    const float* wy = wall ? wall->grid.sortedY().data() : nullptr;
-    const float* wz = wall ? wall->grid.sortedZ().data() : nullptr;
-    const float* psi = wall ? wall->psi.data() : nullptr;
+    const auto [wx, wy, wz, psi] = c.wallArrays();
     const float* wallQ = wall ? c.work.wallQ.data() : nullptr;
     const Neighborhood& fluid = c.fluid;
     const Neighborhood* walls = c.walls;

@@ -34,10 +34,8 @@ template <class K>
 void viscosityPass(Context& c, const K& k) {
     gatherVelocities(c);
     const std::size_t n = c.size();
-    const float s2 = c.support * c.support;
-    const float* px = c.grid.sortedX().data();
-    const float* py = c.grid.sortedY().data();
-    const float* pz = c.grid.sortedZ().data();
+    const float s2 = c.support2();
+    const auto [px, py, pz] = c.fluidXYZ();
     const float* vx = c.work.vx.data();
     const float* vy = c.work.vy.data();
     const float* vz = c.work.vz.data();

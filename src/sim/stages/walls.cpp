@@ -53,10 +53,8 @@ void wallPressurePass(Context& c, const K& k) {
     // column above it needs, which keeps a tank at rest from sloshing against its own walls.
     const BoundaryParticles& wall = *c.boundary;
     const std::size_t nb = wall.position.size();
-    const float s2 = c.support * c.support;
-    const float* px = c.grid.sortedX().data();
-    const float* py = c.grid.sortedY().data();
-    const float* pz = c.grid.sortedZ().data();
+    const float s2 = c.support2();
+    const auto [px, py, pz] = c.fluidXYZ();
     const float* wx = wall.grid.sortedX().data();
     const float* wy = wall.grid.sortedY().data();
     const float* wz = wall.grid.sortedZ().data();
