@@ -18,6 +18,11 @@ add_library(sphsim STATIC
   stages/gravity.cpp
   stages/walls.cpp
   stages/integrate.cpp
+  stages/external.cpp
+  stages/solid_coupling.cpp
+  solids.cpp
+  sources.cpp
+  interaction.cpp
   scene.cpp
   frame_stats.cpp
   particle_ply.cpp

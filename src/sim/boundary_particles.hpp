@@ -19,6 +19,10 @@ namespace sph {
 struct BoundaryParticles {
     std::vector<glm::vec3> position;  ///< sorted by cell of `grid`
     std::vector<float> psi;           ///< rho0 * V_b, kg
+    /// Each sample's velocity, m/s (empty when nothing moves), and the solid it belongs to (-1: the
+    /// domain's walls; empty without solids); both sorted like `position`.
+    std::vector<float> vx, vy, vz;
+    std::vector<std::int32_t> owner;
     SpatialHash grid;
     Box bounds;                       ///< the box the wall particles occupy (domain grown by the layers)
 };

@@ -37,6 +37,9 @@ std::string_view stageName(Stage s) {
         case Stage::Gravity: return "gravity";
         case Stage::Integrate: return "integrate";
         case Stage::Boundary: return "boundary";
+        case Stage::External: return "external";
+        case Stage::Solids: return "solids";
+        case Stage::Sources: return "sources";
     }
     return "?";
 }

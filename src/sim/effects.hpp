@@ -17,10 +17,14 @@ inline constexpr std::array<Effect, 3> kAllEffects{Effect::Gravity, Effect::Pres
 
 /// Solver stages in the order a step runs them. `Neighbors` and `Density` exist only to serve the
 /// effects that need them; `Integrate` and `Boundary` always run.
-enum class Stage { Neighbors, Density, Pressure, Viscosity, Gravity, Integrate, Boundary };
-inline constexpr std::size_t kStageCount = 7;
+/// The scene elements' stages (appended: the effects' stages keep their numbers) run only while they
+/// have work: `external` with a [motion], a shake or the mouse force, `solids` with [[obstacle]] or
+/// [[body]], `sources` with [[emitter]] or [[drain]].
+enum class Stage { Neighbors, Density, Pressure, Viscosity, Gravity, Integrate, Boundary, External, Solids, Sources };
+inline constexpr std::size_t kStageCount = 10;
 inline constexpr std::array<Stage, kStageCount> kAllStages{Stage::Neighbors, Stage::Density,   Stage::Pressure, Stage::Viscosity,
-                                                        Stage::Gravity,   Stage::Integrate, Stage::Boundary};
+                                                        Stage::Gravity,   Stage::Integrate, Stage::Boundary, Stage::External,
+                                                        Stage::Solids,    Stage::Sources};
 
 [[nodiscard]] std::string_view effectName(Effect e);
 [[nodiscard]] std::optional<Effect> effectFromName(std::string_view name);

@@ -13,6 +13,9 @@
 #include <sstream>
 
 #include <glm/common.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/trigonometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <toml++/toml.h>
 
 namespace sph {
@@ -22,7 +25,14 @@ namespace {
 // The keys each table may hold. An unknown key is an error that lists these.
 const std::map<std::string, std::vector<std::string>, std::less<>>& allowedKeys() {
     static const std::map<std::string, std::vector<std::string>, std::less<>> keys = {
-        {"", {"name", "description", "effects", "domain", "particles", "fluid", "solver", "dfsph", "pbf", "boundary", "camera"}},
+        {"", {"name", "description", "effects", "domain", "particles", "fluid", "solver", "dfsph", "pbf", "boundary", "camera",
+              "obstacle", "body", "emitter", "drain", "motion"}},
+        {"obstacle", {"name", "shape", "center", "size", "radius", "file", "scale", "rotation_deg", "path", "loop", "draggable"}},
+        {"body", {"name", "shape", "center", "size", "radius", "file", "scale", "rotation_deg", "density", "velocity",
+                  "angular_velocity", "restitution", "friction"}},
+        {"emitter", {"position", "direction", "speed", "radius", "rate", "start", "stop"}},
+        {"drain", {"min", "max"}},
+        {"motion", {"amplitude", "frequency", "axis"}},
         {"domain", {"min", "max"}},
         {"particles", {"spacing", "max_count", "outside"}},
         {"fluid", {"min", "max", "velocity", "lattice_scale"}},
@@ -244,19 +254,20 @@ void applyOverride(toml::table& root, const std::string& arg) {
             cur->insert_or_assign(part, std::move(*snippet.get("v")));
             return;
         }
-        if (part == "fluid") {
-            toml::array* blocks = cur->get_as<toml::array>("fluid");
+        if (part == "fluid" || part == "obstacle" || part == "body" || part == "emitter" || part == "drain") {
+            // a list of tables: fluid.0.min, obstacle.1.center, ...
+            toml::array* blocks = cur->get_as<toml::array>(part);
             const std::size_t count = blocks ? blocks->size() : 0;
             if (i + 2 >= parts.size())
-                throw SceneError(label + ": " + key + ": name a block and a key, e.g. fluid.0.min=[0, 0, 0]");
+                throw SceneError(label + ": " + key + ": name an entry and a key, e.g. " + part + ".0." + allowedKeys().at(part).front() + "=...");
             char* end = nullptr;
             const long idx = std::strtol(parts[i + 1].c_str(), &end, 10);
-            if (*end != '\0' || idx < 0 || static_cast<std::size_t>(idx) >= count)
-                throw SceneError(label + ": " + key + ": there is no fluid block '" + parts[i + 1] + "'; the scene has " +
-                                 std::to_string(count) + (count ? " (fluid.0 .. fluid." + std::to_string(count - 1) + ")" : ""));
+            if (parts[i + 1].empty() || *end != '\0' || idx < 0 || static_cast<std::size_t>(idx) >= count)
+                throw SceneError(label + ": " + key + ": there is no " + (part == "fluid" ? std::string("fluid block") : part) + " '" + parts[i + 1] + "'; the scene has " +
+                                 std::to_string(count) + (count ? " (" + part + ".0 .. " + part + "." + std::to_string(count - 1) + ")" : ""));
             cur = (*blocks)[static_cast<std::size_t>(idx)].as_table();
-            if (!cur) throw SceneError(label + ": " + key + ": fluid." + parts[i + 1] + " is not a table");
-            tableKey = "fluid";
+            if (!cur) throw SceneError(label + ": " + key + ": " + part + "." + parts[i + 1] + " is not a table");
+            tableKey = part;
             ++i;
             continue;
         }
@@ -266,6 +277,183 @@ void applyOverride(toml::table& root, const std::string& arg) {
         if (!child->is_table()) throw SceneError(label + ": " + key + ": '" + part + "' is not a table");
         cur = child->as_table();
         tableKey = part;
+    }
+}
+
+/// The shape keys of an [[obstacle]] or [[body]]: shape, size (box, full extents), radius (sphere), file
+/// and scale (mesh, an OBJ file relative to the scene file's folder).
+Shape readShape(const Reader& r, const toml::table& t, const std::string& prefix, const std::filesystem::path& dir, float spacing) {
+    const std::string kind = r.choice(t, prefix, "shape", "box", {"box", "sphere", "mesh"});
+    const auto reject = [&](std::initializer_list<const char*> keys) {
+        for (const char* k : keys)
+            if (t.get(k)) r.fail(t.get(k), prefix + "." + k, "does not apply to shape = \"" + kind + "\" (box: size; sphere: radius; mesh: file, scale)");
+    };
+    Shape sh;
+    if (kind == "box") {
+        reject({"radius", "file", "scale"});
+        const glm::vec3 size = r.vec3(t, prefix, "size", glm::vec3(0.1f), 100.0f);
+        for (int a = 0; a < 3; ++a)
+            if (!(size[a] >= 1e-3f)) r.fail(t.get("size"), prefix + ".size", "every side must be at least 0.001 m (got " + fmt(size) + ")");
+        sh.kind = ShapeKind::Box;
+        sh.halfExtents = 0.5f * size;
+    } else if (kind == "sphere") {
+        reject({"size", "file", "scale"});
+        sh.kind = ShapeKind::Sphere;
+        sh.radius = static_cast<float>(r.number(t, prefix, "radius", 0.1, 1e-3, 100.0, "m"));
+    } else {
+        reject({"size", "radius"});
+        const std::string file = r.string(t, prefix, "file", "");
+        if (file.empty()) r.fail(&t, prefix + ".file", "is required for shape = \"mesh\" (an OBJ file, relative to the scene file)");
+        const float scale = static_cast<float>(r.number(t, prefix, "scale", 1.0, 1e-4, 1e4, ""));
+        try {
+            sh = meshShape(dir / file, scale, 0.5f * spacing);
+        } catch (const std::exception& e) {
+            r.fail(t.get("file"), prefix + ".file", e.what());
+        }
+    }
+    return sh;
+}
+
+glm::quat readRotation(const Reader& r, const toml::table& t, const std::string& prefix) {
+    const glm::vec3 deg = r.vec3(t, prefix, "rotation_deg", glm::vec3(0.0f), 3600.0f);
+    return glm::quat(glm::radians(deg));  // about x, then y, then z
+}
+
+/// [[obstacle]], [[body]], [[emitter]], [[drain]] and [motion].
+void readPlay(const Reader& r, const toml::table& root, Scene& s, const std::string& label) {
+    const std::filesystem::path dir = std::filesystem::path(label).parent_path();
+    const SolverParams& p = s.params;
+    const auto list = [&](const char* key) -> const toml::array* {
+        const toml::node* n = root.get(key);
+        if (!n) return nullptr;
+        const toml::array* a = n->as_array();
+        if (!a || !a->is_array_of_tables()) r.fail(n, key, std::string("must be a list of [[") + key + "]] tables");
+        return a;
+    };
+    const glm::vec3 tol = 1e-5f * (s.domain.max - s.domain.min);
+    const auto inside = [&](glm::vec3 x) { return glm::all(glm::greaterThanEqual(x, s.domain.min - tol)) && glm::all(glm::lessThanEqual(x, s.domain.max + tol)); };
+    const int layers = p.boundaryLayers > 0 ? p.boundaryLayers : defaultWallLayers(p.kernel, p.h, p.spacing);
+    const auto sampled = [&](const toml::table& t, const std::string& prefix, const Shape& sh) {
+        try {
+            (void)sampleShape(sh, p.spacing, layers);
+        } catch (const std::exception& e) {
+            r.fail(&t, prefix, std::string(e.what()) + "; allowed: a shape at least one spacing thick, or a smaller particles.spacing");
+        }
+    };
+    if (const toml::array* a = list("obstacle")) {
+        for (std::size_t i = 0; i < a->size(); ++i) {
+            const toml::table& t = *(*a)[i].as_table();
+            const std::string prefix = "obstacle." + std::to_string(i);
+            r.checkKeys(t, "obstacle", prefix);
+            ObstacleSpec o;
+            o.name = r.string(t, prefix, "name", prefix);
+            o.shape = readShape(r, t, prefix, dir, p.spacing);
+            o.position = r.vec3(t, prefix, "center", 0.5f * (s.domain.min + s.domain.max), 1e3f);
+            o.orientation = readRotation(r, t, prefix);
+            o.loop = r.boolean(t, prefix, "loop", true);
+            o.draggable = r.boolean(t, prefix, "draggable", true);
+            if (const toml::node* pn = t.get("path")) {
+                const toml::array* pa = pn->as_array();
+                const std::string msg = "must be a list of [t, x, y, z] waypoints (seconds, metres) with increasing t, e.g. [[0, 0, 0, 0.2], [2, 0.3, 0, 0.2]]";
+                if (!pa || pa->size() < 2) r.fail(pn, prefix + ".path", msg);
+                for (const toml::node& e : *pa) {
+                    const toml::array* w = e.as_array();
+                    if (!w || w->size() != 4 || !std::all_of(w->begin(), w->end(), [](const toml::node& x) { return x.is_number(); }))
+                        r.fail(pn, prefix + ".path", msg);
+                    PathPoint pt;
+                    pt.time_s = static_cast<float>((*w)[0].value<double>().value_or(0.0));
+                    for (int c = 0; c < 3; ++c) pt.position[c] = static_cast<float>((*w)[static_cast<std::size_t>(c) + 1].value<double>().value_or(0.0));
+                    if (!o.path.empty() && !(pt.time_s > o.path.back().time_s)) r.fail(pn, prefix + ".path", msg + " (t " + fmt(pt.time_s) + " after " + fmt(o.path.back().time_s) + ")");
+                    if (!(pt.time_s >= 0.0f && pt.time_s <= 1e6f)) r.fail(pn, prefix + ".path", msg + " (t in 0 .. 1e6 s)");
+                    if (!inside(pt.position)) r.fail(pn, prefix + ".path", "waypoint " + fmt(pt.position) + " lies outside the domain " + fmt(s.domain.min) + " .. " + fmt(s.domain.max));
+                    o.path.push_back(pt);
+                }
+            }
+            if (!inside(o.position)) r.fail(t.get("center") ? t.get("center") : &t, prefix + ".center", fmt(o.position) + " lies outside the domain " + fmt(s.domain.min) + " .. " + fmt(s.domain.max));
+            sampled(t, prefix, o.shape);
+            s.obstacles.push_back(std::move(o));
+        }
+    }
+    if (const toml::array* a = list("body")) {
+        for (std::size_t i = 0; i < a->size(); ++i) {
+            const toml::table& t = *(*a)[i].as_table();
+            const std::string prefix = "body." + std::to_string(i);
+            r.checkKeys(t, "body", prefix);
+            BodySpec b;
+            b.name = r.string(t, prefix, "name", prefix);
+            b.shape = readShape(r, t, prefix, dir, p.spacing);
+            b.position = r.vec3(t, prefix, "center", 0.5f * (s.domain.min + s.domain.max), 1e3f);
+            b.orientation = readRotation(r, t, prefix);
+            b.density = static_cast<float>(r.number(t, prefix, "density", b.density, 1.0, 1e5, "kg/m^3"));
+            b.velocity = r.vec3(t, prefix, "velocity", glm::vec3(0.0f), 100.0f);
+            b.angularVelocity = r.vec3(t, prefix, "angular_velocity", glm::vec3(0.0f), 100.0f);
+            b.restitution = static_cast<float>(r.number(t, prefix, "restitution", b.restitution, 0.0, 1.0, ""));
+            b.friction = static_cast<float>(r.number(t, prefix, "friction", b.friction, 0.0, 10.0, ""));
+            // the whole body starts inside the domain
+            std::vector<glm::vec3> hull = b.shape.hullPoints();
+            if (b.shape.kind == ShapeKind::Sphere)
+                for (int k = 0; k < 6; ++k) {
+                    glm::vec3 d(0.0f);
+                    d[k / 2] = k % 2 ? b.shape.radius : -b.shape.radius;
+                    hull.push_back(d);
+                }
+            for (const glm::vec3& h : hull) {
+                const glm::vec3 x = b.position + b.orientation * h;
+                if (!inside(x))
+                    r.fail(t.get("center") ? t.get("center") : &t, prefix + ".center",
+                           "the body reaches " + fmt(x) + ", outside the domain " + fmt(s.domain.min) + " .. " + fmt(s.domain.max) + "; allowed: a body wholly inside");
+            }
+            sampled(t, prefix, b.shape);
+            s.bodies.push_back(std::move(b));
+        }
+    }
+    if (const toml::array* a = list("emitter")) {
+        for (std::size_t i = 0; i < a->size(); ++i) {
+            const toml::table& t = *(*a)[i].as_table();
+            const std::string prefix = "emitter." + std::to_string(i);
+            r.checkKeys(t, "emitter", prefix);
+            EmitterSpec e;
+            e.position = r.vec3(t, prefix, "position", {}, 1e3f, true);
+            e.direction = r.vec3(t, prefix, "direction", e.direction, 1e3f);
+            if (!(glm::length(e.direction) > 1e-6f)) r.fail(t.get("direction"), prefix + ".direction", "must not be zero");
+            e.direction = glm::normalize(e.direction);
+            e.speed = static_cast<float>(r.number(t, prefix, "speed", e.speed, 0.01, 20.0, "m/s"));
+            e.radius = static_cast<float>(r.number(t, prefix, "radius", e.radius, 1e-3, 1.0, "m"));
+            e.rate = static_cast<float>(r.number(t, prefix, "rate", 0.0, 0.0, 1e7, "particles/s (0: the nozzle's full flow)"));
+            e.start_s = static_cast<float>(r.number(t, prefix, "start", 0.0, 0.0, 1e6, "s"));
+            e.stop_s = static_cast<float>(r.number(t, prefix, "stop", 1e6, 0.0, 1e6, "s"));
+            if (!(e.stop_s > e.start_s)) r.fail(t.get("stop"), prefix + ".stop", "must be after " + prefix + ".start (" + fmt(e.start_s) + " s)");
+            if (!inside(e.position)) r.fail(t.get("position"), prefix + ".position", fmt(e.position) + " lies outside the domain " + fmt(s.domain.min) + " .. " + fmt(s.domain.max));
+            s.emitters.push_back(e);
+        }
+    }
+    if (const toml::array* a = list("drain")) {
+        for (std::size_t i = 0; i < a->size(); ++i) {
+            const toml::table& t = *(*a)[i].as_table();
+            const std::string prefix = "drain." + std::to_string(i);
+            r.checkKeys(t, "drain", prefix);
+            DrainSpec d;
+            d.box.min = r.vec3(t, prefix, "min", {}, 1e3f, true);
+            d.box.max = r.vec3(t, prefix, "max", {}, 1e3f, true);
+            for (int k = 0; k < 3; ++k)
+                if (!(d.box.max[k] > d.box.min[k])) r.fail(t.get("max"), prefix + ".max", "must exceed " + prefix + ".min on every axis");
+            s.drains.push_back(d);
+        }
+    }
+    if (const toml::table* t = r.table(root, "motion")) {
+        r.checkKeys(*t, "motion", "motion");
+        s.motion.amplitude_m = static_cast<float>(r.number(*t, "motion", "amplitude", 0.0, 0.0, 1.0, "m"));
+        s.motion.frequency_hz = static_cast<float>(r.number(*t, "motion", "frequency", 0.0, 0.0, 50.0, "Hz"));
+        s.motion.axis = r.vec3(*t, "motion", "axis", s.motion.axis, 1e3f);
+        if (!(glm::length(s.motion.axis) > 1e-6f)) r.fail(t->get("axis"), "motion.axis", "must not be zero");
+        s.motion.axis = glm::normalize(s.motion.axis);
+    }
+    if ((!s.obstacles.empty() || !s.bodies.empty())) {
+        const bool pressure = std::find(s.effects.begin(), s.effects.end(), Effect::Pressure) != s.effects.end();
+        const char* what = !s.obstacles.empty() ? "obstacle" : "body";
+        if (p.boundary != BoundaryMethod::Particles || !pressure)
+            throw SceneError(label + ": " + what + ": obstacles and bodies are sampled as wall particles; allowed only with "
+                             "boundary.method = \"particles\" and the pressure effect");
     }
 }
 
@@ -428,6 +616,8 @@ Scene buildScene(toml::table& root, const std::string& label, const std::string&
         }
     }
 
+    readPlay(r, root, s, label);
+
     // limits that follow from several keys
     const std::size_t count = s.particleCount();
     if (count > s.maxParticles)
@@ -444,11 +634,26 @@ Scene buildScene(toml::table& root, const std::string& label, const std::string&
 
 }  // namespace
 
-glm::ivec3 FluidBlock::counts(float spacing) const {
-    glm::ivec3 n;
-    // The small allowance keeps 0.72 / 0.018 at 40 despite float rounding.
-    for (int a = 0; a < 3; ++a) n[a] = std::max(0, static_cast<int>(std::floor((max[a] - min[a]) / spacing + 1e-3f)));
-    return n;
+FluidBlock::Lattice FluidBlock::lattice(float spacing, const Box& domain) const {
+    Lattice l;
+    for (int a = 0; a < 3; ++a) {
+        const float L = max[a] - min[a];
+        // The small allowance keeps 0.72 / 0.018 at 40 despite float rounding.
+        const int whole = std::max(0, static_cast<int>(std::floor(L / spacing + 1e-3f)));
+        if (latticeScale != 1.0f) {  // a packed block: whole layers from min
+            l.counts[a] = whole;
+            l.first[a] = min[a] + 0.5f * spacing;
+            continue;
+        }
+        const float touch = 0.5f * spacing;
+        const bool lo = std::abs(min[a] - domain.min[a]) < touch, hi = std::abs(max[a] - domain.max[a]) < touch;
+        const int n = lo && hi ? std::max(1, whole) : std::max(1, static_cast<int>(std::lround(L / spacing)));
+        l.counts[a] = n;
+        const float extent = static_cast<float>(n) * spacing;
+        const float start = lo ? min[a] : hi ? max[a] - extent : 0.5f * (min[a] + max[a]) - 0.5f * extent;
+        l.first[a] = start + 0.5f * spacing;
+    }
+    return l;
 }
 
 std::string Scene::folderName() const {
@@ -473,7 +678,7 @@ std::string Scene::folderName() const {
 std::size_t Scene::particleCount() const {
     std::size_t total = 0;
     for (const FluidBlock& b : blocks) {
-        const glm::ivec3 n = b.counts(params.spacing * b.latticeScale);
+        const glm::ivec3 n = b.counts(params.spacing * b.latticeScale, domain);
         total += static_cast<std::size_t>(n.x) * static_cast<std::size_t>(n.y) * static_cast<std::size_t>(n.z);
     }
     return total;
@@ -487,11 +692,11 @@ std::string Scene::setupWarning() const {
     } else if (outside == OutsidePolicy::Clamp) {
         for (const FluidBlock& b : blocks) {
             const float s = params.spacing * b.latticeScale;
-            const glm::ivec3 n = b.counts(s);
-            for (int k = 0; k < n.z; ++k)
-                for (int j = 0; j < n.y; ++j)
-                    for (int i = 0; i < n.x; ++i)
-                        if (!domain.contains(b.min + s * (glm::vec3(i, j, k) + 0.5f))) ++outsideCount;
+            const FluidBlock::Lattice l = b.lattice(s, domain);
+            for (int k = 0; k < l.counts.z; ++k)
+                for (int j = 0; j < l.counts.y; ++j)
+                    for (int i = 0; i < l.counts.x; ++i)
+                        if (!domain.contains(l.first + s * glm::vec3(i, j, k))) ++outsideCount;
         }
     }
     std::string warning;
@@ -532,11 +737,12 @@ SolverSetup Scene::setup() const {
     su.positions.reserve(particleCount());
     for (const FluidBlock& b : blocks) {
         const float bs = s * b.latticeScale;
-        const glm::ivec3 n = b.counts(bs);
+        const FluidBlock::Lattice l = b.lattice(bs, domain);
+        const glm::ivec3 n = l.counts;
         for (int k = 0; k < n.z; ++k)
             for (int j = 0; j < n.y; ++j)
                 for (int i = 0; i < n.x; ++i) {
-                    glm::vec3 x = b.min + bs * (glm::vec3(static_cast<float>(i), static_cast<float>(j), static_cast<float>(k)) + 0.5f);
+                    glm::vec3 x = l.first + bs * glm::vec3(static_cast<float>(i), static_cast<float>(j), static_cast<float>(k));
                     if (!domain.contains(x)) {
                         if (outside == OutsidePolicy::Drop) continue;
                         if (outside == OutsidePolicy::Clamp) x = glm::clamp(x, domain.min, domain.max);
@@ -545,6 +751,12 @@ SolverSetup Scene::setup() const {
                     su.velocities.push_back(b.velocity);
                 }
     }
+    const int layers = params.boundaryLayers > 0 ? params.boundaryLayers : defaultWallLayers(params.kernel, params.h, params.spacing);
+    su.solids = makeSolids(obstacles, bodies, params.spacing, layers);
+    su.emitters = emitters;
+    su.drains = drains;
+    su.motion = motion;
+    su.maxParticles = maxParticles;
     return su;
 }
 
@@ -611,11 +823,53 @@ std::string Scene::describe() const {
     o << ", restitution " << fmt(p.restitution) << "\n";
     o << "camera      eye " << fmt(camera.eye) << ", target " << fmt(camera.target) << ", up " << fmt(camera.up)
       << ", fov " << fmt(camera.fovDeg) << " deg\n";
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+        const FluidBlock& b = blocks[k];
+        const float bs = p.spacing * b.latticeScale;
+        const glm::ivec3 n = b.counts(bs, domain);
+        const double box = static_cast<double>(b.max.x - b.min.x) * (b.max.y - b.min.y) * (b.max.z - b.min.z);
+        const double water = static_cast<double>(n.x) * n.y * n.z * bs * bs * bs;
+        char line[200];
+        std::snprintf(line, sizeof line, "block %zu     %d x %d x %d layers, %.4g m^3 of water for a %.4g m^3 box (%+.1f %%)%s\n", k, n.x, n.y,
+                      n.z, water, box, std::abs(water / box - 1.0) < 5e-4 ? 0.0 : 100.0 * (water / box - 1.0), b.latticeScale != 1.0f ? ", packed (lattice_scale)" : "");
+        o << line;
+    }
+    const int layers = p.boundaryLayers > 0 ? p.boundaryLayers : defaultWallLayers(p.kernel, p.h, p.spacing);
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+        const ObstacleSpec& x = obstacles[k];
+        o << "obstacle " << k << "  " << x.name << ": " << x.shape.kindName() << " at " << fmt(x.position) << ", "
+          << sampleShape(x.shape, p.spacing, layers).size() << " wall particles, "
+          << (x.path.empty() ? (x.draggable ? "static (the player may drag it)" : "static") : "on a path of " + std::to_string(x.path.size()) + " waypoints" + (x.loop ? ", looped" : ""))
+          << "\n";
+    }
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+        const BodySpec& x = bodies[k];
+        o << "body " << k << "      " << x.name << ": " << x.shape.kindName() << " at " << fmt(x.position) << ", " << fmt(x.density)
+          << " kg/m^3, " << fmt(x.density * x.shape.volume()) << " kg, " << sampleShape(x.shape, p.spacing, layers).size()
+          << " wall particles, two-way coupled (floats where " << fmt(std::min(1.0, static_cast<double>(x.density / p.rho0)) * 100.0) << " % of its volume is under)\n";
+    }
+    for (std::size_t k = 0; k < emitters.size(); ++k) {
+        const EmitterSpec& e = emitters[k];
+        const std::size_t disc = nozzleDisc(e, p.spacing).size();
+        o << "emitter " << k << "   at " << fmt(e.position) << " toward " << fmt(e.direction) << ", " << fmt(e.speed) << " m/s, radius "
+          << fmt(e.radius) << " m: " << disc << " particles a disc, " << fmt(disc / emitInterval(e, disc, p.spacing))
+          << " particles/s, up to particles.max_count " << maxParticles << "\n";
+    }
+    for (std::size_t k = 0; k < drains.size(); ++k)
+        o << "drain " << k << "     " << fmt(drains[k].box.min) << " .. " << fmt(drains[k].box.max) << " m: particles inside are removed each frame\n";
+    if (motion.active())
+        o << "motion      the tank moves " << fmt(motion.amplitude_m) << " m sin(2 pi " << fmt(motion.frequency_hz) << " Hz t) along "
+          << fmt(motion.axis) << " (simulated in the tank's frame)\n";
+    o << "play        mouse force, tilt and shake: only while the player uses them (the external stage)\n";
     std::string eff;
     for (Effect e : effects) eff += (eff.empty() ? "" : ", ") + std::string(effectName(e));
     o << "effects     " << (eff.empty() ? "(none)" : eff) << "\n";
     std::string st;
-    for (Stage x : stagesFor(effects)) st += (st.empty() ? "" : " -> ") + std::string(stageName(x));
+    std::vector<Stage> list = stagesFor(effects);
+    if (motion.active()) list.insert(std::find(list.begin(), list.end(), Stage::Integrate), Stage::External);
+    if (!obstacles.empty() || !bodies.empty()) list.insert(std::find(list.begin(), list.end(), Stage::Integrate) + 1, Stage::Solids);
+    if (!emitters.empty() || !drains.empty()) list.push_back(Stage::Sources);
+    for (Stage x : list) st += (st.empty() ? "" : " -> ") + std::string(stageName(x));
     o << "stages      " << st << "\n";
     return o.str();
 }

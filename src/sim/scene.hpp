@@ -23,14 +23,26 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// A box of fluid filled with a cubic lattice at the scene's spacing, starting half a spacing in from
-/// `min`, as many whole spacings as fit before `max`.
+/// A box of fluid filled with a cubic lattice at the scene's spacing so that its volume matches the
+/// box's: along each axis the nearest whole number of layers (at least one), each particle standing
+/// for a cube of one spacing, placed against the domain's wall where the box touches one (half a
+/// spacing off it, where the walls' rest lattice continues) and centred in the box elsewhere; along an
+/// axis where the box spans the domain wall to wall, as many layers as fit. The rest density stays
+/// exact; `--check` prints how far each block's volume is from its box. (A packed block,
+/// lattice_scale != 1, keeps whole layers from `min`: it is meant to be over-full.)
 struct FluidBlock {
     glm::vec3 min{0.0f};
     glm::vec3 max{0.0f};
     glm::vec3 velocity{0.0f};  ///< initial velocity, m/s
     float latticeScale = 1.0f;  ///< lattice spacing / particles.spacing: < 1 packs the block (an over-compressed start)
-    [[nodiscard]] glm::ivec3 counts(float spacing) const;
+    struct Lattice {
+        glm::ivec3 counts{0};
+        glm::vec3 first{0.0f};  ///< the first lattice point, m
+    };
+    /// The block's lattice at `spacing` (already times latticeScale) in `domain`.
+    [[nodiscard]] Lattice lattice(float spacing, const Box& domain) const;
+    /// Its counts alone.
+    [[nodiscard]] glm::ivec3 counts(float spacing, const Box& domain) const { return lattice(spacing, domain).counts; }
 };
 
 /// Where the viewer starts (plain data; the renderer turns it into matrices).
@@ -55,6 +67,12 @@ struct Scene {
     Camera camera;
     std::vector<Effect> effects;
     OutsidePolicy outside = OutsidePolicy::Error;
+    // play (README "Play"): solids, sources and a moving tank
+    std::vector<ObstacleSpec> obstacles;
+    std::vector<BodySpec> bodies;
+    std::vector<EmitterSpec> emitters;
+    std::vector<DrainSpec> drains;
+    TankMotion motion;
 
     /// The folder name built from `name` for out/<folder>: letters, digits, '-' and '_' kept, every
     /// other run of characters one '_', at most 64 characters, "scene" if nothing is left. A scene's

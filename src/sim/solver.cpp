@@ -50,6 +50,15 @@ Solver::Solver(SolverSetup setup)
     state_.acceleration.assign(n, glm::vec3(0.0f));
     state_.id.resize(n);
     std::iota(state_.id.begin(), state_.id.end(), 0u);
+    nextId_ = static_cast<std::uint32_t>(n);
+    solids_ = std::move(setup.solids);
+    bodies_ = std::any_of(solids_.begin(), solids_.end(), [](const Solid& x) { return x.body; });
+    emitters_ = std::move(setup.emitters);
+    nextEmit_.resize(emitters_.size());
+    for (std::size_t k = 0; k < emitters_.size(); ++k) nextEmit_[k] = emitters_[k].start_s;
+    drains_ = std::move(setup.drains);
+    motion_ = setup.motion;
+    maxParticles_ = setup.maxParticles;
     setEffects(std::move(setup.effects));
 }
 
@@ -59,9 +68,34 @@ Solver& Solver::operator=(Solver&&) noexcept = default;
 
 void Solver::setEffects(std::vector<Effect> effects) {
     effects_ = std::move(effects);
+    resolveStages();
+    sizeArrays();
+    if (runs(Stage::Pressure)) {
+        if (!pressure_ || pressure_->name() != methodName(params_.method)) pressure_ = stages::makePressureSolver(params_.method);
+    } else {
+        pressure_.reset();
+    }
+    configureGeometry();
+}
+
+void Solver::resolveStages() {
     stages_ = stagesFor(effects_);
+    const auto insertAfter = [&](Stage after, Stage s) {
+        auto it = std::find(stages_.begin(), stages_.end(), after);
+        stages_.insert(it == stages_.end() ? stages_.end() : it + 1, s);
+    };
+    // the scene elements' stages, where a step runs them, only while they have work
+    if (motion_.active() || shake_ || pointer_) {
+        auto it = std::find(stages_.begin(), stages_.end(), Stage::Integrate);
+        stages_.insert(it, Stage::External);
+    }
+    if (!solids_.empty()) insertAfter(Stage::Integrate, Stage::Solids);
+    if (!emitters_.empty() || !drains_.empty()) stages_.push_back(Stage::Sources);
     runs_.fill(false);
     for (Stage s : stages_) runs_[static_cast<std::size_t>(s)] = true;
+}
+
+void Solver::sizeArrays() {
     // Allocate only what the stages that run need, and give back what a stage no longer uses.
     const std::size_t n = state_.size();
     const auto keep = [n](auto& v, bool used, auto value) {
@@ -91,12 +125,8 @@ void Solver::setEffects(std::vector<Effect> effects) {
         fluidNb_.clear();
         wallNb_.clear();
     }
-    if (runs(Stage::Pressure)) {
-        if (!pressure_ || pressure_->name() != methodName(params_.method)) pressure_ = stages::makePressureSolver(params_.method);
-    } else {
-        pressure_.reset();
-    }
-    configureGeometry();
+    state_.mass.resize(n, particleMass_);
+    state_.acceleration.resize(n, glm::vec3(0.0f));
 }
 
 bool Solver::has(Effect e) const { return std::find(effects_.begin(), effects_.end(), e) != effects_.end(); }
@@ -116,11 +146,178 @@ void Solver::configureGeometry() {
                                                           : defaultWallLayers(params_.kernel, params_.h, params_.spacing);
             boundary_ = std::make_unique<BoundaryParticles>(
                 makeBoxBoundary(domain_, params_.spacing, layers, params_.kernel, params_.h, params_.rho0));
+            if (!solids_.empty()) {
+                // the solids' samples join the walls' in one set, assembled at every move
+                wallsOnly_ = std::move(boundary_);
+                boundary_ = std::make_unique<BoundaryParticles>();
+                boundary_->bounds = wallsOnly_->bounds;
+                boundary_->grid = SpatialHash(wallsOnly_->bounds.min, wallsOnly_->bounds.max, support_);
+                assembleBoundary();
+            }
         } else {
             boundary_.reset();
         }
     } else {
         boundary_.reset();  // wall particles act only through the neighbour-based stages
+    }
+}
+
+void Solver::assembleBoundary() {
+    if (!wallsOnly_ || !boundary_) return;
+    const BoundaryParticles& w = *wallsOnly_;
+    BoundaryParticles& b = *boundary_;
+    std::vector<glm::vec3> pts(w.position.begin(), w.position.end());
+    std::vector<float> psi(w.psi.begin(), w.psi.end());
+    std::vector<glm::vec3> vel(pts.size(), glm::vec3(0.0f));
+    std::vector<std::int32_t> owner(pts.size(), -1);
+    bool moving = false;
+    for (std::size_t k = 0; k < solids_.size(); ++k) {
+        const Solid& s = solids_[k];
+        const glm::mat3 R = glm::mat3_cast(s.orientation);
+        for (const glm::vec3& local : s.samples) {
+            const glm::vec3 x = s.position + R * local;
+            if (!b.bounds.contains(x)) continue;  // a solid partly outside the walls' box
+            pts.push_back(x);
+            psi.push_back(particleMass_);  // the sampling continues the fluid's lattice (solids.hpp)
+            const glm::vec3 v = s.pointVelocity(x);
+            moving = moving || v != glm::vec3(0.0f);
+            vel.push_back(v);
+            owner.push_back(static_cast<std::int32_t>(k));
+        }
+    }
+    b.grid.build(pts);
+    const auto& order = b.grid.order();
+    const std::size_t n = pts.size();
+    b.position.resize(n);
+    b.psi.resize(n);
+    b.owner.resize(n);
+    b.vx.resize(moving ? n : 0);
+    b.vy.resize(moving ? n : 0);
+    b.vz.resize(moving ? n : 0);
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t o = order[k];
+        b.position[k] = pts[o];
+        b.psi[k] = psi[o];
+        b.owner[k] = owner[o];
+        if (moving) {
+            b.vx[k] = vel[o].x;
+            b.vy[k] = vel[o].y;
+            b.vz[k] = vel[o].z;
+        }
+    }
+    derivedFresh_ = false;
+}
+
+void Solver::moveSolids(float dt) {
+    if (solids_.empty()) return;
+    ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Solids)]);
+    bool moved = moveObstacles(solids_, stepStart_, dt);
+    if (bodies_) {
+        const glm::vec3 g = (has(Effect::Gravity) ? params_.gravity : glm::vec3(0.0f)) - tankAcceleration(stepStart_);
+        integrateBodies(solids_, g, domain_, dt);
+        moved = true;
+    }
+    if (moved) assembleBoundary();
+    solidContacts_ += collideWithSolids(solids_, state_.position, state_.velocity, 0.5f * params_.spacing, dt);
+}
+
+void Solver::collectBodyForces(float dt) {
+    if (!bodies_ || !pressure_ || !boundary_) return;
+    ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Solids)]);
+    stages::Context c = context();
+    pressure_->couplingCoefficients(c, dt, couplingCoef_, couplingQ_);
+    stages::collectBodyForces(c, couplingCoef_, couplingQ_.empty() ? nullptr : couplingQ_.data(), solids_, sampleForce_);
+}
+
+void Solver::setPointer(std::optional<PointerForce> p) {
+    const bool was = pointer_.has_value();
+    if (p) {
+        const float l = glm::length(p->direction);
+        if (!(l > 0.0f) || !std::isfinite(l) || !(p->radius_m > 0.0f) || !std::isfinite(p->strength)) p.reset();
+        else p->direction /= l;
+    }
+    pointer_ = p;
+    if (was != pointer_.has_value()) resolveStages();
+}
+
+void Solver::shake(Shake s) {
+    s.start_s = time_;
+    shake_ = s;
+    resolveStages();
+}
+
+glm::vec3 Solver::tankAcceleration(double t) const {
+    glm::vec3 a = motion_.acceleration(t);
+    if (shake_) a += shake_->acceleration(t);
+    return a;
+}
+
+glm::vec3 Solver::tankOffset() const {
+    glm::vec3 d = motion_.displacement(time_);
+    if (shake_) d += shake_->displacement(time_);
+    return d;
+}
+
+bool Solver::dragObstacle(std::size_t index, glm::vec3 target) {
+    if (index >= solids_.size() || solids_[index].body || !solids_[index].draggable || !solids_[index].path.empty()) return false;
+    const glm::vec3 margin(0.0f);
+    solids_[index].dragTarget = glm::clamp(target, domain_.min + margin, domain_.max - margin);
+    return true;
+}
+
+void Solver::releaseObstacle(std::size_t index) {
+    if (index < solids_.size()) solids_[index].dragTarget.reset();
+}
+
+void Solver::runSources(double seconds) {
+    if (emitters_.empty() && drains_.empty()) return;
+    ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Sources)]);
+    const std::size_t before = state_.size();
+    if (!drains_.empty()) {
+        std::size_t keep = 0;
+        for (std::size_t i = 0; i < state_.size(); ++i) {
+            const glm::vec3 x = state_.position[i];
+            const bool out = std::any_of(drains_.begin(), drains_.end(), [&](const DrainSpec& d) { return d.box.contains(x); });
+            if (out) continue;
+            state_.position[keep] = x;
+            state_.velocity[keep] = state_.velocity[i];
+            state_.id[keep] = state_.id[i];
+            ++keep;
+        }
+        drained_ += state_.size() - keep;
+        state_.position.resize(keep);
+        state_.velocity.resize(keep);
+        state_.id.resize(keep);
+    }
+    const double end = time_ + seconds;
+    for (std::size_t k = 0; k < emitters_.size(); ++k) {
+        const EmitterSpec& e = emitters_[k];
+        const std::vector<glm::vec3> disc = nozzleDisc(e, params_.spacing);
+        const double interval = emitInterval(e, disc.size(), params_.spacing);
+        const glm::vec3 dir = glm::normalize(e.direction);
+        while (nextEmit_[k] < end && nextEmit_[k] < e.stop_s) {
+            if (state_.size() + disc.size() > maxParticles_) {
+                ++budgetStops_;
+                nextEmit_[k] += interval;
+                continue;
+            }
+            // a disc due later in the frame starts upstream, where it would be had it left the nozzle
+            // on time: the spacing between discs stays one spacing
+            const float early = static_cast<float>(std::max(0.0, nextEmit_[k] - time_));
+            const glm::vec3 origin = e.position - dir * (e.speed * early);
+            for (const glm::vec3& o : disc) {
+                state_.position.push_back(origin + o);
+                state_.velocity.push_back(dir * e.speed);
+                state_.id.push_back(nextId_++);
+            }
+            emitted_ += disc.size();
+            nextEmit_[k] += interval;
+        }
+    }
+    if (state_.size() != before) {
+        sizeArrays();
+        derivedFresh_ = false;
+        if (pressure_) pressure_->forget();
     }
 }
 
@@ -183,6 +380,11 @@ void Solver::projectNewState(float dt) {
         pressure_->project(c, dt);
         noteSolve();
     }
+    collectBodyForces(dt);  // for the bodies' next step
+    if (!solids_.empty()) {
+        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Solids)]);
+        solidContacts_ += collideWithSolids(solids_, state_.position, state_.velocity, 0.5f * params_.spacing, dt);
+    }
     clampToDomain();
     // The projected positions keep the sort and the neighbours of the drift (PBF finds its neighbours
     // once a step, at x*); their densities are weighed again for the guard, the stats and the next step.
@@ -216,6 +418,7 @@ bool stages::Context::has(Effect e) const {
 }
 
 void Solver::step(float dt) {
+    stepStart_ = time_;
     runStages(dt);
     time_ += dt;
 }
@@ -240,9 +443,13 @@ void Solver::computeForces() {
                 if (!fused) stages::addViscosity(c);
                 break;
             case Stage::Gravity: stages::addGravity(c); break;
+            case Stage::External:
+                stages::addExternal(c, pointer_ ? &*pointer_ : nullptr, -tankAcceleration(stepStart_));
+                break;
             default: break;
         }
     }
+    if (pressure_ && !pressure_->correctsVelocities() && !pressure_->projects()) collectBodyForces(lastDt_);  // WCSPH
 }
 
 void Solver::integrate(float dt) {
@@ -258,13 +465,20 @@ void Solver::integrate(float dt) {
             pressure_->correctVelocities(c, dt);
             noteSolve();
         }
-        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Integrate)]);
-        stages::advectPositions(state_, dt);
-        if (boundary_) stages::keepOffWalls(state_, domain_, 0.5f * params_.spacing);
+        collectBodyForces(dt);
+        {
+            ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Integrate)]);
+            stages::advectPositions(state_, dt);
+            if (boundary_) stages::keepOffWalls(state_, domain_, 0.5f * params_.spacing);
+        }
+        moveSolids(dt);
         return;
     }
-    ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Integrate)]);
-    stages::integrate(state_, dt);
+    {
+        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Integrate)]);
+        stages::integrate(state_, dt);
+    }
+    moveSolids(dt);
 }
 
 void Solver::clampToDomain() {

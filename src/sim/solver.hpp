@@ -19,6 +19,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <span>
@@ -28,7 +29,10 @@
 
 #include "sim/boundary_particles.hpp"
 #include "sim/effects.hpp"
+#include "sim/interaction.hpp"
+#include "sim/solids.hpp"
 #include "sim/solver_params.hpp"
+#include "sim/sources.hpp"
 #include "sim/neighbors/neighborhood.hpp"
 #include "sim/neighbors/spatial_hash.hpp"
 
@@ -55,6 +59,12 @@ struct SolverSetup {
     std::vector<Effect> effects;
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> velocities;
+    // scene elements (solids.hpp, sources.hpp, interaction.hpp); each costs nothing when absent
+    std::vector<Solid> solids;          ///< obstacles and bodies, sampled (needs boundary = particles)
+    std::vector<EmitterSpec> emitters;
+    std::vector<DrainSpec> drains;
+    TankMotion motion;
+    std::size_t maxParticles = std::size_t{1} << 40;  ///< the emitters stop here
 };
 
 /// Which limit set the time step (the stats.csv column dt_limit).
@@ -166,7 +176,47 @@ public:
     /// stages that no longer run are freed (a disabled effect costs nothing), new ones allocated.
     void setEffects(std::vector<Effect> effects);
 
+    // ---- play: the player's inputs and the scene's elements (README "Play") ----
+    /// The mouse force while the player drags (nullopt: released; the external stage then stops).
+    void setPointer(std::optional<PointerForce> p);
+    [[nodiscard]] const std::optional<PointerForce>& pointer() const { return pointer_; }
+    /// Starts a shake of the tank now (one period; see Shake).
+    void shake(Shake s);
+    /// The tank's displacement from its rest place now ([motion] plus a shake), for drawing, m.
+    [[nodiscard]] glm::vec3 tankOffset() const;
+    /// The tank's acceleration at time t (the fluid feels its opposite), m/s^2.
+    [[nodiscard]] glm::vec3 tankAcceleration(double t) const;
+    /// Obstacles and bodies as they are now.
+    [[nodiscard]] const std::vector<Solid>& solids() const { return solids_; }
+    /// Drags obstacle `index` toward `target` (at most kDragSpeed); false if it is a body, not
+    /// draggable or out of range. releaseObstacle stops it where it is.
+    bool dragObstacle(std::size_t index, glm::vec3 target);
+    void releaseObstacle(std::size_t index);
+    [[nodiscard]] const std::vector<EmitterSpec>& emitters() const { return emitters_; }
+    [[nodiscard]] const std::vector<DrainSpec>& drains() const { return drains_; }
+    [[nodiscard]] const TankMotion& motion() const { return motion_; }
+    /// Particles emitted and drained since the start, and emitter discs held back by the budget.
+    [[nodiscard]] std::uint64_t emittedCount() const { return emitted_; }
+    [[nodiscard]] std::uint64_t drainedCount() const { return drained_; }
+    [[nodiscard]] std::uint64_t budgetStops() const { return budgetStops_; }
+    [[nodiscard]] std::size_t maxParticles() const { return maxParticles_; }
+    /// Fluid particles the solids' collision put back outside a solid since the start.
+    [[nodiscard]] std::uint64_t solidContacts() const { return solidContacts_; }
+
 private:
+    /// stages_ from the effects and from what the scene elements and the player need now.
+    void resolveStages();
+    /// Sizes every per-particle array for the current count and the stages that run.
+    void sizeArrays();
+    /// The domain's wall samples plus every solid's, at their current poses, sorted into the grid.
+    void assembleBoundary();
+    /// After a step's integration: obstacles and bodies move (the bodies with the fluid's force of
+    /// the step), the boundary follows and the fluid is kept out of the solids.
+    void moveSolids(float dt);
+    /// The fluid's force and torque on each body, from the pressure solver's coupling coefficients.
+    void collectBodyForces(float dt);
+    /// Drains, then emitters, for the frame [time_, time_ + seconds).
+    void runSources(double seconds);
     void runStages(float dt);
     /// PBF: projects the drifted state (whose neighbours and density refreshDensity finds), clamps it
     /// and weighs it again. Nothing for the other solvers.
@@ -207,7 +257,28 @@ private:
     Neighborhood wallFluidNb_;  // each wall sample's fluid neighbours (Adami's wall pressure)
     std::unique_ptr<stages::Work> work_;
     std::unique_ptr<stages::PressureSolver> pressure_;  // with the pressure stage
-    std::unique_ptr<BoundaryParticles> boundary_;
+    std::unique_ptr<BoundaryParticles> boundary_;    // what the passes see: the walls and the solids
+    std::unique_ptr<BoundaryParticles> wallsOnly_;   // the domain's walls, with solids (boundary_ is then assembled)
+    std::vector<Solid> solids_;
+    bool bodies_ = false;
+    std::vector<EmitterSpec> emitters_;
+    std::vector<double> nextEmit_;                  // per emitter: when its next disc is due, s
+    std::vector<DrainSpec> drains_;
+    TankMotion motion_;
+    std::optional<Shake> shake_;
+    std::optional<PointerForce> pointer_;
+    std::size_t maxParticles_ = 0;
+    std::uint64_t emitted_ = 0, drained_ = 0, budgetStops_ = 0, solidContacts_ = 0;
+    std::uint32_t nextId_ = 0;
+    double stepStart_ = 0.0;  // simulated time at the start of the step being taken
+    std::vector<float> couplingCoef_, couplingQ_;
+    std::vector<glm::vec3> sampleForce_;
+    struct SolidMotion {
+        glm::vec3 position, velocity, angularVelocity;
+        glm::quat orientation;
+    };
+    std::vector<SolidMotion> savedSolids_;
+    std::vector<Effect> sceneEffects_;
     float support_ = 0.0f;
     float particleMass_ = 0.0f;
     double time_ = 0.0;

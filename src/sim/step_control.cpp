@@ -38,7 +38,20 @@ float Solver::speedBound() const {
     // speed the largest pressure the EOS allows can give, sqrt(2 p(cap) / rho0).
     const SolverParams& p = params_;
     const float pmax = eosPressure(p, eosCapRatio(p, H));
-    return 2.0f * (std::sqrt(2.0f * glm::length(p.gravity) * H) + initialMaxSpeed_ + std::sqrt(2.0f * pmax / p.rho0)) + soundSpeed(p) + 1.0f;
+    // What the scene's elements and the player can add: a jet, a dragged or moving obstacle, a moving
+    // tank, the mouse force's well (each at most twice: a particle may meet two of them head on).
+    float play = 0.0f;
+    for (const EmitterSpec& e : emitters_) play = std::max(play, e.speed);
+    for (const Solid& s : solids_) {
+        if (s.draggable && !s.body) play = std::max(play, kDragSpeed);
+        for (std::size_t k = 1; k < s.path.size(); ++k) {
+            const float span = s.path[k].time_s - s.path[k - 1].time_s;
+            if (span > 0.0f) play = std::max(play, glm::length(s.path[k].position - s.path[k - 1].position) / span);
+        }
+    }
+    play += motion_.peakSpeed() + (shake_ ? shake_->peakSpeed() : 0.0f) + (pointer_ ? pointerSpeed(*pointer_) : 0.0f);
+    return 2.0f * (std::sqrt(2.0f * glm::length(p.gravity) * H) + initialMaxSpeed_ + std::sqrt(2.0f * pmax / p.rho0) + play) +
+           soundSpeed(p) + 1.0f;
 }
 
 float Solver::adaptiveDt(DtLimit& limit) const {
@@ -102,6 +115,9 @@ void Solver::saveState() {
     savedPosition_.assign(state_.position.begin(), state_.position.end());
     savedVelocity_.assign(state_.velocity.begin(), state_.velocity.end());
     savedId_.assign(state_.id.begin(), state_.id.end());
+    savedSolids_.resize(solids_.size());
+    for (std::size_t k = 0; k < solids_.size(); ++k)
+        savedSolids_[k] = {solids_[k].position, solids_[k].velocity, solids_[k].angularVelocity, solids_[k].orientation};
 }
 
 void Solver::restoreState() {
@@ -111,6 +127,16 @@ void Solver::restoreState() {
     state_.id.assign(savedId_.begin(), savedId_.end());
     derivedFresh_ = false;
     if (pressure_) pressure_->forget();  // a warm start from the failed step would be in its order
+    if (!solids_.empty()) {
+        for (std::size_t k = 0; k < solids_.size(); ++k) {
+            const SolidMotion& m = savedSolids_[k];
+            solids_[k].position = m.position;
+            solids_[k].velocity = m.velocity;
+            solids_[k].angularVelocity = m.angularVelocity;
+            solids_[k].orientation = m.orientation;
+        }
+        assembleBoundary();
+    }
 }
 
 float Solver::densityBound(float before) const {
@@ -133,6 +159,11 @@ std::string Solver::checkDensity(float before) const {
 
 int Solver::advance(double seconds) {
     if (seconds <= 0.0 || failed()) return 0;
+    runSources(seconds);
+    if (shake_ && shake_->over(time_)) {
+        shake_.reset();
+        resolveStages();
+    }
     if (steps_ == 0) {
         float v2 = 0.0f;
         for (const glm::vec3& v : state_.velocity) v2 = std::max(v2, glm::dot(v, v));
@@ -154,6 +185,7 @@ int Solver::advance(double seconds) {
     bool onPlan = !adaptive && scale == 1.0f;
     // On the plan: exactly `planned` steps (float dt rounding must not add one). Off it: until the frame is done.
     while (onPlan ? report_.steps < planned : remaining > 1e-9 * seconds) {
+        stepStart_ = time_ + (seconds - remaining);
         saveState();
         computeForces();
         DtLimit limit = DtLimit::User;

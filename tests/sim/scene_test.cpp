@@ -54,7 +54,7 @@ TEST(Scenes, EveryShippedSceneLoadsAndMakesParticles) {
 TEST(Scenes, LecturePresetIsTheSlideExactly) {
     const Scene s = test::shippedScene("lecture");
     EXPECT_EQ(s.particleCount(), 64000u);
-    EXPECT_EQ(s.blocks.at(0).counts(s.params.spacing), glm::ivec3(40, 40, 40));
+    EXPECT_EQ(s.blocks.at(0).counts(s.params.spacing, s.domain), glm::ivec3(40, 40, 40));
     EXPECT_FLOAT_EQ(s.params.spacing, 0.018f);
     EXPECT_FLOAT_EQ(s.params.h, 0.055f);
     EXPECT_FLOAT_EQ(s.params.B, 3.0f);

@@ -55,6 +55,14 @@ struct Context {
     struct WallArrays {
         const float *x = nullptr, *y = nullptr, *z = nullptr, *psi = nullptr;
     };
+    /// The wall samples' velocities (moving solids), all null when every sample is at rest.
+    struct WallVelocities {
+        const float *x = nullptr, *y = nullptr, *z = nullptr;
+    };
+    [[nodiscard]] WallVelocities wallVelocities() const {
+        if (!boundary || boundary->vx.empty()) return {};
+        return {boundary->vx.data(), boundary->vy.data(), boundary->vz.data()};
+    }
     /// The fluid's sorted coordinates (grid.sortedX() ...).
     [[nodiscard]] Coordinates fluidXYZ() const { return {grid.sortedX().data(), grid.sortedY().data(), grid.sortedZ().data()}; }
     /// The wall samples' sorted coordinates and Psi_b, all null without wall particles.
@@ -148,6 +156,16 @@ inline constexpr float kMarginSpread = 0.02f;
     const float f = static_cast<float>(static_cast<double>(id) * 0.6180339887498949 - static_cast<double>(static_cast<std::uint64_t>(static_cast<double>(id) * 0.6180339887498949)));
     return margin * (1.0f + kMarginSpread * f);
 }
+
+/// external.cpp. a_i += the mouse force (if any) + `frame`, the tank's inertial acceleration.
+void addExternal(Context& c, const PointerForce* pointer, glm::vec3 frame);
+
+/// solid_coupling.cpp. The force of the fluid on each wall sample that belongs to a body,
+///   F_b = sum_i m (coef_i + q_b) Psi_b grad W_ib   (q_b = sampleQ[b], or 0 when sampleQ is null),
+/// summed per solid into fluidForce and fluidTorque (about its centroid). coef is per fluid particle:
+/// the pressure solver's p_i / rho_i^2 of the step (see PressureSolver::couplingCoefficients).
+void collectBodyForces(Context& c, const std::vector<float>& coef, const float* sampleQ, std::vector<Solid>& solids,
+                       std::vector<glm::vec3>& scratch);
 
 /// integrate.cpp. Symplectic Euler: v += a dt, then x += v dt.
 void integrate(ParticleState& s, float dt);

@@ -132,6 +132,27 @@ GradientSums wallGradientSpan(const K k, const std::uint32_t* __restrict idx, st
     return {gx, gy, gz, 0.0f, w};
 }
 
+/// sum_b Psi_b v_b . grad W_ib over one span of (moving) wall samples.
+template <class Exact, class K>
+float wallVelocitySpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,
+                       const float* __restrict wx, const float* __restrict wy, const float* __restrict wz,
+                       const float* __restrict psi, const float* __restrict vx, const float* __restrict vy,
+                       const float* __restrict vz, float xi, float yi, float zi, float s2, float eps2) {
+    const float rp = k.gradientPeak();
+    float sum = 0.0f;
+#pragma omp simd reduction(+ : sum)
+    for (std::size_t n = b; n < e; ++n) {
+        const auto j = spanIndex<Exact>(idx, n);
+        const float dx = xi - wx[j], dy = yi - wy[j], dz = zi - wz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const bool in = (Exact::value || r2 < s2) & (r2 > eps2);
+        const float r = std::sqrt(r2);
+        const float f = in ? psi[j] * k.gradient(std::max(r, rp)) / r : 0.0f;
+        sum += f * (vx[j] * dx + vy[j] * dy + vz[j] * dz);
+    }
+    return sum;
+}
+
 /// sum_j w_j W_ij over one span, w_j = weight[j] or, for weight = nullptr, 1.
 template <class Exact, class K>
 float kernelSumSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b, std::uint32_t e,

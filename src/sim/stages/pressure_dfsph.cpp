@@ -115,6 +115,17 @@ public:
         dtDensity_ = dt;
     }
 
+    void couplingCoefficients(const Context& c, float, std::vector<float>& coef, std::vector<float>& sampleQ) const override {
+        // the walls' share of pass B over the step: v_i -= (C_i / dt + C^v_i) G_b,i, a force
+        // -m (C_i / dt^2 + C^v_i / dt) G_b,i
+        const std::size_t n = c.size();
+        coef.resize(n);
+        const float a = dtDensity_ > 0.0f ? 1.0f / (dtDensity_ * dtDensity_) : 0.0f;
+        const float b = dtDivergence_ > 0.0f ? 1.0f / dtDivergence_ : 0.0f;
+        for (std::size_t i = 0; i < n; ++i) coef[i] = (i < density_.size() ? a * density_[i] : 0.0f) + (i < divergence_.size() ? b * divergence_[i] : 0.0f);
+        sampleQ.clear();
+    }
+
     void reorder(const std::vector<std::uint32_t>& order) override {
         permuteInto(density_, order, scratch_);
         permuteInto(divergence_, order, scratch_);
@@ -152,6 +163,9 @@ private:
         const float eps2 = c.coincident2();
         const auto [px, py, pz] = c.fluidXYZ();
         const auto [wx, wy, wz, psi] = c.wallArrays();
+        const auto [wvx, wvy, wvz] = c.wallVelocities();
+        const bool movingWalls = wvx != nullptr;
+        vb_.assign(movingWalls ? n : 0, 0.0f);
         const Neighborhood& fluid = c.fluid;
         const Neighborhood* walls = c.walls;
         const float m = c.particleMass;
@@ -208,6 +222,8 @@ private:
                     gb.gx += d.gx;
                     gb.gy += d.gy;
                     gb.gz += d.gz;
+                    // moving samples (solids): their part of the density change rate, sum_b Psi_b v_b . grad W_ib
+                    if (movingWalls) vb_[i] += wallVelocitySpan<decltype(exact)>(k, idx, b, e, wx, wy, wz, psi, wvx, wvy, wvz, xi, yi, zi, s2, eps2);
                 });
             }
             const float fx = m * g.gx + gb.gx, fy = m * g.gy + gb.gy, fz = m * g.gz + gb.gz;
@@ -242,6 +258,7 @@ private:
         const float omega = rest_.of(c.params, c.support).relaxation;
         const float capPressure = eosPressure(c.params, eosCapRatio(c.params, c.domain.max.z - c.domain.min.z));
         const bool cached = cached_;
+        const bool moving = !vb_.empty();
         const Neighborhood& fluid = c.fluid;
         float* coef = coef_.data();
         float* err = err_.data();
@@ -259,7 +276,7 @@ private:
                 }
                 d += divergenceSpan<decltype(exact)>(k, idx, b, e, px, py, pz, vx, vy, vz, xi, yi, zi, ui, vi, wi, s2, eps2);
             });
-            d = m * d + ui * gbx_[i] + vi * gby_[i] + wi * gbz_[i];
+            d = m * d + ui * gbx_[i] + vi * gby_[i] + wi * gbz_[i] - (moving ? vb_[i] : 0.0f);
             // Projected Jacobi: an increment may be negative (pressure that overshot is taken back)
             // and the total it adds to (`total`, the solve's sum so far) stays in [0, cap]: pressure
             // pushes, and no more than the pressure cap WCSPH's equation of state has (eosCapRatio:
@@ -365,6 +382,7 @@ private:
         for (std::size_t i = 0; i < n; ++i) v[i] = {vx_[i], vy_[i], vz_[i]};
     }
 
+    std::vector<float> vb_;  // sum_b Psi_b v_b . grad W_ib per particle (moving wall samples only)
     std::vector<float> beta_, gbx_, gby_, gbz_, coef_, err_, vx_, vy_, vz_;
     std::vector<std::uint8_t> enough_;
     std::vector<float> density_, divergence_;  // the coefficients' sums of the last step, per particle

@@ -97,6 +97,16 @@ public:
     [[nodiscard]] bool fusesViscosity() const override { return false; }
     [[nodiscard]] bool projects() const override { return true; }
 
+    void couplingCoefficients(const Context& c, float dt, std::vector<float>& coef, std::vector<float>& sampleQ) const override {
+        // the walls' share of the projection: dx_i = Lambda_i sum_b (Psi_b / rho0) grad W_ib over the
+        // iterations, a force m dx_i / dt^2 on the fluid
+        const std::size_t n = c.size();
+        coef.resize(n);
+        const float s = -1.0f / (c.params.rho0 * dt * dt);
+        for (std::size_t i = 0; i < n; ++i) coef[i] = i < lambdaSum_.size() ? s * lambdaSum_[i] : 0.0f;
+        sampleQ.clear();
+    }
+
     void project(Context& c, float dt) override {
         last_ = {};
         withKernel(c.params.kernel, c.params.h, [&](const auto& k) { solve(c, k, dt); });
@@ -138,6 +148,7 @@ private:
         y0_ = y_;
         z0_ = z_;
         lambda_.resize(n);
+        lambdaSum_.assign(n, 0.0f);
         scale_.resize(n);
         rho_.resize(n);
         nx_.resize(n);
@@ -198,6 +209,7 @@ private:
                     }
                 }
                 lambda[i] = -std::max(rho / rho0 - 1.0f, 0.0f) * scale_[i];
+                lambdaSum_[i] += lambda[i];
                 rhoOut[i] = rho;
             }
             dx_.resize(n);
@@ -268,6 +280,7 @@ private:
     }
 
     RestLattice rest_;  // the relaxation and the lattice constants, per kernel, h and spacing
+    std::vector<float> lambdaSum_;  // sum of lambda_i over the iterations (a body's force)
     std::vector<float> x_, y_, z_, x0_, y0_, z0_, lambda_, scale_, rho_, nx_, ny_, nz_, dx_, dy_, dz_, vx_, vy_, vz_, vol_;
 };
 

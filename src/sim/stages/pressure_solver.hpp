@@ -56,6 +56,11 @@ public:
     /// After the new state's sort, neighbours and density: may move particles (positions and
     /// velocities of state; the caller clamps, resyncs the grid and recomputes the density).
     virtual void project(Context& /*c*/, float /*dt*/) {}
+    /// For a body's force (solid_coupling.cpp): per fluid particle the coefficient c_i with which the
+    /// walls' samples pushed it over the step just solved (the fluid got -m c_i Psi_b grad W_ib from
+    /// sample b, the sample gets the opposite), and, for WCSPH, each sample's own p_b / rho_b^2
+    /// (sampleQ; left empty by the others). dt is that step's length.
+    virtual void couplingCoefficients(const Context& c, float dt, std::vector<float>& coef, std::vector<float>& sampleQ) const = 0;
     /// Permutes kept per-particle state with the particles (new index k holds old order[k]).
     virtual void reorder(const std::vector<std::uint32_t>& /*order*/) {}
     /// Drops kept state (a rolled-back step, new parameters).

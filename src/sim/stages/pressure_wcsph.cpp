@@ -198,6 +198,14 @@ public:
     }
 
     [[nodiscard]] bool fusesViscosity() const override { return true; }
+
+    void couplingCoefficients(const Context& c, float, std::vector<float>& coef, std::vector<float>& sampleQ) const override {
+        // the wall push of pressurePass: -Psi_b (max(q_i, 0) + q_b) grad W_ib
+        const std::size_t n = c.size();
+        coef.resize(n);
+        for (std::size_t i = 0; i < n; ++i) coef[i] = std::max(c.work.q[i], 0.0f);
+        sampleQ.assign(c.work.wallQ.begin(), c.work.wallQ.end());
+    }
 };
 
 }  // namespace

@@ -1,0 +1,75 @@
+// Two-way coupling of rigid bodies with the fluid (Akinci et al. 2012, "Versatile rigid-fluid
+// coupling for incompressible SPH"): the force of the fluid on a body is the reaction of what its
+// wall samples did to the fluid. Each pressure solver says, per fluid particle, with which coefficient
+// the samples pushed it over its step (PressureSolver::couplingCoefficients); here each body sample b
+// sums, over its fluid neighbours i (the transposed wall neighbourhood),
+//   F_b = sum_i m (c_i + q_b) Psi_b grad W_ib,   grad W with the gradient's peak below it (as every
+// wall term: pair_gradients.hpp), and the body's force and torque are sums over its samples, taken
+// in sample order (the same for any thread count).
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "sim/stages/context.hpp"
+
+namespace sph::stages {
+
+namespace {
+
+template <class K>
+void sampleForces(Context& c, const K& k, const std::vector<float>& coef, const float* sampleQ, const std::vector<Solid>& solids,
+                  std::vector<glm::vec3>& force) {
+    const BoundaryParticles& wall = *c.boundary;
+    const std::size_t nb = wall.position.size();
+    force.assign(nb, glm::vec3(0.0f));
+    const float s2 = c.support2(), eps2 = c.coincident2(), rp = k.gradientPeak(), m = c.particleMass;
+    const auto [px, py, pz] = c.fluidXYZ();
+    const auto [wx, wy, wz, psi] = c.wallArrays();
+    const float* cf = coef.data();
+    const Neighborhood& fluid = *c.wallFluid;
+    const std::int32_t* owner = wall.owner.data();
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t b = 0; b < nb; ++b) {
+        const std::int32_t o = owner[b];
+        if (o < 0 || !solids[static_cast<std::size_t>(o)].body) continue;
+        const float xb = wx[b], yb = wy[b], zb = wz[b], qb = sampleQ ? sampleQ[b] : 0.0f;
+        glm::vec3 f(0.0f);
+        fluid.visit(b, [&](auto exact, const std::uint32_t* idx, std::uint32_t jb, std::uint32_t je) {
+            for (std::uint32_t n = jb; n < je; ++n) {
+                const std::uint32_t i = spanIndex<decltype(exact)>(idx, n);
+                const float dx = px[i] - xb, dy = py[i] - yb, dz = pz[i] - zb;
+                const float r2 = dx * dx + dy * dy + dz * dz;
+                if (!(decltype(exact)::value || r2 < s2) || r2 <= eps2) continue;
+                const float r = std::sqrt(r2);
+                const float g = (cf[i] + qb) * k.gradient(std::max(r, rp)) / r;
+                f += g * glm::vec3(dx, dy, dz);
+            }
+        });
+        force[b] = m * psi[b] * f;
+    }
+}
+
+}  // namespace
+
+void collectBodyForces(Context& c, const std::vector<float>& coef, const float* sampleQ, std::vector<Solid>& solids,
+                       std::vector<glm::vec3>& scratch) {
+    for (Solid& s : solids) {
+        s.fluidForce = glm::vec3(0.0f);
+        s.fluidTorque = glm::vec3(0.0f);
+    }
+    if (!c.boundary || !c.wallFluid || c.boundary->owner.empty()) return;
+    withKernel(c.params.kernel, c.params.h, [&](const auto& k) { sampleForces(c, k, coef, sampleQ, solids, scratch); });
+    const BoundaryParticles& wall = *c.boundary;
+    for (std::size_t b = 0; b < scratch.size(); ++b) {
+        const std::int32_t o = wall.owner[b];
+        if (o < 0) continue;
+        Solid& s = solids[static_cast<std::size_t>(o)];
+        if (!s.body) continue;
+        const glm::vec3 xb(wall.grid.sortedX()[b], wall.grid.sortedY()[b], wall.grid.sortedZ()[b]);
+        s.fluidForce += scratch[b];
+        s.fluidTorque += glm::cross(xb - s.position, scratch[b]);
+    }
+}
+
+}  // namespace sph::stages
