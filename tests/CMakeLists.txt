@@ -13,8 +13,9 @@ add_executable(sim_tests
   sim/dam_break_test.cpp
   sim/hard_cases_test.cpp
   sim/pressure_solvers_test.cpp
+  sim/play_test.cpp
 )
-target_link_libraries(sim_tests PRIVATE sphsim GTest::gtest_main)
+target_link_libraries(sim_tests PRIVATE sphsim GTest::gtest_main GTest::gmock)
 target_compile_definitions(sim_tests PRIVATE
   SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}"
   SPHDEMO_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/assets/reference")

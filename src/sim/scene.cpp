@@ -753,6 +753,19 @@ SolverSetup Scene::setup() const {
     }
     const int layers = params.boundaryLayers > 0 ? params.boundaryLayers : defaultWallLayers(params.kernel, params.h, params.spacing);
     su.solids = makeSolids(obstacles, bodies, params.spacing, layers);
+    if (!su.solids.empty()) {
+        // a solid displaces the fluid: no particle starts closer than half a spacing to one
+        std::size_t keep = 0;
+        for (std::size_t i = 0; i < su.positions.size(); ++i) {
+            const glm::vec3 x = su.positions[i];
+            if (std::any_of(su.solids.begin(), su.solids.end(), [&](const Solid& sd) { return sd.distance(x) < 0.5f * s; })) continue;
+            su.positions[keep] = x;
+            su.velocities[keep] = su.velocities[i];
+            ++keep;
+        }
+        su.positions.resize(keep);
+        su.velocities.resize(keep);
+    }
     su.emitters = emitters;
     su.drains = drains;
     su.motion = motion;

@@ -473,15 +473,22 @@ void contactImpulse(Solid& s, glm::vec3 p, glm::vec3 n, float restitution, const
 
 }  // namespace
 
-void integrateBodies(std::vector<Solid>& solids, glm::vec3 gravity, const Box& domain, float dt) {
+void integrateBodies(std::vector<Solid>& solids, glm::vec3 gravity, const Box& domain, float dt, float rho0, float gMagnitude) {
+    // (`domain` is the room of the declaration)
+    const auto bounded = [](glm::vec3 v, float most) {
+        const float l = glm::length(v);
+        return l > most ? v * (most / l) : v;
+    };
     for (Solid& s : solids) {
         if (!s.body) continue;
+        const float density = static_cast<float>(s.mass / s.shape.volume());
+        const float maxKick = kMaxFluidAcceleration * (1.0f + rho0 / density) * gMagnitude * dt;
         const glm::mat3 R = glm::mat3_cast(s.orientation);
         const glm::mat3 Iw = R * s.inertia * glm::transpose(R);
         const glm::mat3 invI = glm::inverse(Iw);
-        s.velocity += (gravity + s.fluidForce / s.mass) * dt;
+        s.velocity += gravity * dt + bounded(s.fluidForce / s.mass * dt, maxKick);
         const glm::vec3 w = s.angularVelocity;
-        s.angularVelocity += invI * (s.fluidTorque - glm::cross(w, Iw * w)) * dt;
+        s.angularVelocity += bounded(invI * s.fluidTorque * dt, maxKick / std::max(s.shape.boundingRadius(), 1e-3f)) - invI * glm::cross(w, Iw * w) * dt;
         s.position += s.velocity * dt;
         const glm::quat spin(0.0f, s.angularVelocity.x, s.angularVelocity.y, s.angularVelocity.z);
         s.orientation = glm::normalize(s.orientation + (0.5f * dt) * (spin * s.orientation));
@@ -524,7 +531,7 @@ void integrateBodies(std::vector<Solid>& solids, glm::vec3 gravity, const Box& d
 }
 
 std::size_t collideWithSolids(const std::vector<Solid>& solids, std::vector<glm::vec3>& position, std::vector<glm::vec3>& velocity,
-                              float margin, float dt) {
+                              float margin, float dt, const Box& room) {
     const std::size_t n = position.size();
     std::size_t moved = 0;
     glm::vec3* xs = position.data();
@@ -553,15 +560,41 @@ std::size_t collideWithSolids(const std::vector<Solid>& solids, std::vector<glm:
                     prev = p;
                 }
             }
-            for (int it = 0; it < 3; ++it) {
+            glm::bvec3 blocked(false);  // axes along which a wall stops the push
+            bool squeezed = false;
+            for (int it = 0; it < 4; ++it) {
                 const glm::vec3 local = s.toLocal(x);
                 const float d = s.shape.distance(local);
                 if (d >= margin) break;
-                const glm::vec3 nrm = s.orientation * s.shape.normal(local);
-                x += (margin - d) * nrm;
+                glm::vec3 nrm = s.orientation * s.shape.normal(local);
+                for (int a = 0; a < 3; ++a)
+                    if (blocked[a]) nrm[a] = 0.0f;
+                float push = margin - d;
+                if (glm::dot(nrm, nrm) < 1e-6f) {
+                    // squeezed between the solid and a wall (a box landing on the floor): out sideways,
+                    // away from the solid's centre, as far as it takes to be clear of it
+                    nrm = x - s.position;
+                    for (int a = 0; a < 3; ++a)
+                        if (blocked[a]) nrm[a] = 0.0f;
+                    if (glm::dot(nrm, nrm) < 1e-12f) nrm = blocked.x ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+                    nrm = glm::normalize(nrm);
+                    float lo = 0.0f, hi = 2.0f * s.shape.boundingRadius() + margin;
+                    for (int b = 0; b < 20; ++b) {
+                        const float mid = 0.5f * (lo + hi);
+                        (s.distance(x + mid * nrm) >= margin ? hi : lo) = mid;
+                    }
+                    push = hi;
+                    squeezed = true;
+                }
+                nrm = glm::normalize(nrm);
+                const glm::vec3 to = x + push * nrm;
+                x = glm::clamp(to, room.min, room.max);
+                for (int a = 0; a < 3; ++a)
+                    if (x[a] != to[a]) blocked[a] = true;
                 const glm::vec3 rel = v - s.pointVelocity(x);
                 const float vn = glm::dot(rel, nrm);
                 if (vn < 0.0f) v -= vn * nrm;
+                if (squeezed) v = s.pointVelocity(x);  // put beside the solid, at rest against it
                 hit = true;
             }
         }

@@ -161,6 +161,12 @@ struct Solid {
 /// The path's position at time t (and its velocity).
 [[nodiscard]] glm::vec3 pathPosition(const std::vector<PathPoint>& path, bool loop, double t, glm::vec3* velocity = nullptr);
 
+/// How close (in spacings) the solids' collision lets a fluid particle come to a solid's surface. The
+/// fluid rests half a spacing out (the wall samples push it there through its density); the collision
+/// only catches what the pressure did not stop, so it stays clear of the fluid at rest: at half a
+/// spacing it also caught the layer under a box a spacing above the floor and squeezed it out sideways.
+inline constexpr float kSolidMargin = 0.25f;
+
 /// Fastest a dragged obstacle follows the player's pointer, m/s (its samples' velocity stays bounded).
 inline constexpr float kDragSpeed = 3.0f;
 
@@ -172,14 +178,26 @@ inline constexpr float kDragSpeed = 3.0f;
 bool moveObstacles(std::vector<Solid>& solids, double t, float dt);
 
 /// Integrates the bodies over dt with gravity and their last fluid force and torque, then resolves
-/// contacts with the domain's walls (each body's hull points, or its sphere, kept `margin` inside).
-void integrateBodies(std::vector<Solid>& solids, glm::vec3 gravity, const Box& domain, float dt);
+/// contacts with the domain's walls (each body's hull points, or its sphere, kept inside). The fluid
+/// accelerates a body by at most kMaxFluidAcceleration (1 + rho0 / rho_b) |g| (its spin by that over
+/// its bounding radius): twice the most that buoyancy and a splash-down give (a 500 kg/m^3 ball
+/// entering water at 3 m/s: about 7 |g|), while the momentary pressure of fluid squeezed between a
+/// landing body and the floor threw the body at 47 times its weight.
+/// `room` is the box the bodies' surfaces stay in: the domain less the fluid's own margin at its walls
+/// and the solids' collision margin, so that one layer of fluid always fits between a body and a
+/// wall: a box landing flat on the floor otherwise trapped the film under it between two constraints
+/// that no step could satisfy (PBF threw it out at 20 m/s). A sunk body so rests 0.76 spacings above
+/// the floor, the height of that layer.
+void integrateBodies(std::vector<Solid>& solids, glm::vec3 gravity, const Box& room, float dt, float rho0, float gMagnitude);
+inline constexpr float kMaxFluidAcceleration = 4.0f;
 
 /// Keeps fluid particles `margin` outside every solid: a particle closer (or inside) is put back on
 /// the margin along the solid's normal and loses its velocity into the solid relative to the solid's
 /// surface. `dt` is the step just taken: the path x - v dt .. x is swept in steps shorter than the
-/// margin, so a fast particle cannot pass through a thin solid. Returns the particles moved.
+/// margin, so a fast particle cannot pass through a thin solid. A particle is never pushed out of
+/// `room` (the domain less its walls' margin): where a solid is closer to a wall than the margins
+/// allow, the particle is pushed out sideways, along the wall. Returns the particles moved.
 std::size_t collideWithSolids(const std::vector<Solid>& solids, std::vector<glm::vec3>& position,
-                              std::vector<glm::vec3>& velocity, float margin, float dt);
+                              std::vector<glm::vec3>& velocity, float margin, float dt, const Box& room);
 
 }  // namespace sph

@@ -214,11 +214,19 @@ void Solver::moveSolids(float dt) {
     bool moved = moveObstacles(solids_, stepStart_, dt);
     if (bodies_) {
         const glm::vec3 g = (has(Effect::Gravity) ? params_.gravity : glm::vec3(0.0f)) - tankAcceleration(stepStart_);
-        integrateBodies(solids_, g, domain_, dt);
+        const Box room = solidRoom();
+        const glm::vec3 m(kSolidMargin * params_.spacing * 1.02f);
+        integrateBodies(solids_, g, Box{room.min + m, room.max - m}, dt, params_.rho0, std::max(glm::length(params_.gravity), 1.0f));
         moved = true;
     }
     if (moved) assembleBoundary();
-    solidContacts_ += collideWithSolids(solids_, state_.position, state_.velocity, 0.5f * params_.spacing, dt);
+    solidContacts_ += collideWithSolids(solids_, state_.position, state_.velocity, kSolidMargin * params_.spacing, dt, solidRoom());
+}
+
+Box Solver::solidRoom() const {
+    // where the walls let fluid be: half a spacing off them with wall particles (keepOffWalls), the box
+    const glm::vec3 m(boundary_ ? 0.51f * params_.spacing : 0.0f);
+    return Box{domain_.min + m, domain_.max - m};
 }
 
 void Solver::collectBodyForces(float dt) {
@@ -383,7 +391,7 @@ void Solver::projectNewState(float dt) {
     collectBodyForces(dt);  // for the bodies' next step
     if (!solids_.empty()) {
         ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Solids)]);
-        solidContacts_ += collideWithSolids(solids_, state_.position, state_.velocity, 0.5f * params_.spacing, dt);
+        solidContacts_ += collideWithSolids(solids_, state_.position, state_.velocity, kSolidMargin * params_.spacing, dt, solidRoom());
     }
     clampToDomain();
     // The projected positions keep the sort and the neighbours of the drift (PBF finds its neighbours
@@ -518,7 +526,10 @@ void Solver::sortByCell() {
     fluidNb_.build(form_, grid_, x, y, z, state_.size(), support_, true);
     if (boundary_) {
         // The wall samples lie outside the domain: fluid deeper inside than the support has none.
-        wallNb_.build(form_, boundary_->grid, x, y, z, state_.size(), support_, false, &domain_.min, &domain_.max);
+        // (not with solids: their samples are inside)
+        const bool voidBox = solids_.empty();
+        wallNb_.build(form_, boundary_->grid, x, y, z, state_.size(), support_, false, voidBox ? &domain_.min : nullptr,
+                      voidBox ? &domain_.max : nullptr);
         if (runs(Stage::Pressure)) {
             const std::size_t nb = boundary_->position.size();
             if (form_ == NeighborForm::Lists) wallFluidNb_.buildTranspose(wallNb_, nb);

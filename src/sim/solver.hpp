@@ -213,6 +213,7 @@ private:
     /// After a step's integration: obstacles and bodies move (the bodies with the fluid's force of
     /// the step), the boundary follows and the fluid is kept out of the solids.
     void moveSolids(float dt);
+    [[nodiscard]] Box solidRoom() const;
     /// The fluid's force and torque on each body, from the pressure solver's coupling coefficients.
     void collectBodyForces(float dt);
     /// Drains, then emitters, for the frame [time_, time_ + seconds).
@@ -274,7 +275,7 @@ private:
     std::vector<float> couplingCoef_, couplingQ_;
     std::vector<glm::vec3> sampleForce_;
     struct SolidMotion {
-        glm::vec3 position, velocity, angularVelocity;
+        glm::vec3 position, velocity, angularVelocity, force, torque;
         glm::quat orientation;
     };
     std::vector<SolidMotion> savedSolids_;

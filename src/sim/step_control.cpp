@@ -117,7 +117,8 @@ void Solver::saveState() {
     savedId_.assign(state_.id.begin(), state_.id.end());
     savedSolids_.resize(solids_.size());
     for (std::size_t k = 0; k < solids_.size(); ++k)
-        savedSolids_[k] = {solids_[k].position, solids_[k].velocity, solids_[k].angularVelocity, solids_[k].orientation};
+        savedSolids_[k] = {solids_[k].position,   solids_[k].velocity,   solids_[k].angularVelocity,
+                           solids_[k].fluidForce, solids_[k].fluidTorque, solids_[k].orientation};
 }
 
 void Solver::restoreState() {
@@ -134,6 +135,8 @@ void Solver::restoreState() {
             solids_[k].velocity = m.velocity;
             solids_[k].angularVelocity = m.angularVelocity;
             solids_[k].orientation = m.orientation;
+            solids_[k].fluidForce = m.force;
+            solids_[k].fluidTorque = m.torque;
         }
         assembleBoundary();
     }

@@ -81,6 +81,9 @@ Vec3Sum xsphSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b
     return {sx, sy, sz};
 }
 
+/// The longest shift of one projection iteration, spacings (see solve(); also bounded by a speed).
+constexpr float kMaxShift = 0.5f;
+
 class PbfPressure final : public PressureSolver {
 public:
     [[nodiscard]] std::string_view name() const override { return "pbf"; }
@@ -232,13 +235,30 @@ private:
                 dy_[i] = mr * g.y + li * ny_[i];
                 dz_[i] = mr * g.z + li * nz_[i];
             }
+            // No iteration moves a particle more than kMaxShift spacings: a particle squeezed between
+            // a solid and a wall (a sinking box landing on the floor) has a density many times rho0
+            // and, unbounded, was thrown a metre in one iteration. At rest and in a splash the shifts
+            // are a few hundredths of a spacing, so the bound does not act there.
+            // Nor faster than a fall through the domain's height (plus 1 m/s) over the step: a shift
+            // becomes a velocity shift / dt, and the guard's shorter retries would otherwise make it faster.
+            const float fall = std::sqrt(2.0f * glm::length(c.params.gravity) * (c.domain.max.z - c.domain.min.z)) + 1.0f;
+            const float maxShift = std::min(kMaxShift * c.params.spacing, fall * dt / static_cast<float>(std::max(1, p.iterations)));
+            const float maxShift2 = maxShift * maxShift;
 #pragma omp parallel for schedule(static) if (n > kParallelBelow)
             for (std::size_t i = 0; i < n; ++i) {
                 const glm::vec3 mi(particleMargin(margin, ids[i]));
                 const glm::vec3 lo = c.domain.min + mi, hi = c.domain.max - mi;
-                px[i] = std::clamp(px[i] + dx_[i], lo.x, hi.x);
-                py[i] = std::clamp(py[i] + dy_[i], lo.y, hi.y);
-                pz[i] = std::clamp(pz[i] + dz_[i], lo.z, hi.z);
+                float ddx = dx_[i], ddy = dy_[i], ddz = dz_[i];
+                const float d2 = ddx * ddx + ddy * ddy + ddz * ddz;
+                if (d2 > maxShift2) {
+                    const float f = std::sqrt(maxShift2 / d2);
+                    ddx *= f;
+                    ddy *= f;
+                    ddz *= f;
+                }
+                px[i] = std::clamp(px[i] + ddx, lo.x, hi.x);
+                py[i] = std::clamp(py[i] + ddy, lo.y, hi.y);
+                pz[i] = std::clamp(pz[i] + ddz, lo.z, hi.z);
             }
         }
         last_.iterations = p.iterations;

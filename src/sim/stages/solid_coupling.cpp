@@ -8,6 +8,8 @@
 // in sample order (the same for any thread count).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include <glm/geometric.hpp>
 
