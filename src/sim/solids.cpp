@@ -339,7 +339,7 @@ std::vector<glm::vec3> sampleShape(const Shape& shape, float spacing, int layers
         for (int k = -N; k <= N; ++k)
             for (int j = -N; j <= N; ++j)
                 for (int i = -N; i <= N; ++i) {
-                    const glm::vec3 p = spacing * glm::vec3(i, j, k);
+                    const glm::vec3 p = spacing * (glm::vec3(i, j, k) + 0.5f);  // as the box's: a cube mesh samples like a box
                     const float d = shape.distance(p);
                     if (d < 0.0f && d > -depth) pts.push_back(p);
                 }
