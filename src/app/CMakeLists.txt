@@ -7,6 +7,7 @@ add_library(sphapp STATIC
   frame_snapshot.cpp
   headless.cpp
   panel.cpp
+  script.cpp
   scene_drawing.cpp
   sim_runner.cpp
   study.cpp

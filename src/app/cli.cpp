@@ -56,6 +56,8 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
     app.add_option("--press", o.press, "Window: press KEY at drawn frame N (tests, demos), e.g. P@30 or space@10")
         ->type_name("KEY@N")->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     app.add_flag("--paused", o.paused, "Window: start paused");
+    app.add_option("--script", o.script, "Timed input events (mouse force, keys, live settings, obstacle drags) from a TOML "
+                                         "file, in the window and headless (README, \"Scripted input\")")->type_name("FILE");
     app.add_option("--surface-step", o.surfaceStep, "Marching-cubes grid step in metres (default h/2)")
         ->check(CLI::Range(1e-4f, 1.0f));
     app.add_option("--iso", o.iso, "Iso-level of the colour field (0..1, default 0.5: halfway between fluid and air)")
@@ -81,11 +83,11 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
         for (const std::string& k : o.press) {
             const auto at = k.rfind('@');
             const std::string key = k.substr(0, at);
-            static const char* const keys[] = {"P", "S", "R", "V", "space", "Tab", "Esc"};
+            static const char* const keys[] = {"P", "S", "R", "V", "space", "Tab", "Esc", "Left", "Right", "Up", "Down", "G", "X"};
             const bool known = std::any_of(std::begin(keys), std::end(keys), [&](const char* x) { return key == x; });
             if (at == std::string::npos || !known || at + 1 >= k.size() ||
                 k.find_first_not_of("0123456789", at + 1) != std::string::npos) {
-                throw CLI::ValidationError("--press", "'" + k + "' is not KEY@FRAME with KEY one of P, S, R, V, space, Tab, Esc");
+                throw CLI::ValidationError("--press", "'" + k + "' is not KEY@FRAME with KEY one of P, S, R, V, space, Tab, Esc, Left, Right, Up, Down, G, X");
             }
         }
         if (!o.out.empty()) {

@@ -33,6 +33,7 @@ struct Options {
     float iso = 0.5f;              ///< colour-field iso-level
     float surfaceSmoothing = 0.0f; ///< colour-field smoothing length, m (0: one spacing)
     int exportMeshEvery = 0;       ///< headless: DIR/surface_NNNNN.ply every K frames
+    std::string script;            ///< --script FILE: timed input events (app/script.hpp)
 };
 
 /// Parses argv. Returns the options, or the exit code to leave with (0 after --help/--version, 2 for a

@@ -123,6 +123,34 @@ void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, s
     out.solve = solver.solveTotals();
     out.params = solver.params();
     out.effects = solver.effects();
+    const std::vector<Solid>& solids = solver.solids();
+    if (!out.solidMeshes || out.solidMeshes->size() != solids.size() || out.solidNames.size() != solids.size()) {
+        auto meshes = std::make_shared<std::vector<TriangleMesh>>();
+        out.solidNames.clear();
+        for (const Solid& x : solids) {
+            meshes->push_back(x.shape.surface());
+            out.solidNames.push_back(x.name);
+        }
+        out.solidMeshes = std::move(meshes);
+    }
+    out.solids.resize(solids.size());
+    for (std::size_t k = 0; k < solids.size(); ++k)
+        out.solids[k] = {solids[k].position, solids[k].orientation, solids[k].body, solids[k].dragTarget.has_value()};
+    out.tankOffset = solver.tankOffset();
+    out.pointer = solver.pointer();
+    if (out.pointer && n > 0) {
+        // the marker sits on the ray where it passes the fluid's centre
+        glm::dvec3 c(0.0);
+        for (const glm::vec3& x : s.position) c += glm::dvec3(x);
+        const glm::vec3 centre(c / static_cast<double>(n));
+        const float along = std::max(0.0f, glm::dot(centre - out.pointer->origin, out.pointer->direction));
+        out.pointerCentre = out.pointer->origin + along * out.pointer->direction;
+    }
+    out.emitted = solver.emittedCount();
+    out.drained = solver.drainedCount();
+    out.budgetStops = solver.budgetStops();
+    out.solidContacts = solver.solidContacts();
+    out.maxParticles = solver.maxParticles();
 }
 
 }  // namespace sph::app

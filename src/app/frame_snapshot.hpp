@@ -5,10 +5,12 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <vector>
 
+#include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
 #include "render/colormap.hpp"
@@ -45,6 +47,14 @@ struct SurfaceSettings {
     [[nodiscard]] surface::SurfaceParams resolve(const SolverParams& p) const;
 };
 
+/// Where a solid is in a frame (its mesh, in its own frame, is Snapshot::solidMeshes[k]).
+struct SolidPose {
+    glm::vec3 position{0.0f};
+    glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};
+    bool body = false;
+    bool dragged = false;
+};
+
 struct Snapshot {
     std::uint64_t generation = 0;  ///< bumps at every reset or scene change
     int frame = 0;                 ///< simulated frames since the (re)start; frame 0 = initial state
@@ -64,6 +74,15 @@ struct Snapshot {
     Solver::SolveTotals solve;     ///< the frame's pressure-solver iterations (DFSPH, PBF)
     SolverParams params;
     std::vector<Effect> effects;
+    // play: solids, the tank's motion, the mouse force, sources
+    std::vector<SolidPose> solids;
+    std::shared_ptr<const std::vector<TriangleMesh>> solidMeshes;  ///< per solid, in its frame (shared: static per scene)
+    std::vector<std::string> solidNames;
+    glm::vec3 tankOffset{0.0f};           ///< the tank's displacement (drawn there), m
+    std::optional<PointerForce> pointer;  ///< the mouse force while active
+    glm::vec3 pointerCentre{0.0f};        ///< where its marker is drawn: on the ray, nearest the fluid
+    std::uint64_t emitted = 0, drained = 0, budgetStops = 0, solidContacts = 0;
+    std::size_t maxParticles = 0;
     // The surface, when SurfaceSettings::enabled
     bool hasSurface = false;
     surface::Mesh mesh;

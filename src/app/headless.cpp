@@ -12,6 +12,8 @@
 
 #include <unistd.h>
 
+#include <glm/geometric.hpp>
+
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
 
@@ -21,6 +23,7 @@
 #include "app/frame_snapshot.hpp"
 #include "app/panel.hpp"
 #include "app/scene_drawing.hpp"
+#include "app/script.hpp"
 #include "render/renderer.hpp"
 #include "sim/frame_stats.hpp"
 #include "sim/particle_ply.hpp"
@@ -45,7 +48,8 @@ std::string plyName(int frame) {
 class StatsCsv {
 public:
     /// `color`: frames are drawn, so each row also names the colour quantity and the legend's range.
-    StatsCsv(std::FILE* f, const Solver& solver, bool color, bool surface) : f_(f), color_(color), surface_(surface) {
+    StatsCsv(std::FILE* f, const Solver& solver, bool color, bool surface)
+        : f_(f), color_(color), surface_(surface), stages_(solver.stages()), bodies_(0) {
         std::fprintf(f_, "frame,time_s,steps,dt_s,particles,neighbors_avg,density_err_avg_pct,density_err_max_pct,"
                          "kinetic_energy_J,max_speed_mps,mean_height_m,clamps,ms_step");
         for (Stage s : solver.stages()) std::fprintf(f_, ",ms_%s", std::string(stageName(s)).c_str());
@@ -55,6 +59,11 @@ public:
         // appended with the pressure solvers (the columns above keep their places)
         std::fprintf(f_, ",compression_avg_pct,compression_max_pct,method,solver_iterations,divergence_iterations,"
                          "divergence_err_pct,solver_capped_steps");
+        // appended with play (the columns above keep their places): totals since the start, the mouse
+        // force of the frame, and each body's centre
+        std::fprintf(f_, ",emitted,drained,solid_contacts,pointer");
+        for (const Solid& b : solver.solids())
+            if (b.body) std::fprintf(f_, ",body%zu_x_m,body%zu_y_m,body%zu_z_m", bodies_, bodies_, bodies_), ++bodies_;
         std::fprintf(f_, "\n");
     }
     void setSurface(const Snapshot& s) {
@@ -78,7 +87,8 @@ public:
                      optional(st.neighborsAvg).c_str(), optional(st.densityErrAvgPct).c_str(),
                      optional(st.densityErrMaxPct).c_str(), st.kineticEnergyJ, st.maxSpeedMps, st.meanHeightM,
                      static_cast<unsigned long long>(solver.clampCount()), steps > 0 ? solver.stepMs() / n : 0.0);
-        for (Stage s : solver.stages()) std::fprintf(f_, ",%.4f", steps > 0 ? solver.stageMs(s) / n : 0.0);
+        // the header's stages (the mouse force's external stage comes and goes; its time is in ms_step)
+        for (Stage s : stages_) std::fprintf(f_, ",%.4f", steps > 0 ? solver.stageMs(s) / n : 0.0);
         const StepReport& r = solver.report();
         std::fprintf(f_, ",%s,%.6g,%.6g,%.4f,%llu", steps > 0 ? std::string(dtLimitName(r.limit)).c_str() : "",
                      steps > 0 ? r.dtMin : 0.0, soundSpeed(solver.params()), steps > 0 ? r.cflNumber : 0.0,
@@ -91,6 +101,13 @@ public:
                      std::string(methodName(solver.params().method)).c_str(), steps > 0 ? static_cast<double>(t.iterations) / n : 0.0,
                      steps > 0 ? static_cast<double>(t.divergenceIterations) / n : 0.0,
                      dfsph && steps > 0 ? optional(static_cast<double>(t.divergenceErrPct)).c_str() : "", t.cappedSteps);
+        const auto& ptr = solver.pointer();
+        std::fprintf(f_, ",%llu,%llu,%llu,%s", static_cast<unsigned long long>(solver.emittedCount()),
+                     static_cast<unsigned long long>(solver.drainedCount()), static_cast<unsigned long long>(solver.solidContacts()),
+                     !ptr ? "" : ptr->strength >= 0.0f ? "push" : "pull");
+        std::size_t k = 0;
+        for (const Solid& b : solver.solids())
+            if (b.body && k++ < bodies_) std::fprintf(f_, ",%.5f,%.5f,%.5f", b.position.x, b.position.y, b.position.z);
         std::fprintf(f_, "\n");
         lastTime_ = time;
         return std::fflush(f_) == 0 && !std::ferror(f_);
@@ -101,6 +118,8 @@ private:
     bool color_, surface_;
     std::string colorCells_, surfaceCells_;
     double lastTime_ = 0.0;
+    std::vector<Stage> stages_;
+    std::size_t bodies_;
 };
 
 /// Everything headless drawing needs: the EGL context, the renderer, an offscreen framebuffer and, with
@@ -204,6 +223,15 @@ int runHeadless(const Options& o, const Scene& scene) {
     // The surface is computed only when it is drawn or exported.
     SurfaceSettings surfaceSettings{(drawing && showsSurface(mode)) || o.exportMeshEvery > 0, o.surfaceStep, o.iso,
                                     o.surfaceSmoothing};
+    std::vector<ScriptEvent> script;
+    if (!o.script.empty()) {
+        try {
+            script = loadScript(o.script, scene, o.sets);
+        } catch (const SceneError& e) {
+            std::cerr << "sphdemo: " << e.what() << "\n";
+            return 2;
+        }
+    }
     HeadlessGraphics gfx;
     if (drawing) {
         const std::string err = gfx.init(o, scene);
@@ -246,6 +274,63 @@ int runHeadless(const Options& o, const Scene& scene) {
 
     Solver solver(scene.setup());
     solver.prime();
+    PlaySettings play;
+    play.gravity = glm::length(scene.params.gravity);
+    std::size_t nextEvent = 0;
+    const render::OrbitCamera scriptCamera = sceneCamera(scene);
+    // The script's events due by the start of this frame, applied as the window applies the player's.
+    const auto runScript = [&] {
+        for (; nextEvent < script.size() && script[nextEvent].time_s <= solver.time() + 1e-9; ++nextEvent) {
+            const ScriptEvent& e = script[nextEvent];
+            switch (e.kind) {
+                case ScriptEvent::Kind::Pointer: {
+                    if (e.gesture == ScriptEvent::Gesture::Release) {
+                        solver.setPointer(std::nullopt);
+                        break;
+                    }
+                    if (e.radius_m) play.pointerRadius_m = *e.radius_m;
+                    if (e.strength) play.pointerStrength = *e.strength;
+                    Ray ray;
+                    if (e.ray) {
+                        ray = *e.ray;
+                    } else {
+                        Snapshot at;
+                        at.tankOffset = solver.tankOffset();
+                        ray = pickRay(drawing ? gfx.camera : scriptCamera, at, o.width, o.height, 0, e.screen->x * o.width, e.screen->y * o.height);
+                    }
+                    solver.setPointer(pointerFor(ray, e.gesture == ScriptEvent::Gesture::Pull, play));
+                    break;
+                }
+                case ScriptEvent::Kind::Key: {
+                    SolverParams p = solver.params();
+                    PlayKeyResult r;
+                    if (playKey(e.key, play, p, r)) {
+                        if (r.tilted) solver.setParams(p);
+                        if (r.shake) solver.shake(Shake{});
+                    } else if (e.key == "R") {
+                        Scene again = scene;
+                        again.params = solver.params();
+                        again.effects = solver.effects();
+                        solver = Solver(again.setup());
+                        solver.prime();
+                    }  // the window's other keys (pause, step, panel, record, screenshot, quit): every frame is written here
+                    break;
+                }
+                case ScriptEvent::Kind::Set: {
+                    SolverParams p = e.params;  // the scene with every set so far; the player's tilt kept
+                    play.gravity = glm::length(e.params.gravity);
+                    if (play.tiltX_deg != 0.0f || play.tiltY_deg != 0.0f) applyTilt(play, p);
+                    solver.setParams(p);
+                    if (e.effects != solver.effects()) solver.setEffects(e.effects);
+                    break;
+                }
+                case ScriptEvent::Kind::Drag:
+                    if (e.to) solver.dragObstacle(static_cast<std::size_t>(e.obstacle), *e.to);
+                    else solver.releaseObstacle(static_cast<std::size_t>(e.obstacle));
+                    break;
+            }
+        }
+    };
     StatsCsv stats(csv, solver, drawing, surfaceSettings.enabled);
     surface::ScalarGrid surfaceGrid;
     const bool tty = isatty(STDOUT_FILENO) != 0;
@@ -316,6 +401,7 @@ int runHeadless(const Options& o, const Scene& scene) {
     // The real-time factor leaves out the start-up (scene, wall particles, GL context, frame 0).
     const auto loopStart = std::chrono::steady_clock::now();
     for (int frame = 1; frame <= o.frames; ++frame) {
+        runScript();
         solver.resetTimers();
         const int steps = solver.advance(frameSeconds);
         if (solver.failed()) {

@@ -426,6 +426,37 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
             ImGui::TextWrapped("For a live demo: run WCSPH, then switch the method to DFSPH; the panel then says which to pick.");
     }
 
+    if (in.play && ImGui::CollapsingHeader("Play", ImGuiTreeNodeFlags_DefaultOpen)) {
+        PlaySettings& play = *in.play;
+        ImGui::TextDisabled("Ctrl+left drag pushes, Ctrl+right drag pulls;");
+        ImGui::TextDisabled("Shift+left drag moves an obstacle; arrows tilt, G levels, X shakes");
+        ImGui::SetNextItemWidth(-170);
+        ImGui::SliderFloat("mouse reach (m)", &play.pointerRadius_m, 0.03f, 0.5f, "%.2f");
+        ImGui::SetNextItemWidth(-170);
+        ImGui::SliderFloat("mouse strength (m/s^2)", &play.pointerStrength, 5.0f, 300.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
+        bool tilted = false;
+        ImGui::SetNextItemWidth(-170);
+        tilted |= ImGui::SliderFloat("tilt about x (deg)", &play.tiltX_deg, -kMaxTiltDeg, kMaxTiltDeg, "%.0f");
+        ImGui::SetNextItemWidth(-170);
+        tilted |= ImGui::SliderFloat("tilt about y (deg)", &play.tiltY_deg, -kMaxTiltDeg, kMaxTiltDeg, "%.0f");
+        if (tilted && applyTilt(play, params)) out.paramsChanged = true;
+        if (ImGui::Button("Shake")) out.shake = true;
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("X: one 4 cm, 2 Hz shake of the tank along x");
+        ImGui::SameLine();
+        if (ImGui::Button("Level")) {
+            play.tiltX_deg = play.tiltY_deg = 0.0f;
+            if (applyTilt(play, params)) out.paramsChanged = true;
+        }
+        if (s.maxParticles > 0 && (s.emitted > 0 || s.drained > 0 || s.budgetStops > 0))
+            ImGui::Text("%zu / %zu particles: %llu poured in, %llu drained%s", s.positions.size(), s.maxParticles,
+                        static_cast<unsigned long long>(s.emitted), static_cast<unsigned long long>(s.drained),
+                        s.budgetStops > 0 ? "  (at the budget)" : "");
+        for (std::size_t k = 0; k < s.solids.size() && k < s.solidNames.size(); ++k) {
+            if (!s.solids[k].body) continue;
+            ImGui::Text("%s at z = %.3f m", s.solidNames[k].c_str(), s.solids[k].position.z);
+        }
+    }
+
     ImGui::Text("effects");
     for (Effect e : kAllEffects) {
         ImGui::SameLine();
@@ -528,6 +559,13 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     plot("ms/step", in.history->msPerStep(), "ms");
     drawTradeoffPlot(*in.history, ImGui::GetFontSize() / 15.0f);
     ImGui::End();
+}
+
+bool applyTilt(const PlaySettings& play, SolverParams& p) {
+    const glm::vec3 g = tiltedGravity(play.gravity, play.tiltX_deg, play.tiltY_deg);
+    if (g == p.gravity) return false;
+    p.gravity = g;
+    return true;
 }
 
 }  // namespace sph::app

@@ -23,6 +23,18 @@ struct ViewSettings {
     SurfaceSettings surface;  ///< enabled follows the mode
 };
 
+/// The player's knobs (the Play section; the window's gestures and keys use them).
+struct PlaySettings {
+    float pointerRadius_m = 0.12f;  ///< the mouse force's reach about the cursor's ray
+    float pointerStrength = 40.0f;  ///< its acceleration on the ray, m/s^2 (push; a pull uses the opposite)
+    float tiltX_deg = 0.0f;         ///< the tank's tilt about x (Up/Down keys)
+    float tiltY_deg = 0.0f;         ///< ... about y (Left/Right keys)
+    float gravity = 9.81f;          ///< |g| of the scene (tilting keeps it)
+};
+/// Gravity of the tilted tank, applied to `p` (returns true if it changed).
+bool applyTilt(const PlaySettings& play, SolverParams& p);
+inline constexpr float kMaxTiltDeg = 30.0f;
+
 /// A parameter set the user ran this session, with what it cost and bought (averaged over its frames).
 struct TriedSetting {
     std::string scene;
@@ -91,6 +103,7 @@ struct PanelInput {
     std::string recording;            ///< "" or what is being recorded, where
     std::string message;              ///< last notice (screenshot saved, error, ...)
     double surfaceUploadMs = 0.0;     ///< last mesh upload to the GPU
+    PlaySettings* play = nullptr;     ///< edited in place
 };
 
 /// What the user asked for in this frame.
@@ -100,6 +113,7 @@ struct PanelActions {
     bool togglePause = false, step = false, reset = false, screenshot = false, toggleRecording = false;
     std::optional<std::string> scene;     ///< load this shipped scene
     std::optional<float> spacing_m;       ///< a new particle set at this spacing (resets)
+    bool shake = false;                   ///< shake the tank (X)
     std::string notice;                   ///< e.g. "dt lowered to 0.21 ms to keep c dt / h <= 0.4"
     float panelRight_px = 0.0f;           ///< right edge of the controls window
 };

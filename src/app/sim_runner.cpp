@@ -67,18 +67,20 @@ void SimRunner::run() {
         std::optional<Scene> scene;
         std::optional<SolverParams> params;
         std::optional<std::vector<Effect>> effects;
+        std::vector<std::function<void(Solver&)>> play;
         bool reset = false;
         {
             std::unique_lock lock(mutex_);
             cv_.wait(lock, [&] {
                 return quit_ || !paused_ || stepRequests_ > 0 || pendingScene_ || pendingReset_ || pendingParams_ ||
-                       pendingEffects_ || republish_;
+                       pendingEffects_ || republish_ || !pendingPlay_.empty();
             });
             if (quit_) return;
             scene.swap(pendingScene_);
             params.swap(pendingParams_);
             effects.swap(pendingEffects_);
             reset = std::exchange(pendingReset_, false);
+            play.swap(pendingPlay_);
             republish = std::exchange(republish_, false);
             if (!paused_) {
                 doFrame = true;
@@ -99,6 +101,8 @@ void SimRunner::run() {
                 restart(std::move(s));
                 republish = true;
             }
+            for (auto& command : play) command(*solver_);
+            if (!play.empty() && !doFrame) republish = true;  // a drag or a marker shows while paused
             if (params) solver_->setParams(*params);
             if (effects) solver_->setEffects(*effects);
             if (params || effects) {
@@ -213,6 +217,14 @@ void SimRunner::setSurface(const SurfaceSettings& s) {
         std::lock_guard lock(mutex_);
         surface_ = s;
         republish_ = true;
+    }
+    cv_.notify_all();
+}
+
+void SimRunner::play(std::function<void(Solver&)> command) {
+    {
+        std::lock_guard lock(mutex_);
+        pendingPlay_.push_back(std::move(command));
     }
     cv_.notify_all();
 }

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -38,6 +39,8 @@ public:
     /// Whether (and how) each published frame carries the fluid surface; only computed when enabled.
     void setSurface(const SurfaceSettings& s);
     void setLockstep(bool on);
+    /// A play command (mouse force, shake, obstacle drag): run on the solver between frames, in order.
+    void play(std::function<void(Solver&)> command);
 
     /// Swaps the newest unseen frame into `into`. Returns false (and leaves `into` alone) if none is new.
     bool take(Snapshot& into);
@@ -62,6 +65,7 @@ private:
     std::optional<SolverParams> pendingParams_;
     std::optional<std::vector<Effect>> pendingEffects_;
     bool republish_ = false;
+    std::vector<std::function<void(Solver&)>> pendingPlay_;
     int stepRequests_ = 0;
     bool lockstep_ = false;
     bool quit_ = false;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <glad/gl.h>
+#include <glm/geometric.hpp>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -24,6 +25,7 @@
 #include "app/frame_recorder.hpp"
 #include "app/panel.hpp"
 #include "app/scene_drawing.hpp"
+#include "app/script.hpp"
 #include "app/sim_runner.hpp"
 
 namespace sph::app {
@@ -49,7 +51,20 @@ std::string timestamp() {
     return b;
 }
 
-enum class Key { Pause, Step, Reset, Screenshot, Record, Panel, Quit };
+enum class Key { Pause, Step, Reset, Screenshot, Record, Panel, Quit, TiltLeft, TiltRight, TiltUp, TiltDown, Level, Shake };
+
+/// The play keys by the names scripts use (script.hpp: playKey).
+const char* playKeyName(Key k) {
+    switch (k) {
+        case Key::TiltLeft: return "Left";
+        case Key::TiltRight: return "Right";
+        case Key::TiltUp: return "Up";
+        case Key::TiltDown: return "Down";
+        case Key::Level: return "G";
+        case Key::Shake: return "X";
+        default: return "";
+    }
+}
 
 struct Demo {
     explicit Demo(const Options& o) : options(o) {}
@@ -70,6 +85,8 @@ struct Demo {
     double surfaceUploadMs = 0.0;
     float panelRight = panelRightEstimate(1.0f);  // window coordinates
     std::vector<Key> keys;       // pressed this frame, handled in the loop
+    PlaySettings play;
+    std::vector<bool> draggable;  // per solid of the running scene
     std::string message;
     std::string solverError;  // the runner's last failure, said once on the terminal too
     // recording (V) and --video
@@ -78,8 +95,31 @@ struct Demo {
     int lastRecordedFrame = -1;
     std::uint64_t recordedGeneration = 0;
     // mouse
-    enum class Drag { None, Orbit, Pan } drag = Drag::None;
+    enum class Drag { None, Orbit, Pan, Push, Pull, Obstacle } drag = Drag::None;
     double lastX = 0.0, lastY = 0.0;
+    int draggedObstacle = -1;
+    glm::vec3 grabPoint{0.0f}, grabOffset{0.0f};
+
+    /// The ray under the cursor (window coordinates), in the tank's frame.
+    [[nodiscard]] Ray cursorRay(double x, double y) const {
+        int ww = 0, wh = 0;
+        glfwGetWindowSize(window, &ww, &wh);
+        const int left = showPanel ? static_cast<int>(panelRight) : 0;
+        return pickRay(camera, snap, ww, wh, left, x, y);
+    }
+    void pointerAt(double x, double y) {
+        const PointerForce p = pointerFor(cursorRay(x, y), drag == Drag::Pull, play);
+        runner->play([p](Solver& s) { s.setPointer(p); });
+    }
+    void releasePointer() {
+        runner->play([](Solver& s) { s.setPointer(std::nullopt); });
+    }
+    void dragTo(double x, double y) {
+        const glm::vec3 forward = glm::normalize(camera.target() - camera.eye());
+        const glm::vec3 target = dragPoint(cursorRay(x, y), grabPoint, forward) - grabOffset;
+        const std::size_t k = static_cast<std::size_t>(draggedObstacle);
+        runner->play([k, target](Solver& s) { s.dragObstacle(k, target); });
+    }
 
     [[nodiscard]] fs::path outDir() const { return options.out.empty() ? fs::path("out") / scene.folderName() : fs::path(options.out); }
 
@@ -96,9 +136,18 @@ struct Demo {
         renderer->setDomain(s.domain.min, s.domain.max);
         renderer->reserve(s.particleCount());
         camera = sceneCamera(s);
+        setDraggable(s);
+        play.gravity = glm::length(s.params.gravity);
+        play.tiltX_deg = play.tiltY_deg = 0.0f;
         history.clear();
         runner->loadScene(std::move(s));
         if (!lowered.empty()) say(lowered);
+    }
+
+    void setDraggable(const Scene& s) {
+        draggable.clear();
+        for (const ObstacleSpec& o : s.obstacles) draggable.push_back(o.draggable && o.path.empty());
+        for (std::size_t k = 0; k < s.bodies.size(); ++k) draggable.push_back(false);
     }
 
     /// The panel never runs a fixed dt past the stability limit (keepDtStable); a scene that asks for one
@@ -141,7 +190,20 @@ struct Demo {
             case Key::Record: toggleRecording(); break;
             case Key::Panel: showPanel = !showPanel; break;
             case Key::Quit: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
+            default: playKeyPressed(playKeyName(k)); break;
         }
+    }
+
+    void playKeyPressed(const std::string& name) {
+        PlayKeyResult r;
+        if (!playKey(name, play, params, r)) return;
+        if (r.tilted) {
+            runner->setParams(params);
+            char b[96];
+            std::snprintf(b, sizeof b, "tank tilted %.0f deg about x, %.0f deg about y", play.tiltX_deg, play.tiltY_deg);
+            say(b);
+        }
+        if (r.shake) runner->play([](Solver& s) { s.shake(Shake{}); });
     }
 
     bool screenshotPending = false;
@@ -171,18 +233,47 @@ void onKey(GLFWwindow* w, int key, int, int action, int) {
         case GLFW_KEY_V: d->keys.push_back(Key::Record); break;
         case GLFW_KEY_TAB: d->keys.push_back(Key::Panel); break;
         case GLFW_KEY_ESCAPE: d->keys.push_back(Key::Quit); break;
+        case GLFW_KEY_LEFT: d->keys.push_back(Key::TiltLeft); break;
+        case GLFW_KEY_RIGHT: d->keys.push_back(Key::TiltRight); break;
+        case GLFW_KEY_UP: d->keys.push_back(Key::TiltUp); break;
+        case GLFW_KEY_DOWN: d->keys.push_back(Key::TiltDown); break;
+        case GLFW_KEY_G: d->keys.push_back(Key::Level); break;
+        case GLFW_KEY_X: d->keys.push_back(Key::Shake); break;
         default: break;
     }
 }
 
-void onMouseButton(GLFWwindow* w, int button, int action, int) {
+void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
     Demo* d = demoOf(w);
     if (action == GLFW_RELEASE) {
+        if (d->drag == Demo::Drag::Push || d->drag == Demo::Drag::Pull) d->releasePointer();
+        if (d->drag == Demo::Drag::Obstacle && d->draggedObstacle >= 0) {
+            const std::size_t k = static_cast<std::size_t>(d->draggedObstacle);
+            d->runner->play([k](Solver& s) { s.releaseObstacle(k); });
+            d->draggedObstacle = -1;
+        }
         d->drag = Demo::Drag::None;
         return;
     }
     if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
     glfwGetCursorPos(w, &d->lastX, &d->lastY);
+    // Ctrl + drag: the mouse force (left pushes, right pulls); Shift + left drag: move an obstacle
+    if (mods & GLFW_MOD_CONTROL) {
+        d->drag = button == GLFW_MOUSE_BUTTON_LEFT ? Demo::Drag::Push : Demo::Drag::Pull;
+        d->pointerAt(d->lastX, d->lastY);
+        return;
+    }
+    if ((mods & GLFW_MOD_SHIFT) && button == GLFW_MOUSE_BUTTON_LEFT) {
+        glm::vec3 hit(0.0f);
+        const int k = pickObstacle(d->snap, d->cursorRay(d->lastX, d->lastY), d->draggable, hit);
+        if (k >= 0) {
+            d->drag = Demo::Drag::Obstacle;
+            d->draggedObstacle = k;
+            d->grabPoint = hit;
+            d->grabOffset = hit - d->snap.solids[static_cast<std::size_t>(k)].position;
+            return;
+        }
+    }
     d->drag = button == GLFW_MOUSE_BUTTON_LEFT ? Demo::Drag::Orbit : Demo::Drag::Pan;
 }
 
@@ -191,6 +282,8 @@ void onCursor(GLFWwindow* w, double x, double y) {
     const auto dx = static_cast<float>(x - d->lastX), dy = static_cast<float>(y - d->lastY);
     d->lastX = x;
     d->lastY = y;
+    if (d->drag == Demo::Drag::Push || d->drag == Demo::Drag::Pull) d->pointerAt(x, y);
+    if (d->drag == Demo::Drag::Obstacle) d->dragTo(x, y);
     if (d->drag == Demo::Drag::Orbit) d->camera.orbit(dx, dy);
     if (d->drag == Demo::Drag::Pan) {
         int fw = 0, fh = 0;
@@ -212,6 +305,12 @@ std::optional<Key> keyFromName(const std::string& name) {
     if (name == "V") return Key::Record;
     if (name == "Tab") return Key::Panel;
     if (name == "Esc") return Key::Quit;
+    if (name == "Left") return Key::TiltLeft;
+    if (name == "Right") return Key::TiltRight;
+    if (name == "Up") return Key::TiltUp;
+    if (name == "Down") return Key::TiltDown;
+    if (name == "G") return Key::Level;
+    if (name == "X") return Key::Shake;
     return std::nullopt;
 }
 
@@ -265,6 +364,20 @@ int runWindow(const Options& o, const Scene& startScene) {
         d.view.mode = renderModeFromName(o.render).value_or(RenderMode::Points);
         d.view.surface = {showsSurface(d.view.mode), o.surfaceStep, o.iso, o.surfaceSmoothing};
         d.camera = sceneCamera(startScene);
+        d.setDraggable(startScene);
+        d.play.gravity = glm::length(startScene.params.gravity);
+        std::vector<ScriptEvent> script;
+        if (!o.script.empty()) {
+            try {
+                script = loadScript(o.script, startScene, o.sets);
+            } catch (const SceneError& e) {
+                std::cerr << "sphdemo: " << e.what() << "\n";
+                glfwDestroyWindow(window);
+                glfwTerminate();
+                return 2;
+            }
+        }
+        std::size_t nextEvent = 0;
         try {
             d.renderer = std::make_unique<render::Renderer>(startScene.domain.min, startScene.domain.max,
                                                             startScene.particleCount());
@@ -319,6 +432,52 @@ int runWindow(const Options& o, const Scene& startScene) {
             glfwPollEvents();
             for (const auto& [frame, key] : scripted) {
                 if (frame == drawn) d.keys.push_back(key);
+            }
+            // Scripted input: an event runs at the first drawn frame whose simulated time has reached it.
+            for (; nextEvent < script.size() && script[nextEvent].time_s <= d.snap.time_s + 1e-9; ++nextEvent) {
+                const ScriptEvent& e = script[nextEvent];
+                switch (e.kind) {
+                    case ScriptEvent::Kind::Pointer:
+                        if (e.gesture == ScriptEvent::Gesture::Release) {
+                            d.releasePointer();
+                        } else {
+                            if (e.radius_m) d.play.pointerRadius_m = *e.radius_m;
+                            if (e.strength) d.play.pointerStrength = *e.strength;
+                            Ray ray = e.ray ? *e.ray : Ray{};
+                            if (!e.ray) {
+                                int ww = 0, wh = 0;
+                                glfwGetWindowSize(window, &ww, &wh);
+                                const int left = d.showPanel ? static_cast<int>(d.panelRight) : 0;
+                                ray = pickRay(d.camera, d.snap, ww, wh, left, left + e.screen->x * (ww - left), e.screen->y * wh);
+                            }
+                            const PointerForce p = pointerFor(ray, e.gesture == ScriptEvent::Gesture::Pull, d.play);
+                            d.runner->play([p](Solver& s) { s.setPointer(p); });
+                        }
+                        break;
+                    case ScriptEvent::Kind::Key:
+                        if (auto k = keyFromName(e.key)) d.keys.push_back(*k);
+                        break;
+                    case ScriptEvent::Kind::Set:
+                        d.params = e.params;
+                        d.play.gravity = glm::length(e.params.gravity);
+                        if (d.play.tiltX_deg != 0.0f || d.play.tiltY_deg != 0.0f) applyTilt(d.play, d.params);
+                        d.runner->setParams(d.params);
+                        if (e.effects != d.effects) {
+                            d.effects = e.effects;
+                            d.runner->setEffects(d.effects);
+                        }
+                        break;
+                    case ScriptEvent::Kind::Drag: {
+                        const std::size_t k = static_cast<std::size_t>(e.obstacle);
+                        if (e.to) {
+                            const glm::vec3 to = *e.to;
+                            d.runner->play([k, to](Solver& s) { s.dragObstacle(k, to); });
+                        } else {
+                            d.runner->play([k](Solver& s) { s.releaseObstacle(k); });
+                        }
+                        break;
+                    }
+                }
             }
             for (Key k : std::exchange(d.keys, {})) d.handle(k);
             if (std::string err = d.runner->error(); err != d.solverError) {
@@ -399,6 +558,7 @@ int runWindow(const Options& o, const Scene& startScene) {
                 if (d.video) in.recording += (in.recording.empty() ? "" : ", ") + o.video;
                 in.message = d.runner->error().empty() ? d.message : "solver stopped: " + d.runner->error();
                 in.surfaceUploadMs = d.surfaceUploadMs;
+                in.play = &d.play;
                 const ViewSettings before = d.view;
                 drawPanel(in, d.params, d.effects, d.view, actions);
                 if (d.view.quantity != before.quantity) d.runner->setQuantity(d.view.quantity);
@@ -420,6 +580,7 @@ int runWindow(const Options& o, const Scene& startScene) {
             if (!actions.notice.empty()) d.say(actions.notice);
             if (actions.paramsChanged) d.runner->setParams(d.params);
             if (actions.effectsChanged) d.runner->setEffects(d.effects);
+            if (actions.shake) d.handle(Key::Shake);
             if (actions.togglePause) d.handle(Key::Pause);
             if (actions.step) d.handle(Key::Step);
             if (actions.reset) d.handle(Key::Reset);

@@ -42,7 +42,11 @@ Renderer::Renderer(glm::vec3 domainMin, glm::vec3 domainMax, std::size_t capacit
       lines_("lines", shaders::lines_vert, shaders::lines_frag),
       floor_("floor", shaders::floor_vert, shaders::floor_frag),
       background_("background", shaders::background_vert, shaders::background_frag),
-      surface_("surface", shaders::surface_vert, shaders::surface_frag) {
+      surface_("surface", shaders::surface_vert, shaders::surface_frag),
+      solid_("solid", shaders::surface_vert, shaders::solid_frag) {
+    createMesh(solids_);
+    glGenVertexArrays(1, &markerVao_);
+    glGenBuffers(1, &markerVbo_);
     GLfloat range[2] = {1.0f, 64.0f};
     glGetFloatv(GL_POINT_SIZE_RANGE, range);
     maxPointSize_ = range[1];
@@ -72,6 +76,9 @@ Renderer::~Renderer() {
     glDeleteVertexArrays(1, &lineVao_);
     glDeleteVertexArrays(1, &floorVao_);
     glDeleteVertexArrays(1, &emptyVao_);
+    destroyMesh(solids_);
+    glDeleteVertexArrays(1, &markerVao_);
+    glDeleteBuffers(1, &markerVbo_);
     glDeleteVertexArrays(1, &meshVao_);
     const GLuint buffers[] = {positionVbo_, scalarVbo_, lineVbo_, floorVbo_, meshPositionVbo_, meshNormalVbo_, meshIbo_};
     glDeleteBuffers(7, buffers);
@@ -194,6 +201,76 @@ void Renderer::uploadMesh(std::span<const glm::vec3> positions, std::span<const 
     meshIndices_ = indices.size();
 }
 
+void Renderer::createMesh(MeshBuffers& m) {
+    glGenVertexArrays(1, &m.vao);
+    glGenBuffers(1, &m.positions);
+    glGenBuffers(1, &m.normals);
+    glGenBuffers(1, &m.ibo);
+}
+
+void Renderer::destroyMesh(MeshBuffers& m) {
+    glDeleteVertexArrays(1, &m.vao);
+    glDeleteBuffers(1, &m.positions);
+    glDeleteBuffers(1, &m.normals);
+    glDeleteBuffers(1, &m.ibo);
+}
+
+void Renderer::fillMesh(MeshBuffers& m, std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
+                        std::span<const std::uint32_t> indices) {
+    glBindVertexArray(m.vao);
+    if (positions.size() > m.vertexCap || m.vertexCap == 0) {
+        m.vertexCap = std::max(positions.size() + positions.size() / 2, std::size_t{1024});
+        glBindBuffer(GL_ARRAY_BUFFER, m.positions);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertexCap * sizeof(glm::vec3)), nullptr, GL_STREAM_DRAW);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        glEnableVertexAttribArray(0);
+        glBindBuffer(GL_ARRAY_BUFFER, m.normals);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertexCap * sizeof(glm::vec3)), nullptr, GL_STREAM_DRAW);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        glEnableVertexAttribArray(1);
+    }
+    if (indices.size() > m.indexCap || m.indexCap == 0) {
+        m.indexCap = std::max(indices.size() + indices.size() / 2, std::size_t{3 * 1024});
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ibo);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indexCap * sizeof(std::uint32_t)), nullptr, GL_STREAM_DRAW);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, m.positions);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(positions.size_bytes()), positions.data());
+    glBindBuffer(GL_ARRAY_BUFFER, m.normals);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(normals.size_bytes()), normals.data());
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ibo);
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(indices.size_bytes()), indices.data());
+    glBindVertexArray(0);
+    m.indices = indices.size();
+}
+
+void Renderer::uploadSolids(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
+                            std::span<const std::uint32_t> indices, std::vector<SolidGroup> groups) {
+    if (indices.empty()) {
+        solids_.indices = 0;
+        solidGroups_.clear();
+        return;
+    }
+    fillMesh(solids_, positions, normals, indices);
+    solidGroups_ = std::move(groups);
+}
+
+void Renderer::setMarker(std::span<const glm::vec3> segments, glm::vec3 colour) {
+    markerVertices_ = segments.size();
+    markerColour_ = colour;
+    if (segments.empty()) return;
+    glBindVertexArray(markerVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, markerVbo_);
+    if (segments.size() > markerCap_) {
+        markerCap_ = segments.size() + 64;
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(markerCap_ * sizeof(glm::vec3)), nullptr, GL_STREAM_DRAW);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        glEnableVertexAttribArray(0);
+    }
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(segments.size_bytes()), segments.data());
+    glBindVertexArray(0);
+}
+
 void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameContent& content) {
     glViewport(0, 0, v.width, v.height);
     glDisable(GL_CULL_FACE);
@@ -227,6 +304,17 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     glDisable(GL_BLEND);
 
+    if (solids_.indices > 0) {
+        glUseProgram(solid_.id());
+        glUniformMatrix4fv(solid_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
+        glUniformMatrix4fv(solid_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
+        glBindVertexArray(solids_.vao);
+        for (const SolidGroup& g : solidGroups_) {
+            glUniform3f(solid_.uniform("uTint"), g.tint.x, g.tint.y, g.tint.z);
+            glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.indexCount), GL_UNSIGNED_INT,
+                           reinterpret_cast<const void*>(g.firstIndex * sizeof(std::uint32_t)));
+        }
+    }
     const bool mesh = content.surface && meshIndices_ > 0;
     const auto drawMesh = [&](float alpha) {
         glUseProgram(surface_.id());
@@ -271,6 +359,13 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
     glUniform4f(lines_.uniform("uColour"), 0.72f, 0.75f, 0.80f, 1.0f);
     glBindVertexArray(lineVao_);
     glDrawArrays(GL_LINES, 0, 24);
+    if (markerVertices_ > 0) {
+        glDisable(GL_DEPTH_TEST);  // the marker shows through the water
+        glUniform4f(lines_.uniform("uColour"), markerColour_.x, markerColour_.y, markerColour_.z, 1.0f);
+        glBindVertexArray(markerVao_);
+        glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(markerVertices_));
+        glEnable(GL_DEPTH_TEST);
+    }
     glBindVertexArray(0);
     glUseProgram(0);
 }

@@ -71,14 +71,40 @@ public:
     [[nodiscard]] std::size_t meshTriangles() const { return meshIndices_ / 3; }
     [[nodiscard]] std::size_t meshVertexCapacity() const { return meshVertexCap_; }
 
+    /// The solids (obstacles, bodies) as one opaque triangle mesh in world coordinates, drawn before the
+    /// particles; `tints` is one RGB colour per vertex group: vertex k takes tints[groupOf[k]].
+    struct SolidGroup {
+        std::size_t firstIndex = 0, indexCount = 0;
+        glm::vec3 tint{0.62f, 0.58f, 0.52f};
+    };
+    void uploadSolids(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
+                      std::span<const std::uint32_t> indices, std::vector<SolidGroup> groups);
+    [[nodiscard]] std::size_t solidTriangles() const { return solids_.indices / 3; }
+    /// Line segments (pairs of world points) drawn over everything in `colour`: the mouse force's marker.
+    /// Empty: none.
+    void setMarker(std::span<const glm::vec3> segments, glm::vec3 colour);
+
     /// Draws into the bound framebuffer (viewport set from `v`).
     void draw(const FrameView& v, const ParticleStyle& style, const FrameContent& content = {});
 
 private:
     void buildStatic();
     void bindPositionFormat();
+    struct MeshBuffers {
+        GLuint vao = 0, positions = 0, normals = 0, ibo = 0;
+        std::size_t vertexCap = 0, indexCap = 0, indices = 0;
+    };
+    static void createMesh(MeshBuffers& m);
+    static void destroyMesh(MeshBuffers& m);
+    static void fillMesh(MeshBuffers& m, std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
+                         std::span<const std::uint32_t> indices);
 
-    GlProgram particles_, lines_, floor_, background_, surface_;
+    GlProgram particles_, lines_, floor_, background_, surface_, solid_;
+    MeshBuffers solids_;
+    std::vector<SolidGroup> solidGroups_;
+    GLuint markerVao_ = 0, markerVbo_ = 0;
+    std::size_t markerCap_ = 0, markerVertices_ = 0;
+    glm::vec3 markerColour_{1.0f};
     GLuint meshVao_ = 0, meshPositionVbo_ = 0, meshNormalVbo_ = 0, meshIbo_ = 0;
     std::size_t meshVertexCap_ = 0, meshIndexCap_ = 0, meshIndices_ = 0;
     GLuint particleVao_ = 0, positionVbo_ = 0, scalarVbo_ = 0;

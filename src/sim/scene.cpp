@@ -859,7 +859,9 @@ std::string Scene::describe() const {
         const BodySpec& x = bodies[k];
         o << "body " << k << "      " << x.name << ": " << x.shape.kindName() << " at " << fmt(x.position) << ", " << fmt(x.density)
           << " kg/m^3, " << fmt(x.density * x.shape.volume()) << " kg, " << sampleShape(x.shape, p.spacing, layers).size()
-          << " wall particles, two-way coupled (floats where " << fmt(std::min(1.0, static_cast<double>(x.density / p.rho0)) * 100.0) << " % of its volume is under)\n";
+          << " wall particles, two-way coupled ("
+          << (x.density < p.rho0 ? "floats with " + fmt(100.0 * x.density / p.rho0) + " % of its volume under" : std::string("sinks: denser than the fluid"))
+          << ")\n";
     }
     for (std::size_t k = 0; k < emitters.size(); ++k) {
         const EmitterSpec& e = emitters[k];

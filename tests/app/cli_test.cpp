@@ -216,7 +216,7 @@ TEST(Cli, EachKindOfBadInputExitsTwo) {
         {"--headless lecture --render none --ui", "--ui: needs --render points"},
         {"--headless lecture --render none --video a.mp4", "--video: needs --render points"},
         {"--headless lecture --color rainbow", "--color"},
-        {"lecture --press X@3", "is not KEY@FRAME with KEY one of P, S, R, V, space, Tab, Esc"},
+        {"lecture --press Q@3", "is not KEY@FRAME with KEY one of P, S, R, V, space, Tab, Esc, Left, Right, Up, Down, G, X"},
         {"lecture --press P@-1", "is not KEY@FRAME"},
     };
     for (const auto& c : cases) {
