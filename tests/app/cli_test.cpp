@@ -130,8 +130,10 @@ TEST(Cli, StatsCsvAppendsCompressionAndTheSolversIterations) {
     std::istringstream csv(slurp(out / "stats.csv"));
     std::string header, line, last;
     std::getline(csv, header);
-    EXPECT_THAT(header, ::testing::EndsWith(",retries,compression_avg_pct,compression_max_pct,method,solver_iterations,"
-                                            "divergence_iterations,divergence_err_pct,solver_capped_steps"));
+    EXPECT_THAT(header, HasSubstr(",retries,compression_avg_pct,compression_max_pct,method,solver_iterations,"
+                                  "divergence_iterations,divergence_err_pct,solver_capped_steps,"));
+    // (play's columns follow: emitted, drained, solid_contacts, pointer; no bodies in this scene)
+    EXPECT_THAT(header, ::testing::EndsWith(",solver_capped_steps,emitted,drained,solid_contacts,pointer"));
     while (std::getline(csv, line)) last = line;
     // the last row: the method, at least the two density iterations DFSPH always takes, no cap hit
     std::vector<std::string> cells;
@@ -141,8 +143,8 @@ TEST(Cli, StatsCsvAppendsCompressionAndTheSolversIterations) {
         if (e == std::string::npos) break;
         b = e + 1;
     }
-    ASSERT_GE(cells.size(), 7u);
-    const std::size_t n = cells.size();
+    ASSERT_GE(cells.size(), 11u);
+    const std::size_t n = cells.size() - 4;  // before play's four
     EXPECT_EQ(cells[n - 5], "dfsph");
     EXPECT_GE(std::stod(cells[n - 4]), 2.0);
     EXPECT_GE(std::stod(cells[n - 3]), 1.0);
@@ -458,5 +460,163 @@ TEST(Cli, TinyStudyWritesCsvSummaryAndPlots) {
         EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
     }
     for (const auto& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".part");
+    fs::remove_all(dir);
+}
+
+namespace {
+
+/// stats.csv as named columns.
+struct Table {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+    [[nodiscard]] std::size_t col(const std::string& name) const {
+        for (std::size_t k = 0; k < header.size(); ++k)
+            if (header[k] == name) return k;
+        ADD_FAILURE() << "no column " << name;
+        return 0;
+    }
+};
+
+std::vector<std::string> splitCsv(const std::string& line) {
+    std::vector<std::string> cells;
+    for (std::size_t b = 0;;) {
+        const auto e = line.find(',', b);
+        cells.push_back(line.substr(b, e == std::string::npos ? std::string::npos : e - b));
+        if (e == std::string::npos) break;
+        b = e + 1;
+    }
+    return cells;
+}
+
+Table readCsv(const fs::path& file) {
+    Table t;
+    std::istringstream in(slurp(file));
+    std::string line;
+    std::getline(in, line);
+    t.header = splitCsv(line);
+    while (std::getline(in, line)) t.rows.push_back(splitCsv(line));
+    return t;
+}
+
+fs::path writeFile(const fs::path& dir, const std::string& name, const std::string& text) {
+    fs::create_directories(dir);
+    std::ofstream(dir / name) << text;
+    return dir / name;
+}
+
+}  // namespace
+
+// Emitted and drained counts add up in stats.csv, and the budget holds.
+TEST(Play, FountainCountsAddUpInStatsCsv) {
+    const fs::path out = tempDir("fountain");
+    const Result r = run("--headless fountain --frames 120 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const Table t = readCsv(out / "stats.csv");
+    ASSERT_EQ(t.rows.size(), 121u);
+    const std::size_t p = t.col("particles"), e = t.col("emitted"), d = t.col("drained");
+    const long start = std::stol(t.rows[0][p]);
+    for (const auto& row : t.rows) {
+        EXPECT_EQ(std::stol(row[p]), start + std::stol(row[e]) - std::stol(row[d])) << "frame " << row[0];
+        EXPECT_LE(std::stol(row[p]), 9000);
+    }
+    EXPECT_GT(std::stol(t.rows.back()[e]), 400) << "the nozzle ran";
+    EXPECT_GT(std::stol(t.rows.back()[d]), 0) << "the overflow took water";
+    fs::remove_all(out);
+}
+
+TEST(Play, CheckListsTheScenesElementsAndTheirStages) {
+    const Result a = run("--check ball_drop");
+    ASSERT_EQ(a.code, 0) << a.output;
+    EXPECT_THAT(a.output, HasSubstr("body 0      light ball: sphere"));
+    EXPECT_THAT(a.output, HasSubstr("floats with 40 % of its volume under"));
+    EXPECT_THAT(a.output, HasSubstr("-> integrate -> solids -> boundary"));
+    const Result b = run("--check fountain");
+    EXPECT_THAT(b.output, HasSubstr("emitter 0"));
+    EXPECT_THAT(b.output, HasSubstr("drain 0"));
+    EXPECT_THAT(b.output, HasSubstr("-> boundary -> sources"));
+    const Result c = run("--check slosh");
+    EXPECT_THAT(c.output, HasSubstr("-> gravity -> external -> integrate"));
+    const Result d = run("--check splash");
+    EXPECT_THAT(d.output, Not(HasSubstr("solids")));
+    EXPECT_THAT(d.output, Not(HasSubstr("-> external")));
+}
+
+// --script drives the mouse force headless: the frames it pushes are marked, and it moves the fluid.
+TEST(Play, ScriptedPushMovesTheFluidAndIsMarkedInStats) {
+    const fs::path dir = tempDir("script");
+    const fs::path script = writeFile(dir, "push.toml", R"(
+[[event]]
+time = 0.1
+pointer = "push"
+ray = [0.1, 0.1, 1.0, 0.0, 0.0, -1.0]
+strength = 100
+radius = 0.06
+[[event]]
+time = 0.4
+pointer = "release"
+)");
+    // a tank of water at rest (PBF), so whatever moves was pushed
+    const fs::path tank = writeFile(dir, "tank.toml", R"(
+effects = ["gravity", "pressure", "viscosity"]
+[domain]
+min = [0.0, 0.0, 0.0]
+max = [0.2, 0.2, 0.3]
+[particles]
+spacing = 0.01
+[[fluid]]
+min = [0.0, 0.0, 0.0]
+max = [0.2, 0.2, 0.1]
+[solver]
+method = "pbf"
+h = 0.01
+[boundary]
+method = "particles"
+)");
+    const Result a = run("--headless " + tank.string() + " --frames 30 --script " + script.string() + " --out " + (dir / "a").string());
+    ASSERT_EQ(a.code, 0) << a.output;
+    const Result b = run("--headless " + tank.string() + " --frames 30 --out " + (dir / "b").string());
+    ASSERT_EQ(b.code, 0) << b.output;
+    const Table ta = readCsv(dir / "a" / "stats.csv"), tb = readCsv(dir / "b" / "stats.csv");
+    const std::size_t ptr = ta.col("pointer"), ke = ta.col("kinetic_energy_J");
+    EXPECT_EQ(ta.rows[3][ptr], "");
+    EXPECT_EQ(ta.rows[7][ptr], "push");   // frame 7 ran from t = 0.1
+    EXPECT_EQ(ta.rows[24][ptr], "push");
+    EXPECT_EQ(ta.rows[26][ptr], "");      // released at 0.4 s (frame 24's end)
+    // before the push the runs are the same; with it the fluid moves many times more
+    EXPECT_EQ(ta.rows[6][ke], tb.rows[6][ke]);
+    EXPECT_GT(std::stod(ta.rows[20][ke]), 10.0 * std::stod(tb.rows[20][ke]));
+    // a cursor position works as well as a ray
+    const fs::path screen = writeFile(dir, "screen.toml", "[[event]]\ntime = 0\npointer = \"pull\"\nscreen = [0.5, 0.5]\n");
+    const Result c = run("--headless splash --frames 5 --script " + screen.string() + " --out " + (dir / "c").string());
+    EXPECT_EQ(c.code, 0) << c.output;
+    EXPECT_EQ(readCsv(dir / "c" / "stats.csv").rows[3][ptr], "pull");
+    fs::remove_all(dir);
+}
+
+TEST(Play, ABadScriptExitsTwoWithItsLineAndWritesNothing) {
+    const fs::path dir = tempDir("badscript");
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"[[event]]\npointer = \"push\"\n", "bad.toml:1: event.0.time: is required"},
+        {"[[event]]\ntime = 1\nkey = \"X\"\n[[event]]\ntime = 2\nkey = \"Q\"\n", "bad.toml:6: event.1.key: 'Q' is not known; allowed: Left, Right"},
+        {"[[event]]\ntime = 1\npointer = \"poke\"\n", "event.0.pointer: 'poke' is not known; allowed: push, pull, release"},
+        {"[[event]]\ntime = 1\npointer = \"push\"\n", "event.0.screen: a push or pull needs screen = [u, v] or ray"},
+        {"[[event]]\ntime = 1\nset = \"particles.spacing=0.02\"\n", "changes the particle set; allowed live: solver, dfsph, pbf"},
+        {"[[event]]\ntime = 1\nset = \"solver.B=-1\"\n", "solver.B: -1 is out of range"},
+        {"[[event]]\ntime = 1\ndrag = 0\nto = [0, 0, 0]\n", "event.0.drag: names no obstacle; the scene has 0"},
+        {"[[event]]\ntime = 1\nkey = \"X\"\nset = \"B=3\"\n", "needs exactly one of pointer, key, set, drag"},
+        {"[[events]]\ntime = 1\n", "events: unknown key; allowed: event"},
+        {"[[event]]\ntime = 1\nkey = \"X\"\nwhen = 3\n", "event.0.when: unknown key; allowed: time, pointer"},
+    };
+    for (const auto& [text, message] : cases) {
+        const fs::path script = writeFile(dir, "bad.toml", text);
+        const fs::path out = dir / "out";
+        const Result r = run("--headless splash --frames 2 --script " + script.string() + " --out " + out.string());
+        EXPECT_EQ(r.code, 2) << text;
+        EXPECT_THAT(r.output, HasSubstr(message)) << text;
+        EXPECT_FALSE(fs::exists(out)) << "nothing written for a bad script";
+    }
+    const Result missing = run("--headless splash --frames 2 --script /nonexistent/s.toml --out " + (dir / "out").string());
+    EXPECT_EQ(missing.code, 2);
+    EXPECT_THAT(missing.output, HasSubstr("/nonexistent/s.toml: script file not found"));
     fs::remove_all(dir);
 }

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -183,5 +184,24 @@ TEST(Window, RecordingIntoAnUnwritableFolderSaysSoAndKeepsRunning) {
     EXPECT_THAT(out, HasSubstr("cannot record: cannot create the folder"));
     EXPECT_THAT(out, HasSubstr("cannot write"));  // the screenshot, too
     EXPECT_THAT(out, HasSubstr("20 frames drawn"));
+    fs::remove_all(dir);
+}
+
+// The window takes scripted input: a pull at the centre of the view, a tilt and a shake, on a scene
+// with obstacles; it draws them and exits cleanly.
+TEST(Window, ScriptedPlayInputRunsInTheWindow) {
+    if (skipWithoutXvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+    const fs::path dir = tempDir("play");
+    fs::create_directories(dir);
+    std::ofstream(dir / "play.toml") << "[[event]]\ntime = 0.1\npointer = \"pull\"\nscreen = [0.5, 0.5]\n"
+                                        "[[event]]\ntime = 0.3\nkey = \"Right\"\n[[event]]\ntime = 0.4\nkey = \"X\"\n"
+                                        "[[event]]\ntime = 0.5\ndrag = 0\nto = [0.7, 0.25, 0.1]\n";
+    std::string out;
+    const int rc = run(inXvfb("obstacle_dam --size 640x360 --quit-after 60 --script " + (dir / "play.toml").string() + " --out " +
+                              dir.string()),
+                       out);
+    ASSERT_EQ(rc, 0) << out;
+    EXPECT_THAT(out, HasSubstr("tank tilted 0 deg about x, 5 deg about y"));
+    EXPECT_THAT(out, HasSubstr("60 frames drawn"));
     fs::remove_all(dir);
 }

@@ -603,3 +603,30 @@ center = [0.2, 0.2, 0.05]
     EXPECT_LT(su.positions.size(), s.particleCount());
     for (const glm::vec3& x : su.positions) EXPECT_GE(su.solids[0].distance(x), 0.01f - 1e-5f);
 }
+
+// Each play scene runs 2 s within the hard-case invariants: finite, inside the domain, no fluid
+// particle inside an obstacle or a body, the particle budget respected.
+class PlayScenes : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PlayScenes, TwoSecondsKeepTheInvariants) {
+    const Scene sc = test::shippedScene(GetParam());
+    Solver s(sc.setup());
+    const Box& d = s.domain();
+    for (int f = 0; f < 120; ++f) {
+        s.advance(1.0 / 60.0);
+        ASSERT_FALSE(s.failed()) << "frame " << f << ": " << s.failure();
+        ASSERT_LE(s.state().size(), sc.maxParticles);
+        for (const glm::vec3& x : s.state().position) {
+            ASSERT_TRUE(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z)) << "frame " << f;
+            ASSERT_TRUE(d.contains(x)) << "frame " << f << ": " << x.x << " " << x.y << " " << x.z;
+            for (const Solid& k : s.solids()) ASSERT_GE(k.distance(x), 0.0f) << "frame " << f << ": a particle inside " << k.name;
+        }
+        for (const Solid& k : s.solids()) {
+            ASSERT_TRUE(std::isfinite(k.position.x) && std::isfinite(k.position.z)) << k.name;
+            ASSERT_TRUE(d.contains(k.position)) << k.name;
+        }
+    }
+    EXPECT_LT(measure(s).maxSpeedMps, 10.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, PlayScenes, ::testing::Values("fountain", "ball_drop", "obstacle_dam", "slosh"));
