@@ -135,6 +135,7 @@ struct HeadlessGraphics {
     double uploadMs = 0.0;
     std::vector<std::string> scenes;  // for the panel's picker, listed once
     PanelHistory history;
+    PlaySettings play;  // shown in the panel (the script edits the solver's copy)
     std::vector<std::uint8_t> rgb;
 
     ~HeadlessGraphics() {
@@ -193,6 +194,7 @@ struct HeadlessGraphics {
             in.frameSeconds = 1.0 / o.fps;
             in.realTimeRatio = wallFps / o.fps;
             in.surfaceUploadMs = uploadMs;
+            in.play = &play;
             SolverParams params = s.params;
             std::vector<Effect> effects = s.effects;
             ViewSettings view2 = view;
@@ -296,7 +298,10 @@ int runHeadless(const Options& o, const Scene& scene) {
                     } else {
                         Snapshot at;
                         at.tankOffset = solver.tankOffset();
-                        ray = pickRay(drawing ? gfx.camera : scriptCamera, at, o.width, o.height, 0, e.screen->x * o.width, e.screen->y * o.height);
+                        // fractions of the 3D view: right of the panel when it is drawn (--ui)
+                        const int left = drawing && gfx.ui ? static_cast<int>(gfx.panelRight > 0.0f ? gfx.panelRight : panelRightEstimate(std::max(1.0f, o.height / 720.0f))) : 0;
+                        ray = pickRay(drawing ? gfx.camera : scriptCamera, at, o.width, o.height, left,
+                                      left + e.screen->x * (o.width - left), e.screen->y * o.height);
                     }
                     solver.setPointer(pointerFor(ray, e.gesture == ScriptEvent::Gesture::Pull, play));
                     break;

@@ -239,10 +239,10 @@ private:
             // a solid and a wall (a sinking box landing on the floor) has a density many times rho0
             // and, unbounded, was thrown a metre in one iteration. At rest and in a splash the shifts
             // are a few hundredths of a spacing, so the bound does not act there.
-            // Nor faster than a fall through the domain's height (plus 1 m/s) over the step: a shift
-            // becomes a velocity shift / dt, and the guard's shorter retries would otherwise make it faster.
+            // Nor faster than a fall through the domain's height (plus 1 m/s): a shift becomes a velocity
+            // shift / dt, and the guard's shorter retries would otherwise make it faster.
             const float fall = std::sqrt(2.0f * glm::length(c.params.gravity) * (c.domain.max.z - c.domain.min.z)) + 1.0f;
-            const float maxShift = std::min(kMaxShift * c.params.spacing, fall * dt / static_cast<float>(std::max(1, p.iterations)));
+            const float maxShift = std::min(kMaxShift * c.params.spacing, fall * dt);
             const float maxShift2 = maxShift * maxShift;
 #pragma omp parallel for schedule(static) if (n > kParallelBelow)
             for (std::size_t i = 0; i < n; ++i) {
