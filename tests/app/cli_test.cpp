@@ -620,3 +620,13 @@ TEST(Play, ABadScriptExitsTwoWithItsLineAndWritesNothing) {
     EXPECT_THAT(missing.output, HasSubstr("/nonexistent/s.toml: script file not found"));
     fs::remove_all(dir);
 }
+
+TEST(Play, TheShippedScriptRunsAsTheReadmeSays) {
+    const fs::path out = tempDir("shipped_script");
+    const Result r = run("--headless ball_drop --frames 34 --script " + std::string(SPHDEMO_ASSET_DIR) +
+                         "/scripts/push_ball_drop.toml --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const Table t = readCsv(out / "stats.csv");
+    EXPECT_EQ(t.rows[30][t.col("pointer")], "push");
+    fs::remove_all(out);
+}
