@@ -285,17 +285,10 @@ int runHeadless(const Options& o, const Scene& scene) {
         for (; nextEvent < script.size() && script[nextEvent].time_s <= solver.time() + 1e-9; ++nextEvent) {
             const ScriptEvent& e = script[nextEvent];
             switch (e.kind) {
-                case ScriptEvent::Kind::Pointer: {
-                    if (e.gesture == ScriptEvent::Gesture::Release) {
-                        solver.setPointer(std::nullopt);
-                        break;
-                    }
-                    if (e.radius_m) play.pointerRadius_m = *e.radius_m;
-                    if (e.strength) play.pointerStrength = *e.strength;
-                    Ray ray;
-                    if (e.ray) {
-                        ray = *e.ray;
-                    } else {
+                case ScriptEvent::Kind::Pointer:
+                case ScriptEvent::Kind::Drag: {
+                    Ray ray = e.ray.value_or(Ray{});
+                    if (e.screen) {
                         Snapshot at;
                         at.tankOffset = solver.tankOffset();
                         // fractions of the 3D view: right of the panel when it is drawn (--ui)
@@ -303,7 +296,7 @@ int runHeadless(const Options& o, const Scene& scene) {
                         ray = pickRay(drawing ? gfx.camera : scriptCamera, at, o.width, o.height, left,
                                       left + e.screen->x * (o.width - left), e.screen->y * o.height);
                     }
-                    solver.setPointer(pointerFor(ray, e.gesture == ScriptEvent::Gesture::Pull, play));
+                    playCommand(e, ray, play)(solver);
                     break;
                 }
                 case ScriptEvent::Kind::Key: {
@@ -321,17 +314,9 @@ int runHeadless(const Options& o, const Scene& scene) {
                     }  // the window's other keys (pause, step, panel, record, screenshot, quit): every frame is written here
                     break;
                 }
-                case ScriptEvent::Kind::Set: {
-                    SolverParams p = e.params;  // the scene with every set so far; the player's tilt kept
-                    play.gravity = glm::length(e.params.gravity);
-                    if (play.tiltX_deg != 0.0f || play.tiltY_deg != 0.0f) applyTilt(play, p);
-                    solver.setParams(p);
+                case ScriptEvent::Kind::Set:
+                    solver.setParams(paramsForSet(e, play));
                     if (e.effects != solver.effects()) solver.setEffects(e.effects);
-                    break;
-                }
-                case ScriptEvent::Kind::Drag:
-                    if (e.to) solver.dragObstacle(static_cast<std::size_t>(e.obstacle), *e.to);
-                    else solver.releaseObstacle(static_cast<std::size_t>(e.obstacle));
                     break;
             }
         }

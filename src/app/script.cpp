@@ -55,6 +55,29 @@ PointerForce pointerFor(const Ray& ray, bool pull, const PlaySettings& play) {
     return p;
 }
 
+std::function<void(Solver&)> playCommand(const ScriptEvent& e, const Ray& ray, PlaySettings& play) {
+    if (e.kind == ScriptEvent::Kind::Drag) {
+        const std::size_t k = static_cast<std::size_t>(e.obstacle);
+        if (e.to) {
+            const glm::vec3 to = *e.to;
+            return [k, to](Solver& s) { s.dragObstacle(k, to); };
+        }
+        return [k](Solver& s) { s.releaseObstacle(k); };
+    }
+    if (e.gesture == ScriptEvent::Gesture::Release) return [](Solver& s) { s.setPointer(std::nullopt); };
+    if (e.radius_m) play.pointerRadius_m = *e.radius_m;
+    if (e.strength) play.pointerStrength = *e.strength;
+    const PointerForce p = pointerFor(ray, e.gesture == ScriptEvent::Gesture::Pull, play);
+    return [p](Solver& s) { s.setPointer(p); };
+}
+
+SolverParams paramsForSet(const ScriptEvent& e, PlaySettings& play) {
+    SolverParams p = e.params;  // the scene with every set so far
+    play.gravity = glm::length(e.params.gravity);
+    if (play.tiltX_deg != 0.0f || play.tiltY_deg != 0.0f) applyTilt(play, p);
+    return p;
+}
+
 glm::vec3 dragPoint(const Ray& ray, glm::vec3 grab, glm::vec3 forward) {
     const float den = glm::dot(ray.direction, forward);
     if (std::abs(den) < 1e-6f) return grab;

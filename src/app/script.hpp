@@ -23,6 +23,7 @@
 // A bad file is refused before the run with its line and the allowed values (exit 2).
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,6 +74,13 @@ struct PlayKeyResult {
     bool tilted = false, shake = false;
 };
 bool playKey(const std::string& key, PlaySettings& play, SolverParams& params, PlayKeyResult& result);
+
+/// What a pointer or drag event does to the solver (`ray`: the event's, resolved from its screen
+/// position by the caller's camera); the window queues it on the solver thread, headless runs call it.
+/// Updates the player's reach and strength from the event.
+[[nodiscard]] std::function<void(Solver&)> playCommand(const ScriptEvent& e, const Ray& ray, PlaySettings& play);
+/// The parameters a set event asks for, with the player's tilt kept.
+[[nodiscard]] SolverParams paramsForSet(const ScriptEvent& e, PlaySettings& play);
 
 /// The mouse force an event (or a drag gesture) asks for along `ray`.
 [[nodiscard]] PointerForce pointerFor(const Ray& ray, bool pull, const PlaySettings& play);

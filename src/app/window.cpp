@@ -438,45 +438,28 @@ int runWindow(const Options& o, const Scene& startScene) {
                 const ScriptEvent& e = script[nextEvent];
                 switch (e.kind) {
                     case ScriptEvent::Kind::Pointer:
-                        if (e.gesture == ScriptEvent::Gesture::Release) {
-                            d.releasePointer();
-                        } else {
-                            if (e.radius_m) d.play.pointerRadius_m = *e.radius_m;
-                            if (e.strength) d.play.pointerStrength = *e.strength;
-                            Ray ray = e.ray ? *e.ray : Ray{};
-                            if (!e.ray) {
-                                int ww = 0, wh = 0;
-                                glfwGetWindowSize(window, &ww, &wh);
-                                const int left = d.showPanel ? static_cast<int>(d.panelRight) : 0;
-                                ray = pickRay(d.camera, d.snap, ww, wh, left, left + e.screen->x * (ww - left), e.screen->y * wh);
-                            }
-                            const PointerForce p = pointerFor(ray, e.gesture == ScriptEvent::Gesture::Pull, d.play);
-                            d.runner->play([p](Solver& s) { s.setPointer(p); });
+                    case ScriptEvent::Kind::Drag: {
+                        Ray ray = e.ray.value_or(Ray{});
+                        if (e.screen) {
+                            int ww = 0, wh = 0;
+                            glfwGetWindowSize(window, &ww, &wh);
+                            const int left = d.showPanel ? static_cast<int>(d.panelRight) : 0;
+                            ray = pickRay(d.camera, d.snap, ww, wh, left, left + e.screen->x * (ww - left), e.screen->y * wh);
                         }
+                        d.runner->play(playCommand(e, ray, d.play));
                         break;
+                    }
                     case ScriptEvent::Kind::Key:
                         if (auto k = keyFromName(e.key)) d.keys.push_back(*k);
                         break;
                     case ScriptEvent::Kind::Set:
-                        d.params = e.params;
-                        d.play.gravity = glm::length(e.params.gravity);
-                        if (d.play.tiltX_deg != 0.0f || d.play.tiltY_deg != 0.0f) applyTilt(d.play, d.params);
+                        d.params = paramsForSet(e, d.play);
                         d.runner->setParams(d.params);
                         if (e.effects != d.effects) {
                             d.effects = e.effects;
                             d.runner->setEffects(d.effects);
                         }
                         break;
-                    case ScriptEvent::Kind::Drag: {
-                        const std::size_t k = static_cast<std::size_t>(e.obstacle);
-                        if (e.to) {
-                            const glm::vec3 to = *e.to;
-                            d.runner->play([k, to](Solver& s) { s.dragObstacle(k, to); });
-                        } else {
-                            d.runner->play([k](Solver& s) { s.releaseObstacle(k); });
-                        }
-                        break;
-                    }
                 }
             }
             for (Key k : std::exchange(d.keys, {})) d.handle(k);
