@@ -642,7 +642,7 @@ FluidBlock::Lattice FluidBlock::lattice(float spacing, const Box& domain) const 
         const int whole = std::max(0, static_cast<int>(std::floor(L / spacing + 1e-3f)));
         if (latticeScale != 1.0f) {  // a packed block: whole layers from min
             l.counts[a] = whole;
-            l.first[a] = min[a] + 0.5f * spacing;
+            l.origin[a] = min[a];
             continue;
         }
         const float touch = 0.5f * spacing;
@@ -650,8 +650,9 @@ FluidBlock::Lattice FluidBlock::lattice(float spacing, const Box& domain) const 
         const int n = lo && hi ? std::max(1, whole) : std::max(1, static_cast<int>(std::lround(L / spacing)));
         l.counts[a] = n;
         const float extent = static_cast<float>(n) * spacing;
-        const float start = lo ? min[a] : hi ? max[a] - extent : 0.5f * (min[a] + max[a]) - 0.5f * extent;
-        l.first[a] = start + 0.5f * spacing;
+        // a box of whole layers starts at its min, wherever it stands (the bits of the lattice before this rule)
+        const bool exact = std::abs(L - extent) <= 1e-3f * spacing;
+        l.origin[a] = lo || exact ? min[a] : hi ? max[a] - extent : 0.5f * (min[a] + max[a]) - 0.5f * extent;
     }
     return l;
 }
@@ -696,7 +697,7 @@ std::string Scene::setupWarning() const {
             for (int k = 0; k < l.counts.z; ++k)
                 for (int j = 0; j < l.counts.y; ++j)
                     for (int i = 0; i < l.counts.x; ++i)
-                        if (!domain.contains(l.first + s * glm::vec3(i, j, k))) ++outsideCount;
+                        if (!domain.contains(l.origin + s * (glm::vec3(i, j, k) + 0.5f))) ++outsideCount;
         }
     }
     std::string warning;
@@ -742,7 +743,8 @@ SolverSetup Scene::setup() const {
         for (int k = 0; k < n.z; ++k)
             for (int j = 0; j < n.y; ++j)
                 for (int i = 0; i < n.x; ++i) {
-                    glm::vec3 x = l.first + bs * glm::vec3(static_cast<float>(i), static_cast<float>(j), static_cast<float>(k));
+                    // as before the fill rule (origin = min for a block of whole layers): the same bits
+                    glm::vec3 x = l.origin + bs * (glm::vec3(static_cast<float>(i), static_cast<float>(j), static_cast<float>(k)) + 0.5f);
                     if (!domain.contains(x)) {
                         if (outside == OutsidePolicy::Drop) continue;
                         if (outside == OutsidePolicy::Clamp) x = glm::clamp(x, domain.min, domain.max);

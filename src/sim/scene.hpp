@@ -37,7 +37,7 @@ struct FluidBlock {
     float latticeScale = 1.0f;  ///< lattice spacing / particles.spacing: < 1 packs the block (an over-compressed start)
     struct Lattice {
         glm::ivec3 counts{0};
-        glm::vec3 first{0.0f};  ///< the first lattice point, m
+        glm::vec3 origin{0.0f};  ///< the lattice's lower corner: point (i, j, k) is origin + spacing (i, j, k) + spacing / 2, m
     };
     /// The block's lattice at `spacing` (already times latticeScale) in `domain`.
     [[nodiscard]] Lattice lattice(float spacing, const Box& domain) const;
