@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SPHDEMO_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 option(SPHDEMO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPHDEMO_BUILD_BENCH "Build the Google Benchmark executable sphbench" ON)
+option(SPHDEMO_FUZZ "Build the libFuzzer target scene_fuzzer (clang; ASan + UBSan; scripts/fuzz)" OFF)
 
 # Every dependency is a Debian package (see README.md, "Dependencies"); nothing is downloaded.
 find_package(OpenMP REQUIRED)
@@ -35,6 +36,12 @@ endif()
 # sqrt without errno lets the neighbour loops vectorise; no other fast-math (NaN checks must work).
 add_compile_options($<$<CONFIG:Release>:-fno-math-errno>)
 
+if(SPHDEMO_FUZZ)
+  # Coverage for libFuzzer and the sanitizers on everything the fuzzer reaches (scripts/fuzz).
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -fno-sanitize-recover=undefined -Wno-pass-failed)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 set(SPHDEMO_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets")
 
 # The GL loader, generated with Debian's glad (see third_party/glad/README.md). Compiled without our
@@ -52,4 +59,10 @@ add_subdirectory(src/app)
 if(SPHDEMO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(SPHDEMO_FUZZ)
+  add_executable(scene_fuzzer tests/fuzz/scene_fuzzer.cpp tests/fuzz/scene_input.cpp)
+  target_link_libraries(scene_fuzzer PRIVATE sphsim)
+  target_link_options(scene_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()

@@ -65,3 +65,10 @@ gtest_discover_tests(window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 EN
 if(SPHDEMO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The fuzzer's corpus, replayed by the ordinary suite (the fuzzer itself: scripts/fuzz, with clang).
+add_executable(fuzz_replay_tests fuzz/replay_test.cpp fuzz/scene_input.cpp)
+target_link_libraries(fuzz_replay_tests PRIVATE sphsim GTest::gtest_main)
+target_compile_definitions(fuzz_replay_tests PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}"
+  SPHDEMO_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
+gtest_discover_tests(fuzz_replay_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")

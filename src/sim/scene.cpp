@@ -280,6 +280,10 @@ void applyOverride(toml::table& root, const std::string& arg) {
     }
 }
 
+/// The most lattice points a solid's sampling may walk, and the widest nozzle, in spacings.
+constexpr double kMaxSolidLattice = 8e6;
+constexpr float kMaxNozzleSpacings = 100.0f;
+
 /// The shape keys of an [[obstacle]] or [[body]]: shape, size (box, full extents), radius (sphere), file
 /// and scale (mesh, an OBJ file relative to the scene file's folder).
 Shape readShape(const Reader& r, const toml::table& t, const std::string& prefix, const std::filesystem::path& dir, float spacing) {
@@ -334,6 +338,20 @@ void readPlay(const Reader& r, const toml::table& root, Scene& s, const std::str
     const auto inside = [&](glm::vec3 x) { return glm::all(glm::greaterThanEqual(x, s.domain.min - tol)) && glm::all(glm::lessThanEqual(x, s.domain.max + tol)); };
     const int layers = p.boundaryLayers > 0 ? p.boundaryLayers : defaultWallLayers(p.kernel, p.h, p.spacing);
     const auto sampled = [&](const toml::table& t, const std::string& prefix, const Shape& sh) {
+        // the lattice the sampling walks, before it walks it (a 100 m sphere at 0.1 mm would never end)
+        double points = 0.0;
+        if (sh.kind == ShapeKind::Box) {
+            points = 1.0;
+            for (int a = 0; a < 3; ++a) points *= std::max(1.0, std::round(2.0 * sh.halfExtents[a] / p.spacing));
+        } else {
+            points = std::pow(2.0 * std::ceil(sh.boundingRadius() / p.spacing) + 3.0, 3.0);
+        }
+        if (points > kMaxSolidLattice) {
+            char b[200];
+            std::snprintf(b, sizeof b, "the %s spans about %.3g lattice points at spacing %g m; allowed: at most %.0f (a smaller shape or a larger spacing)",
+                          std::string(sh.kindName()).c_str(), points, static_cast<double>(p.spacing), kMaxSolidLattice);
+            r.fail(&t, prefix, b);
+        }
         try {
             (void)sampleShape(sh, p.spacing, layers);
         } catch (const std::exception& e) {
@@ -419,6 +437,9 @@ void readPlay(const Reader& r, const toml::table& root, Scene& s, const std::str
             e.direction = glm::normalize(e.direction);
             e.speed = static_cast<float>(r.number(t, prefix, "speed", e.speed, 0.01, 20.0, "m/s"));
             e.radius = static_cast<float>(r.number(t, prefix, "radius", e.radius, 1e-3, 1.0, "m"));
+            if (e.radius > kMaxNozzleSpacings * p.spacing)
+                r.fail(t.get("radius"), prefix + ".radius", fmt(e.radius) + " m is " + fmt(e.radius / p.spacing) + " spacings; allowed: at most " +
+                                                                  fmt(kMaxNozzleSpacings) + " spacings (" + fmt(kMaxNozzleSpacings * p.spacing) + " m)");
             e.rate = static_cast<float>(r.number(t, prefix, "rate", 0.0, 0.0, 1e7, "particles/s (0: the nozzle's full flow)"));
             e.start_s = static_cast<float>(r.number(t, prefix, "start", 0.0, 0.0, 1e6, "s"));
             e.stop_s = static_cast<float>(r.number(t, prefix, "stop", 1e6, 0.0, 1e6, "s"));
@@ -639,7 +660,9 @@ FluidBlock::Lattice FluidBlock::lattice(float spacing, const Box& domain) const 
     for (int a = 0; a < 3; ++a) {
         const float L = max[a] - min[a];
         // The small allowance keeps 0.72 / 0.018 at 40 despite float rounding.
-        const int whole = std::max(0, static_cast<int>(std::floor(L / spacing + 1e-3f)));
+        // counts beyond 2^24 a side are clamped (such a block is refused by particles.max_count anyway)
+        constexpr double kMaxLayers = 16777216.0;
+        const int whole = static_cast<int>(std::clamp(std::floor(static_cast<double>(L) / spacing + 1e-3), 0.0, kMaxLayers));
         if (latticeScale != 1.0f) {  // a packed block: whole layers from min
             l.counts[a] = whole;
             l.origin[a] = min[a];
@@ -647,7 +670,7 @@ FluidBlock::Lattice FluidBlock::lattice(float spacing, const Box& domain) const 
         }
         const float touch = 0.5f * spacing;
         const bool lo = std::abs(min[a] - domain.min[a]) < touch, hi = std::abs(max[a] - domain.max[a]) < touch;
-        const int n = lo && hi ? std::max(1, whole) : std::max(1, static_cast<int>(std::lround(L / spacing)));
+        const int n = lo && hi ? std::max(1, whole) : static_cast<int>(std::clamp(std::round(static_cast<double>(L) / spacing), 1.0, kMaxLayers));
         l.counts[a] = n;
         const float extent = static_cast<float>(n) * spacing;
         // a box of whole layers starts at its min, wherever it stands (the bits of the lattice before this rule)
@@ -677,12 +700,12 @@ std::string Scene::folderName() const {
 }
 
 std::size_t Scene::particleCount() const {
-    std::size_t total = 0;
+    double total = 0.0;  // in double: three clamped counts can overflow 64 bits
     for (const FluidBlock& b : blocks) {
         const glm::ivec3 n = b.counts(params.spacing * b.latticeScale, domain);
-        total += static_cast<std::size_t>(n.x) * static_cast<std::size_t>(n.y) * static_cast<std::size_t>(n.z);
+        total += static_cast<double>(n.x) * n.y * n.z;
     }
-    return total;
+    return static_cast<std::size_t>(std::min(total, 1e18));
 }
 
 std::string Scene::setupWarning() const {
@@ -917,6 +940,23 @@ Scene loadScene(const std::filesystem::path& file, const std::vector<std::string
     for (std::size_t got; (got = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, got);
     std::fclose(f);
     return parseScene(text, label, overrides);
+}
+
+SceneError::SceneError(const std::string& message) : std::runtime_error(oneLine(message)) {}
+
+std::string oneLine(std::string_view text) {
+    std::string out;
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c == '\n') out += "\\n";
+        else if (c == '\t') out += "\\t";
+        else if (c < 0x20 || c == 0x7f) {
+            char b[8];
+            std::snprintf(b, sizeof b, "\\x%02x", c);
+            out += b;
+        } else out += ch;
+    }
+    return out;
 }
 
 std::string aliasHelp() {

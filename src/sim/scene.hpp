@@ -18,9 +18,10 @@ namespace sph {
 
 /// Bad scene input. The message names the file (or the --set option), the line or key and the
 /// allowed values; the CLI prints it and exits with code 2.
+/// The message is always one printable line: what it quotes of the input is escaped (oneLine).
 class SceneError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit SceneError(const std::string& message);
 };
 
 /// A box of fluid filled with a cubic lattice at the scene's spacing so that its volume matches the
@@ -100,6 +101,9 @@ inline constexpr std::int64_t kParticleLimit = 5'000'000;
 /// The same from TOML text (tests); `label` stands for the file name in messages.
 [[nodiscard]] Scene parseScene(std::string_view text, const std::string& label,
                                const std::vector<std::string>& overrides = {});
+
+/// `text` on one printable line: control characters as \n, \t or \xNN (messages quote the user's input).
+[[nodiscard]] std::string oneLine(std::string_view text);
 
 /// "h -> solver.h, B -> solver.B, ..." for help texts.
 [[nodiscard]] std::string aliasHelp();

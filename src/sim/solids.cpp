@@ -16,6 +16,9 @@ namespace sph {
 
 namespace {
 
+constexpr double kMaxFieldNodes = 4e6;
+constexpr double kMaxFieldWork = 4e9;  // about 20 s on one core
+
 /// Closest point on triangle abc to p (Ericson, "Real-Time Collision Detection", 5.1.5).
 glm::vec3 closestOnTriangle(glm::vec3 p, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
     const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
@@ -134,7 +137,21 @@ MeshField::MeshField(const TriangleMesh& mesh, float step) : step_(step) {
     }
     const float pad = 3.0f * step;
     lo_ = lo - pad;
-    n_ = glm::ivec3(glm::ceil((hi + pad - lo_) / step)) + 1;
+    const glm::dvec3 nodes = glm::ceil(glm::dvec3(hi + pad - lo_) / static_cast<double>(step)) + 1.0;
+    if (!(nodes.x * nodes.y * nodes.z <= kMaxFieldNodes)) {
+        char b[200];
+        std::snprintf(b, sizeof b, "the mesh's distance field would need %.3g nodes at a %g m step; allowed: at most %.0f (a smaller scale or a larger spacing)",
+                      nodes.x * nodes.y * nodes.z, static_cast<double>(step), kMaxFieldNodes);
+        throw std::runtime_error(b);
+    }
+    const double work = nodes.x * nodes.y * nodes.z * static_cast<double>(mesh.triangles.size());
+    if (work > kMaxFieldWork) {
+        char b[200];
+        std::snprintf(b, sizeof b, "the mesh has %zu triangles: its distance field would take %.3g node-triangle tests; allowed: at most %.0f (a simpler mesh)",
+                      mesh.triangles.size(), work, kMaxFieldWork);
+        throw std::runtime_error(b);
+    }
+    n_ = glm::ivec3(nodes);
     d_.assign(static_cast<std::size_t>(n_.x) * n_.y * n_.z, 0.0f);
     const std::size_t count = d_.size();
 #pragma omp parallel for schedule(dynamic, 64)

@@ -581,6 +581,16 @@ spacing = 0.02
     } catch (const SceneError& e) {
         EXPECT_THAT(e.what(), HasSubstr("allowed only with boundary.method = \"particles\""));
     }
+    // inputs that would never finish are refused before any work (found by the fuzzer's kind of input)
+    EXPECT_THAT(error("[[obstacle]]\nshape = \"sphere\"\nradius = 60\n"), HasSubstr("lattice points at spacing 0.02 m; allowed: at most 8000000"));
+    try {
+        std::string fine = base;
+        fine.replace(fine.find("spacing = 0.02"), 14, "spacing = 0.005");
+        (void)parseScene(fine + "[[emitter]]\nposition = [0.2, 0.2, 0.2]\nradius = 1.0\n", "wide.toml");
+        FAIL();
+    } catch (const SceneError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("emitter.0.radius: 1 m is 200 spacings; allowed: at most 100 spacings"));
+    }
     // --set reaches the lists of tables too
     const Scene s = parseScene(base + "[[obstacle]]\nshape = \"sphere\"\nradius = 0.05\n", "ok.toml", {"obstacle.0.radius=0.08"});
     EXPECT_FLOAT_EQ(s.obstacles[0].shape.radius, 0.08f);
@@ -589,6 +599,24 @@ spacing = 0.02
         FAIL();
     } catch (const SceneError& e) {
         EXPECT_THAT(e.what(), HasSubstr("there is no body '0'; the scene has 0"));
+    }
+}
+
+TEST(PlayScene, MessagesStayOnOneLineAndHugeBlocksAreCountedNotWrapped) {
+    try {
+        (void)parseScene("effects = [\"gravity\"]\n[domain]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\nflag = tru\ne\n", "nl.toml");
+        FAIL();
+    } catch (const SceneError& e) {
+        EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+        EXPECT_THAT(e.what(), HasSubstr("nl.toml:5"));
+    }
+    try {  // 1e7^3 lattice points: counted in double, refused by max_count (it used to wrap around 64 bits)
+        (void)parseScene("effects = [\"gravity\"]\n[domain]\nmin = [0, 0, 0]\nmax = [1000, 1000, 1000]\n[particles]\nspacing = 0.0001\n"
+                         "[solver]\nh = 0.0001\n[[fluid]]\nmin = [0, 0, 0]\nmax = [1000, 1000, 1000]\n",
+                         "huge.toml");
+        FAIL();
+    } catch (const SceneError& e) {
+        EXPECT_THAT(e.what(), ::testing::AnyOf(HasSubstr("particles.max_count"), HasSubstr("cells")));
     }
 }
 

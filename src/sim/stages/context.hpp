@@ -63,7 +63,9 @@ struct Context {
         if (!boundary || boundary->vx.empty()) return {};
         return {boundary->vx.data(), boundary->vy.data(), boundary->vz.data()};
     }
-    /// The fluid's sorted coordinates (grid.sortedX() ...).
+    /// The fluid's sorted coordinates (grid.sortedX() ...). The passes name the fields
+    /// (const auto pxSet_ = c.fluidXYZ(); const float *px = pxSet_.x, ...) rather than bind them: clang 14,
+    /// the fuzzer's compiler (scripts/fuzz), cannot capture structured bindings in the lambdas.
     [[nodiscard]] Coordinates fluidXYZ() const { return {grid.sortedX().data(), grid.sortedY().data(), grid.sortedZ().data()}; }
     /// The wall samples' sorted coordinates and Psi_b, all null without wall particles.
     [[nodiscard]] WallArrays wallArrays() const {

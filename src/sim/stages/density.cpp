@@ -56,9 +56,11 @@ template <class K>
 DensityRange densityPass(Context& c, const K& k) {
     const std::size_t n = c.size();
     const float s2 = c.support2();
-    const auto [px, py, pz] = c.fluidXYZ();
+    const auto pxSet_ = c.fluidXYZ();
+    const float *px = pxSet_.x, *py = pxSet_.y, *pz = pxSet_.z;
     const float m = c.particleMass;
-    const auto [wx, wy, wz, psi] = c.wallArrays();
+    const auto wxSet_ = c.wallArrays();
+    const float *wx = wxSet_.x, *wy = wxSet_.y, *wz = wxSet_.z, *psi = wxSet_.psi;
     const Neighborhood& fluid = c.fluid;
     const Neighborhood* walls = c.walls;
     const bool self = fluid.holdsSelf();

@@ -161,9 +161,12 @@ private:
         divergence_.resize(n, 0.0f);
         const float s2 = c.support2();
         const float eps2 = c.coincident2();
-        const auto [px, py, pz] = c.fluidXYZ();
-        const auto [wx, wy, wz, psi] = c.wallArrays();
-        const auto [wvx, wvy, wvz] = c.wallVelocities();
+        const auto pxSet_ = c.fluidXYZ();
+        const float *px = pxSet_.x, *py = pxSet_.y, *pz = pxSet_.z;
+        const auto wxSet_ = c.wallArrays();
+        const float *wx = wxSet_.x, *wy = wxSet_.y, *wz = wxSet_.z, *psi = wxSet_.psi;
+        const auto wvxSet_ = c.wallVelocities();
+        const float *wvx = wvxSet_.x, *wvy = wvxSet_.y, *wvz = wvxSet_.z;
         const bool movingWalls = wvx != nullptr;
         vb_.assign(movingWalls ? n : 0, 0.0f);
         const Neighborhood& fluid = c.fluid;
@@ -249,7 +252,8 @@ private:
         const std::size_t n = c.size();
         const float s2 = c.support2();
         const float eps2 = c.coincident2();
-        const auto [px, py, pz] = c.fluidXYZ();
+        const auto pxSet_ = c.fluidXYZ();
+        const float *px = pxSet_.x, *py = pxSet_.y, *pz = pxSet_.z;
         const float* vx = vx_.data();
         const float* vy = vy_.data();
         const float* vz = vz_.data();
@@ -306,7 +310,8 @@ private:
         const std::size_t n = c.size();
         const float s2 = c.support2();
         const float eps2 = c.coincident2();
-        const auto [px, py, pz] = c.fluidXYZ();
+        const auto pxSet_ = c.fluidXYZ();
+        const float *px = pxSet_.x, *py = pxSet_.y, *pz = pxSet_.z;
         const float* cf = coefficients.data();
         const float m = c.particleMass;
         const Neighborhood& fluid = c.fluid;

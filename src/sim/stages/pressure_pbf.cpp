@@ -123,7 +123,8 @@ private:
         const float s2 = c.support2();
         const float eps2 = c.coincident2();
         const float m = c.particleMass, rho0 = c.params.rho0, mr = m / rho0;
-        const auto [wx, wy, wz, psi] = c.wallArrays();
+        const auto wxSet_ = c.wallArrays();
+        const float *wx = wxSet_.x, *wy = wxSet_.y, *wz = wxSet_.z, *psi = wxSet_.psi;
         const Neighborhood& fluid = c.fluid;
         const Neighborhood* walls = c.walls;
         const bool self = fluid.holdsSelf();

@@ -92,7 +92,8 @@ void pressurePass(Context& c, const K& k) {
     const std::size_t n = c.size();
     const float s2 = c.support2();
     const float eps2 = c.coincident2();
-    const auto [px, py, pz] = c.fluidXYZ();
+    const auto pxSet_ = c.fluidXYZ();
+    const float *px = pxSet_.x, *py = pxSet_.y, *pz = pxSet_.z;
     const float m = c.particleMass;
     const float* q = c.work.q.data();
     const float* vx = Visc ? c.work.vx.data() : nullptr;
@@ -103,7 +104,8 @@ void pressurePass(Context& c, const K& k) {
     const std::uint32_t* id = c.state.id.data();
     glm::vec3* acc = c.state.acceleration.data();
     const BoundaryParticles* wall = c.boundary;
-    const auto [wx, wy, wz, psi] = c.wallArrays();
+    const auto wxSet_ = c.wallArrays();
+    const float *wx = wxSet_.x, *wy = wxSet_.y, *wz = wxSet_.z, *psi = wxSet_.psi;
     const float* wallQ = wall ? c.work.wallQ.data() : nullptr;
     const Neighborhood& fluid = c.fluid;
     const Neighborhood* walls = c.walls;

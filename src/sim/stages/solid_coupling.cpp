@@ -26,8 +26,10 @@ void sampleForces(Context& c, const K& k, const std::vector<float>& coef, const 
     const std::size_t nb = wall.position.size();
     force.assign(nb, glm::vec3(0.0f));
     const float s2 = c.support2(), eps2 = c.coincident2(), rp = k.gradientPeak(), m = c.particleMass;
-    const auto [px, py, pz] = c.fluidXYZ();
-    const auto [wx, wy, wz, psi] = c.wallArrays();
+    const auto pxSet_ = c.fluidXYZ();
+    const float *px = pxSet_.x, *py = pxSet_.y, *pz = pxSet_.z;
+    const auto wxSet_ = c.wallArrays();
+    const float *wx = wxSet_.x, *wy = wxSet_.y, *wz = wxSet_.z, *psi = wxSet_.psi;
     const float* cf = coef.data();
     const Neighborhood& fluid = *c.wallFluid;
     const std::int32_t* owner = wall.owner.data();

@@ -35,7 +35,8 @@ void viscosityPass(Context& c, const K& k) {
     gatherVelocities(c);
     const std::size_t n = c.size();
     const float s2 = c.support2();
-    const auto [px, py, pz] = c.fluidXYZ();
+    const auto pxSet_ = c.fluidXYZ();
+    const float *px = pxSet_.x, *py = pxSet_.y, *pz = pxSet_.z;
     const float* vx = c.work.vx.data();
     const float* vy = c.work.vy.data();
     const float* vz = c.work.vz.data();

@@ -54,7 +54,8 @@ void wallPressurePass(Context& c, const K& k) {
     const BoundaryParticles& wall = *c.boundary;
     const std::size_t nb = wall.position.size();
     const float s2 = c.support2();
-    const auto [px, py, pz] = c.fluidXYZ();
+    const auto pxSet_ = c.fluidXYZ();
+    const float *px = pxSet_.x, *py = pxSet_.y, *pz = pxSet_.z;
     const float* wx = wall.grid.sortedX().data();
     const float* wy = wall.grid.sortedY().data();
     const float* wz = wall.grid.sortedZ().data();

@@ -1,0 +1,43 @@
+#include "scene_input.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "sim/scene.hpp"
+#include "sim/solver.hpp"
+
+namespace sph::fuzz {
+
+void runSceneInput(std::string_view input) {
+    std::vector<std::string> sets;
+    for (std::size_t b = 0; b < input.size();) {
+        std::size_t e = input.find('\n', b);
+        if (e == std::string_view::npos) e = input.size();
+        const std::string_view line = input.substr(b, e - b);
+        if (line.starts_with("#set ")) sets.emplace_back(line.substr(5));
+        b = e + 1;
+    }
+    try {
+        const Scene s = parseScene(input, "fuzz.toml", sets);
+        (void)s.describe();
+        // what the run does next, within a budget that keeps each input fast
+        if (s.particleCount() <= 20000) {
+            (void)s.setupWarning();
+            SolverSetup su = s.setup();
+            if (su.positions.size() <= 2000 && su.solids.empty()) {
+                Solver solver(std::move(su));
+                solver.advance(1.0 / 600.0);
+            }
+        }
+    } catch (const SceneError& e) {
+        const std::string m = e.what();
+        if (m.empty() || m.find('\n') != std::string::npos) {
+            std::fprintf(stderr, "refused without a one-line message: [%s]\n", m.c_str());
+            std::abort();
+        }
+    }
+}
+
+}  // namespace sph::fuzz
