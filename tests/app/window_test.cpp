@@ -193,15 +193,16 @@ TEST(Window, ScriptedPlayInputRunsInTheWindow) {
     if (skipWithoutXvfb()) GTEST_SKIP() << "xvfb-run is not installed";
     const fs::path dir = tempDir("play");
     fs::create_directories(dir);
-    std::ofstream(dir / "play.toml") << "[[event]]\ntime = 0.1\npointer = \"pull\"\nscreen = [0.5, 0.5]\n"
-                                        "[[event]]\ntime = 0.3\nkey = \"Right\"\n[[event]]\ntime = 0.4\nkey = \"X\"\n"
-                                        "[[event]]\ntime = 0.5\ndrag = 0\nto = [0.7, 0.25, 0.1]\n";
+    // early times: the events fire within the first simulated frames even on a loaded machine
+    std::ofstream(dir / "play.toml") << "[[event]]\ntime = 0.0\npointer = \"pull\"\nscreen = [0.5, 0.5]\n"
+                                        "[[event]]\ntime = 0.02\nkey = \"Right\"\n[[event]]\ntime = 0.03\nkey = \"X\"\n"
+                                        "[[event]]\ntime = 0.05\ndrag = 0\nto = [0.7, 0.25, 0.1]\n";
     std::string out;
-    const int rc = run(inXvfb("obstacle_dam --size 640x360 --quit-after 60 --script " + (dir / "play.toml").string() + " --out " +
+    const int rc = run(inXvfb("obstacle_dam --size 640x360 --quit-after 90 --script " + (dir / "play.toml").string() + " --out " +
                               dir.string()),
                        out);
     ASSERT_EQ(rc, 0) << out;
     EXPECT_THAT(out, HasSubstr("tank tilted 0 deg about x, 5 deg about y"));
-    EXPECT_THAT(out, HasSubstr("60 frames drawn"));
+    EXPECT_THAT(out, HasSubstr("90 frames drawn"));
     fs::remove_all(dir);
 }
