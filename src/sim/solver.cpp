@@ -268,8 +268,7 @@ glm::vec3 Solver::tankOffset() const {
 
 bool Solver::dragObstacle(std::size_t index, glm::vec3 target) {
     if (index >= solids_.size() || solids_[index].body || !solids_[index].draggable || !solids_[index].path.empty()) return false;
-    const glm::vec3 margin(0.0f);
-    solids_[index].dragTarget = glm::clamp(target, domain_.min + margin, domain_.max - margin);
+    solids_[index].dragTarget = glm::clamp(target, domain_.min, domain_.max);  // its centre stays in the tank
     return true;
 }
 
