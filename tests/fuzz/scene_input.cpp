@@ -26,7 +26,11 @@ void runSceneInput(std::string_view input) {
         if (s.particleCount() <= 20000) {
             (void)s.setupWarning();
             SolverSetup su = s.setup();
-            if (su.positions.size() <= 2000 && su.solids.empty()) {
+            // and the walls within a budget too: a 40 m tank at 2 cm has 300,000 wall samples, a
+            // legitimate 3 s set-up that the sanitizers make longer than the fuzzer's 10 s hang limit
+            const glm::vec3 e = (s.domain.max - s.domain.min) / s.params.spacing;
+            const double wallSamples = 2.0 * (static_cast<double>(e.x) * e.y + static_cast<double>(e.y) * e.z + static_cast<double>(e.z) * e.x);
+            if (su.positions.size() <= 2000 && su.solids.empty() && wallSamples <= 50000.0) {
                 Solver solver(std::move(su));
                 solver.advance(1.0 / 600.0);
             }
