@@ -120,9 +120,4 @@ Ray pickRay(const render::OrbitCamera& camera, const Snapshot& s, int width, int
     return {o, glm::normalize(e - o)};
 }
 
-Ray screenRay(const render::OrbitCamera& camera, const Snapshot& s, float u, float v) {
-    // the fractions are of the 3D view: any square-ish size gives the same ray up to the aspect
-    return pickRay(camera, s, 1000, 1000, 0, 1000.0 * u, 1000.0 * v);
-}
-
 }  // namespace sph::app

@@ -23,8 +23,6 @@ struct Ray {
 };
 /// The ray through pixel (px, py) of a width x height framebuffer whose 3D view starts at sceneLeft.
 [[nodiscard]] Ray pickRay(const render::OrbitCamera& camera, const Snapshot& s, int width, int height, int sceneLeft, double px, double py);
-/// The ray through the point (u, v) of the 3D view as fractions (0..1, v down), at a square aspect.
-[[nodiscard]] Ray screenRay(const render::OrbitCamera& camera, const Snapshot& s, float u, float v);
 
 /// Draws the uploaded particles into the bound framebuffer (width x height pixels).
 void drawSnapshot(render::Renderer& r, const render::OrbitCamera& camera, const Snapshot& s, const ViewSettings& view,

@@ -60,4 +60,13 @@ std::vector<Stage> stagesFor(const std::vector<Effect>& effects) {
     return stages;
 }
 
+std::vector<Stage> stagesFor(const std::vector<Effect>& effects, PlayStages play) {
+    std::vector<Stage> stages = stagesFor(effects);
+    const auto integrate = [&] { return std::find(stages.begin(), stages.end(), Stage::Integrate); };
+    if (play.external) stages.insert(integrate(), Stage::External);
+    if (play.solids) stages.insert(integrate() + 1, Stage::Solids);
+    if (play.sources) stages.push_back(Stage::Sources);
+    return stages;
+}
+
 }  // namespace sph

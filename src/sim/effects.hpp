@@ -37,4 +37,14 @@ inline constexpr std::array<Stage, kStageCount> kAllStages{Stage::Neighbors, Sta
 /// The stages a set of effects needs, in run order.
 [[nodiscard]] std::vector<Stage> stagesFor(const std::vector<Effect>& effects);
 
+/// The scene elements' and the player's stages that have work now.
+struct PlayStages {
+    bool external = false;  ///< a [motion], a shake or the mouse force
+    bool solids = false;    ///< obstacles or bodies
+    bool sources = false;   ///< emitters or drains
+};
+/// stagesFor(effects) with the play stages where a step runs them: external before integrate,
+/// solids after it, sources last. The solver and --check both use it.
+[[nodiscard]] std::vector<Stage> stagesFor(const std::vector<Effect>& effects, PlayStages play);
+
 }  // namespace sph

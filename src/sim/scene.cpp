@@ -905,11 +905,7 @@ std::string Scene::describe() const {
     for (Effect e : effects) eff += (eff.empty() ? "" : ", ") + std::string(effectName(e));
     o << "effects     " << (eff.empty() ? "(none)" : eff) << "\n";
     std::string st;
-    std::vector<Stage> list = stagesFor(effects);
-    if (motion.active()) list.insert(std::find(list.begin(), list.end(), Stage::Integrate), Stage::External);
-    if (!obstacles.empty() || !bodies.empty()) list.insert(std::find(list.begin(), list.end(), Stage::Integrate) + 1, Stage::Solids);
-    if (!emitters.empty() || !drains.empty()) list.push_back(Stage::Sources);
-    for (Stage x : list) st += (st.empty() ? "" : " -> ") + std::string(stageName(x));
+    for (Stage x : stagesFor(effects, PlayStages{motion.active(), !obstacles.empty() || !bodies.empty(), !emitters.empty() || !drains.empty()})) st += (st.empty() ? "" : " -> ") + std::string(stageName(x));
     o << "stages      " << st << "\n";
     return o.str();
 }

@@ -438,8 +438,7 @@ bool moveObstacles(std::vector<Solid>& solids, double t, float dt) {
     for (Solid& s : solids) {
         if (s.body) continue;
         if (!s.path.empty()) {
-            glm::vec3 v;
-            const glm::vec3 next = pathPosition(s.path, s.loop, t + dt, &v);
+            const glm::vec3 next = pathPosition(s.path, s.loop, t + dt);
             s.velocity = (next - s.position) / dt;
             s.position = next;
             moved = true;

@@ -150,7 +150,6 @@ struct Solid {
     bool draggable = true;
     std::optional<glm::vec3> dragTarget;           ///< where the player drags it (obstacles)
     glm::vec3 fluidForce{0.0f}, fluidTorque{0.0f}; ///< the fluid's last force and torque on it (bodies)
-    [[nodiscard]] bool moves() const { return body || !path.empty() || dragTarget.has_value(); }
     [[nodiscard]] glm::vec3 toWorld(glm::vec3 local) const { return position + orientation * local; }
     [[nodiscard]] glm::vec3 toLocal(glm::vec3 world) const { return glm::inverse(orientation) * (world - position); }
     /// Velocity of the material point at `world`.

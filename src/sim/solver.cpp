@@ -79,18 +79,8 @@ void Solver::setEffects(std::vector<Effect> effects) {
 }
 
 void Solver::resolveStages() {
-    stages_ = stagesFor(effects_);
-    const auto insertAfter = [&](Stage after, Stage s) {
-        auto it = std::find(stages_.begin(), stages_.end(), after);
-        stages_.insert(it == stages_.end() ? stages_.end() : it + 1, s);
-    };
-    // the scene elements' stages, where a step runs them, only while they have work
-    if (motion_.active() || shake_ || pointer_) {
-        auto it = std::find(stages_.begin(), stages_.end(), Stage::Integrate);
-        stages_.insert(it, Stage::External);
-    }
-    if (!solids_.empty()) insertAfter(Stage::Integrate, Stage::Solids);
-    if (!emitters_.empty() || !drains_.empty()) stages_.push_back(Stage::Sources);
+    // the scene elements' stages only while they have work
+    stages_ = stagesFor(effects_, PlayStages{motion_.active() || shake_ || pointer_, !solids_.empty(), !emitters_.empty() || !drains_.empty()});
     runs_.fill(false);
     for (Stage s : stages_) runs_[static_cast<std::size_t>(s)] = true;
 }
