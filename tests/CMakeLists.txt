@@ -14,6 +14,7 @@ add_executable(sim_tests
   sim/hard_cases_test.cpp
   sim/pressure_solvers_test.cpp
   sim/play_test.cpp
+  sim/inspect_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE sphsim GTest::gtest_main GTest::gmock)
 target_compile_definitions(sim_tests PRIVATE

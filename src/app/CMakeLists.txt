@@ -2,10 +2,12 @@
 add_library(sphapp STATIC
   assets.cpp
   cli.cpp
+  compare.cpp
   egl_context.cpp
   frame_recorder.cpp
   frame_snapshot.cpp
   headless.cpp
+  inspector.cpp
   panel.cpp
   script.cpp
   scene_drawing.cpp

@@ -67,8 +67,14 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
     app.add_option("--export-mesh-every", o.exportMeshEvery,
                    "Headless: write DIR/surface_NNNNN.ply (the marching-cubes mesh) every K frames (0: never)")
         ->check(CLI::Range(0, 10'000'000));
+    std::int64_t inspect = -1;
+    auto* inspectOpt = app.add_option("--inspect", inspect, "Inspect fluid particle ID (0-based, the scene's initial order): its "
+                                                            "neighbours, density, pressure and force terms, drawn into the frames "
+                                                            "and, headless, written to DIR/inspect.csv")
+                           ->type_name("ID")->check(CLI::Range(std::int64_t{0}, std::int64_t{kParticleLimit - 1}));
     try {
         app.parse(argc, argv);
+        if (inspectOpt->count() > 0) o.inspect = static_cast<std::uint32_t>(inspect);
         o.renderGiven = render->count() > 0;
         if (sizeOpt->count() > 0) {
             int w = 0, h = 0;
@@ -83,11 +89,11 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
         for (const std::string& k : o.press) {
             const auto at = k.rfind('@');
             const std::string key = k.substr(0, at);
-            static const char* const keys[] = {"P", "S", "R", "V", "space", "Tab", "Esc", "Left", "Right", "Up", "Down", "G", "X"};
+            static const char* const keys[] = {"P", "S", "R", "V", "space", "Tab", "Esc", "Left", "Right", "Up", "Down", "G", "X", "N"};
             const bool known = std::any_of(std::begin(keys), std::end(keys), [&](const char* x) { return key == x; });
             if (at == std::string::npos || !known || at + 1 >= k.size() ||
                 k.find_first_not_of("0123456789", at + 1) != std::string::npos) {
-                throw CLI::ValidationError("--press", "'" + k + "' is not KEY@FRAME with KEY one of P, S, R, V, space, Tab, Esc, Left, Right, Up, Down, G, X");
+                throw CLI::ValidationError("--press", "'" + k + "' is not KEY@FRAME with KEY one of P, S, R, V, space, Tab, Esc, Left, Right, Up, Down, G, X, N");
             }
         }
         if (!o.out.empty()) {

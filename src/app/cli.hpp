@@ -1,6 +1,7 @@
 #pragma once
 // The command line (the contract in README.md, "Command line").
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,7 @@ struct Options {
     float surfaceSmoothing = 0.0f; ///< colour-field smoothing length, m (0: one spacing)
     int exportMeshEvery = 0;       ///< headless: DIR/surface_NNNNN.ply every K frames
     std::string script;            ///< --script FILE: timed input events (app/script.hpp)
+    std::optional<std::uint32_t> inspect;  ///< --inspect ID: follow this particle (inspector overlay, inspect.csv)
 };
 
 /// Parses argv. Returns the options, or the exit code to leave with (0 after --help/--version, 2 for a

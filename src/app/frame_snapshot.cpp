@@ -146,6 +146,21 @@ void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, s
         const float along = std::max(0.0f, glm::dot(centre - out.pointer->origin, out.pointer->direction));
         out.pointerCentre = out.pointer->origin + along * out.pointer->direction;
     }
+    out.ids.assign(s.id.begin(), s.id.end());
+    out.inspection = solver.inspection();
+    out.neighborPositions.clear();
+    if (out.inspection) {
+        // ids to where they are now: one pass over the particles, only while inspecting
+        const Inspection& in = *out.inspection;
+        std::uint32_t maxId = in.id;
+        for (std::uint32_t id : in.neighbors) maxId = std::max(maxId, id);
+        std::vector<std::int64_t> where(static_cast<std::size_t>(maxId) + 1, -1);
+        for (std::size_t i = 0; i < n; ++i)
+            if (s.id[i] <= maxId) where[s.id[i]] = static_cast<std::int64_t>(i);
+        out.inspectedPosition = where[in.id] >= 0 ? s.position[static_cast<std::size_t>(where[in.id])] : in.positionAfter;
+        for (std::uint32_t id : in.neighbors)
+            if (where[id] >= 0) out.neighborPositions.push_back(s.position[static_cast<std::size_t>(where[id])]);
+    }
     out.emitted = solver.emittedCount();
     out.drained = solver.drainedCount();
     out.budgetStops = solver.budgetStops();

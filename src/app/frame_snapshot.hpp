@@ -60,6 +60,7 @@ struct Snapshot {
     int frame = 0;                 ///< simulated frames since the (re)start; frame 0 = initial state
     double time_s = 0.0;
     std::vector<glm::vec3> positions;  ///< m
+    std::vector<std::uint32_t> ids;    ///< each particle's id (ParticleState::id), for picking
     std::vector<float> scalar;         ///< the colour quantity per particle (empty for water)
     ColorQuantity quantity = ColorQuantity::Speed;
     float rangeMin = 0.0f, rangeMax = 1.0f;  ///< the legend's ends: the data's range (density: rho0 -+ max deviation)
@@ -83,6 +84,11 @@ struct Snapshot {
     glm::vec3 pointerCentre{0.0f};        ///< where its marker is drawn: on the ray, nearest the fluid
     std::uint64_t emitted = 0, drained = 0, budgetStops = 0, solidContacts = 0;
     std::size_t maxParticles = 0;
+    // teach: the inspected particle (Solver::inspect) of the frame's last step, and where it and its
+    // neighbours are now (for the highlight)
+    std::optional<Inspection> inspection;
+    glm::vec3 inspectedPosition{0.0f};
+    std::vector<glm::vec3> neighborPositions;
     // The surface, when SurfaceSettings::enabled
     bool hasSurface = false;
     surface::Mesh mesh;

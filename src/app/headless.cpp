@@ -122,6 +122,30 @@ private:
     std::size_t bodies_;
 };
 
+/// DIR/inspect.csv (--inspect): one row per frame with the inspected particle of the frame's last step.
+void writeInspectHeader(std::FILE* f) {
+    std::fprintf(f, "frame,time_s,id,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,density,pressure_pa,neighbors,wall_neighbors");
+    for (const char* t : {"pressure", "walls", "viscosity", "gravity", "external", "sum", "solver"})
+        std::fprintf(f, ",a_%s_x,a_%s_y,a_%s_z", t, t, t);
+    std::fprintf(f, ",pressure_from_solve\n");
+}
+
+bool writeInspectRow(std::FILE* f, int frame, const Solver& solver) {
+    const std::optional<Inspection>& in = solver.inspection();
+    if (!in) {
+        std::fprintf(f, "%d,%.6f%s\n", frame, solver.time(), std::string(33, ',').c_str());  // gone (drained)
+    } else {
+        std::fprintf(f, "%d,%.6f,%u,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.7g,%.7g,%zu,%zu", frame, in->time_s, in->id, in->position.x,
+                     in->position.y, in->position.z, in->velocity.x, in->velocity.y, in->velocity.z, in->density, in->pressure,
+                     in->neighbors.size(), in->wallNeighbors);
+        const ForceTerms& t = in->terms;
+        for (const glm::vec3& a : {t.pressure, t.walls, t.viscosity, t.gravity, t.external, t.sum(), in->acceleration})
+            std::fprintf(f, ",%.6g,%.6g,%.6g", a.x, a.y, a.z);
+        std::fprintf(f, ",%d\n", in->pressureFromSolve ? 1 : 0);
+    }
+    return std::fflush(f) == 0 && !std::ferror(f);
+}
+
 /// Everything headless drawing needs: the EGL context, the renderer, an offscreen framebuffer and, with
 /// --ui, the panel. Built before any file is written, so a machine without EGL leaves nothing behind.
 struct HeadlessGraphics {
@@ -137,9 +161,10 @@ struct HeadlessGraphics {
     PanelHistory history;
     PlaySettings play;  // shown in the panel (the script edits the solver's copy)
     std::vector<std::uint8_t> rgb;
+    bool imgui = false;  // the panel (--ui) or the inspector's numbers (--inspect)
 
     ~HeadlessGraphics() {
-        if (ui) {
+        if (imgui) {
             ImGui_ImplOpenGL3_Shutdown();
             ImGui::DestroyContext();
         }
@@ -161,13 +186,14 @@ struct HeadlessGraphics {
         view.quantity = colorQuantityFromName(o.color).value_or(ColorQuantity::Speed);
         view.positions = o.halfPositions ? render::PositionFormat::Half16 : render::PositionFormat::Float32;
         view.mode = renderModeFromName(o.render).value_or(RenderMode::Points);
-        if (o.ui) {
+        if (o.ui || o.inspect) {
             IMGUI_CHECKVERSION();
             ImGui::CreateContext();
             setupImGuiStyle(std::max(1.0f, o.height / 720.0f));
+            imgui = true;
             if (!ImGui_ImplOpenGL3_Init("#version 330")) return "the ImGui OpenGL3 backend did not start";
             scenes = shippedScenes();
-            ui = true;
+            ui = o.ui;
         }
         return "";
     }
@@ -195,6 +221,8 @@ struct HeadlessGraphics {
             in.realTimeRatio = wallFps / o.fps;
             in.surfaceUploadMs = uploadMs;
             in.play = &play;
+            in.description = scene.description;
+            in.notes = scene.notes;
             SolverParams params = s.params;
             std::vector<Effect> effects = s.effects;
             ViewSettings view2 = view;
@@ -211,6 +239,18 @@ struct HeadlessGraphics {
             }
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             panelRight = actions.panelRight_px;
+        } else if (imgui) {
+            // --inspect without the panel: the inspector's numbers in a corner of the frame
+            ImGuiIO& io = ImGui::GetIO();
+            io.DisplaySize = ImVec2(static_cast<float>(o.width), static_cast<float>(o.height));
+            io.DeltaTime = static_cast<float>(1.0 / o.fps);
+            for (int pass = s.frame == 0 ? 0 : 1; pass < 2; ++pass) {
+                ImGui_ImplOpenGL3_NewFrame();
+                ImGui::NewFrame();
+                drawInspectorWindow(s, 8.0f, 8.0f);
+                ImGui::Render();
+            }
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         }
         render::readPixelsUpright(o.width, o.height, rgb);
     }
@@ -276,6 +316,18 @@ int runHeadless(const Options& o, const Scene& scene) {
 
     Solver solver(scene.setup());
     solver.prime();
+    std::FILE* inspectCsv = nullptr;
+    const fs::path inspectPath = dir / "inspect.csv";
+    if (o.inspect) {
+        solver.inspect(*o.inspect);
+        inspectCsv = std::fopen(inspectPath.c_str(), "w");
+        if (!inspectCsv) {
+            std::fclose(csv);
+            std::cerr << "sphdemo: cannot write " << inspectPath.string() << ": " << std::strerror(errno) << "\n";
+            return 1;
+        }
+        writeInspectHeader(inspectCsv);
+    }
     PlaySettings play;
     play.gravity = glm::length(scene.params.gravity);
     std::size_t nextEvent = 0;
@@ -311,6 +363,7 @@ int runHeadless(const Options& o, const Scene& scene) {
                         again.effects = solver.effects();
                         solver = Solver(again.setup());
                         solver.prime();
+                        if (o.inspect) solver.inspect(*o.inspect);
                     }  // the window's other keys (pause, step, panel, record, screenshot, quit): every frame is written here
                     break;
                 }
@@ -337,6 +390,7 @@ int runHeadless(const Options& o, const Scene& scene) {
     };
     const auto fail = [&](const std::string& what) {
         std::fclose(csv);
+        if (inspectCsv) std::fclose(inspectCsv);
         if (pngs) pngs->finish();
         if (video) video->finish();
         if (!what.empty()) std::cerr << "\nsphdemo: " << what << "\n";
@@ -387,6 +441,7 @@ int runHeadless(const Options& o, const Scene& scene) {
     if (!drawFrame(0, 0)) return fail(recorderError());
     if (!stats.row(0, 0.0, 0, solver, drawing ? &snap.stats : nullptr)) return fail("cannot write " + csvPath.string() + ": " + std::strerror(errno));
     if (!exportFrame(0)) return fail("");
+    if (inspectCsv && !writeInspectRow(inspectCsv, 0, solver)) return fail("cannot write " + inspectPath.string() + ": " + std::strerror(errno));
     const double frameSeconds = 1.0 / o.fps;
     // The real-time factor leaves out the start-up (scene, wall particles, GL context, frame 0).
     const auto loopStart = std::chrono::steady_clock::now();
@@ -398,6 +453,7 @@ int runHeadless(const Options& o, const Scene& scene) {
             // The blow-up guard gave up: the last good state is kept; say why and leave with code 3.
             stats.row(frame, solver.time(), steps, solver);
             std::fclose(csv);
+            if (inspectCsv) std::fclose(inspectCsv);
             if (pngs) pngs->finish();
             if (video) video->finish();
             std::fprintf(stderr, "%ssphdemo: the simulation blew up in frame %d (t = %.4f s): %s. Try a smaller solver.dt, a lower B or "
@@ -408,6 +464,7 @@ int runHeadless(const Options& o, const Scene& scene) {
         if (!drawFrame(frame, steps)) return fail(recorderError());
         if (!stats.row(frame, t, steps, solver, drawing ? &snap.stats : nullptr)) return fail("cannot write " + csvPath.string() + ": " + std::strerror(errno));
         if (!exportFrame(frame)) return fail("");
+        if (inspectCsv && !writeInspectRow(inspectCsv, frame, solver)) return fail("cannot write " + inspectPath.string() + ": " + std::strerror(errno));
         if (tty) {
             std::printf("\rframe %d/%d  t = %.3f s  %d steps/frame  %.2f ms/step   ", frame, o.frames, t, steps,
                         solver.stepMs() / std::max(1, solver.timedSteps()));
@@ -422,6 +479,11 @@ int runHeadless(const Options& o, const Scene& scene) {
     }
     if (!err.empty()) return fail(err);
     const double loopSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
+    if (inspectCsv && std::fclose(inspectCsv) != 0) {
+        std::fclose(csv);
+        std::cerr << "\nsphdemo: cannot write " << inspectPath.string() << ": " << std::strerror(errno) << "\n";
+        return 1;
+    }
     if (std::fclose(csv) != 0) {
         std::cerr << "\nsphdemo: cannot write " << csvPath.string() << ": " << std::strerror(errno) << "\n";
         return 1;

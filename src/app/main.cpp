@@ -2,11 +2,13 @@
 #include <csignal>
 #include <iostream>
 #include <string_view>
+#include <vector>
 
 #include <omp.h>
 
 #include "app/assets.hpp"
 #include "app/cli.hpp"
+#include "app/compare.hpp"
 #include "app/headless.hpp"
 #include "app/study.hpp"
 #include "app/window.hpp"
@@ -15,6 +17,15 @@
 int main(int argc, char** argv) {
     using namespace sph;
     if (argc >= 2 && std::string_view(argv[1]) == "study") return app::runStudyCommand(argc - 1, argv + 1);
+    if (argc >= 2 && std::string_view(argv[1]) == "compare") return app::runCompareCommand(argc - 1, argv + 1, false);
+    // `sphdemo --compare ...`: the compare command in the window
+    for (int k = 1; k < argc; ++k) {
+        if (std::string_view(argv[k]) != "--compare") continue;
+        std::vector<char*> rest{argv[0]};
+        for (int j = 1; j < argc; ++j)
+            if (j != k) rest.push_back(argv[j]);
+        return app::runCompareCommand(static_cast<int>(rest.size()), rest.data(), true);
+    }
     int exitCode = 0;
     const auto options = app::parseCommandLine(argc, argv, exitCode);
     if (!options) return exitCode;
@@ -28,6 +39,11 @@ int main(int argc, char** argv) {
         return 2;
     }
     if (const std::string w = scene.setupWarning(); !w.empty()) std::cerr << "sphdemo: warning: " << scene.name << ": " << w << "\n";
+    if (options->inspect && *options->inspect >= scene.particleCount()) {
+        std::cerr << "sphdemo: --inspect " << *options->inspect << ": " << scene.name << " starts with " << scene.particleCount()
+                  << " fluid particles; allowed: an id from 0 to " << scene.particleCount() - 1 << "\n";
+        return 2;
+    }
     if (options->check) {
         std::cout << scene.describe();
         return 0;

@@ -21,6 +21,9 @@ struct ViewSettings {
     render::PositionFormat positions = render::PositionFormat::Float32;
     RenderMode mode = RenderMode::Points;
     SurfaceSettings surface;  ///< enabled follows the mode
+    // teach (inspector.hpp)
+    bool inspectorArrows = true;  ///< the inspected particle's force terms as arrows
+    int walkShown = -1;           ///< stage-by-stage: how many of the step's stages are revealed (-1: all)
 };
 
 /// The player's knobs (the Play section; the window's gestures and keys use them).
@@ -104,6 +107,9 @@ struct PanelInput {
     std::string message;              ///< last notice (screenshot saved, error, ...)
     double surfaceUploadMs = 0.0;     ///< last mesh upload to the GPU
     PlaySettings* play = nullptr;     ///< edited in place
+    // teach
+    std::string description;          ///< the scene's description
+    std::vector<std::string> notes;   ///< the scene's "try this" lines
 };
 
 /// What the user asked for in this frame.
@@ -114,6 +120,8 @@ struct PanelActions {
     std::optional<std::string> scene;     ///< load this shipped scene
     std::optional<float> spacing_m;       ///< a new particle set at this spacing (resets)
     bool shake = false;                   ///< shake the tank (X)
+    bool unpin = false;                   ///< stop inspecting
+    bool walkNext = false;                ///< stage-by-stage: reveal the next stage (N)
     std::string notice;                   ///< e.g. "dt lowered to 0.21 ms to keep c dt / h <= 0.4"
     float panelRight_px = 0.0f;           ///< right edge of the controls window
 };
@@ -125,6 +133,12 @@ struct PanelActions {
 /// working copy, edited in place.
 void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& effects, ViewSettings& view,
                PanelActions& out);
+
+/// The inspector (the pinned particle's numbers, the stage-by-stage walk) and the kernel view, as
+/// panel sections; `window` draws the inspector alone in a small window (headless --inspect).
+void drawInspectorSection(const Snapshot& s, ViewSettings& view, PanelActions& out, bool paused);
+void drawKernelSection(const Snapshot& s);
+void drawInspectorWindow(const Snapshot& s, float x, float y);
 
 /// Lowers dt to the stability limits of the other parameters. Returns the notice ("" if unchanged).
 [[nodiscard]] std::string keepDtStable(SolverParams& p);

@@ -1,5 +1,7 @@
 #include "app/scene_drawing.hpp"
 
+#include "app/inspector.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -49,11 +51,22 @@ void uploadSolids(render::Renderer& r, const Snapshot& s) {
     r.uploadSolids(pos, nrm, idx, std::move(groups));
 }
 
-void uploadMarker(render::Renderer& r, const Snapshot& s) {
-    if (!s.pointer) {
-        r.setMarker({}, glm::vec3(1.0f));
+/// The inspected particle and its neighbours, highlighted, and its force terms as arrows.
+void uploadInspector(render::Renderer& r, const Snapshot& s, const ViewSettings& view, std::vector<render::Renderer::LineGroup>& lines) {
+    if (!s.inspection) {
+        r.setHighlights({});
         return;
     }
+    const glm::vec3 pinned = s.inspectedPosition;
+    r.setHighlights({{s.neighborPositions, glm::vec3(1.0f, 0.40f, 0.62f)}, {{pinned}, glm::vec3(1.0f, 0.88f, 0.20f)}});
+    if (!view.inspectorArrows) return;
+    const std::vector<Stage> walk = walkStages(s.stages);
+    for (const TermView& t : termViews(*s.inspection, s.stages))
+        if (termRevealed(t.name, walk, view.walkShown)) lines.push_back({arrowSegments(pinned, t.value, s.params.spacing), t.colour});
+}
+
+void uploadMarker(render::Renderer& r, const Snapshot& s, std::vector<render::Renderer::LineGroup>& lines) {
+    if (!s.pointer) return;
     // a ring of the force's radius about the ray, and the ray itself through it
     const PointerForce& p = *s.pointer;
     const glm::vec3 d = p.direction;
@@ -69,7 +82,7 @@ void uploadMarker(render::Renderer& r, const Snapshot& s) {
     }
     seg.push_back(s.pointerCentre - p.radius_m * d);
     seg.push_back(s.pointerCentre + p.radius_m * d);
-    r.setMarker(seg, p.strength >= 0.0f ? glm::vec3(1.0f, 0.55f, 0.15f) : glm::vec3(0.25f, 0.9f, 1.0f));
+    lines.push_back({std::move(seg), p.strength >= 0.0f ? glm::vec3(1.0f, 0.55f, 0.15f) : glm::vec3(0.25f, 0.9f, 1.0f)});
 }
 
 }  // namespace
@@ -78,7 +91,10 @@ double uploadSnapshot(render::Renderer& r, const Snapshot& s, const ViewSettings
     r.setPositionFormat(view.positions);
     r.uploadParticles(s.positions, s.scalar);
     uploadSolids(r, s);
-    uploadMarker(r, s);
+    std::vector<render::Renderer::LineGroup> lines;
+    uploadMarker(r, s, lines);
+    uploadInspector(r, s, view, lines);
+    r.setMarkers(lines);
     if (!s.hasSurface) {
         r.uploadMesh({}, {}, {});
         return 0.0;
@@ -89,8 +105,9 @@ double uploadSnapshot(render::Renderer& r, const Snapshot& s, const ViewSettings
 }
 
 void drawSnapshot(render::Renderer& r, const render::OrbitCamera& camera, const Snapshot& s, const ViewSettings& view,
-                  float spacing_m, int width, int height, int sceneLeft) {
+                  float spacing_m, int width, int height, int sceneLeft, int originX) {
     render::FrameView v;
+    v.originX = originX;
     v.width = width;
     v.height = height;
     v.sceneLeft = sceneLeft;

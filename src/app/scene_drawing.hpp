@@ -26,6 +26,6 @@ struct Ray {
 
 /// Draws the uploaded particles into the bound framebuffer (width x height pixels).
 void drawSnapshot(render::Renderer& r, const render::OrbitCamera& camera, const Snapshot& s, const ViewSettings& view,
-                  float spacing_m, int width, int height, int sceneLeft = 0);
+                  float spacing_m, int width, int height, int sceneLeft = 0, int originX = 0);
 
 }  // namespace sph::app

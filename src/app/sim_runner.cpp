@@ -248,6 +248,11 @@ bool SimRunner::take(Snapshot& into) {
     return true;
 }
 
+bool SimRunner::hasNew() const {
+    std::lock_guard lock(mutex_);
+    return readyNew_;
+}
+
 Scene SimRunner::scene() const {
     std::lock_guard lock(mutex_);
     return scene_;

@@ -44,6 +44,8 @@ public:
 
     /// Swaps the newest unseen frame into `into`. Returns false (and leaves `into` alone) if none is new.
     bool take(Snapshot& into);
+    /// Whether a frame is waiting to be taken.
+    [[nodiscard]] bool hasNew() const;
     /// The scene being simulated (with the spacing and parameters it was started from).
     [[nodiscard]] Scene scene() const;
     /// Simulated seconds per wall second over the last second of running (0 while paused).

@@ -26,6 +26,8 @@
 #include "app/panel.hpp"
 #include "app/scene_drawing.hpp"
 #include "app/script.hpp"
+#include "app/compare.hpp"
+#include "app/inspector.hpp"
 #include "app/sim_runner.hpp"
 
 namespace sph::app {
@@ -51,7 +53,7 @@ std::string timestamp() {
     return b;
 }
 
-enum class Key { Pause, Step, Reset, Screenshot, Record, Panel, Quit, TiltLeft, TiltRight, TiltUp, TiltDown, Level, Shake };
+enum class Key { Pause, Step, Reset, Screenshot, Record, Panel, Quit, TiltLeft, TiltRight, TiltUp, TiltDown, Level, Shake, NextStage };
 
 /// The play keys by the names scripts use (script.hpp: playKey).
 const char* playKeyName(Key k) {
@@ -97,6 +99,53 @@ struct Demo {
     // mouse
     enum class Drag { None, Orbit, Pan, Push, Pull, Obstacle } drag = Drag::None;
     double lastX = 0.0, lastY = 0.0;
+    double pressX = 0.0, pressY = 0.0;  // where the left button went down: a click without a drag pins a particle
+    // teach: the inspected particle (by id) and the stage-by-stage walk (view.walkShown)
+    std::optional<std::uint32_t> pinned;
+    bool walkPending = false;
+    // compare (--compare): the second view, its solver thread and its label
+    const CompareView* compare = nullptr;
+    std::unique_ptr<SimRunner> runner2;
+    std::unique_ptr<render::Renderer> renderer2;
+    Snapshot snap2;
+    StepCost cost1, cost2;  // a walk step was asked for; its snapshot has not arrived
+
+    void pin(std::optional<std::uint32_t> id) {
+        pinned = id;
+        if (!id) view.walkShown = -1;
+        runner->play([id](Solver& s) { s.inspect(id); });
+    }
+    /// A click at (x, y): the particle under the cursor is inspected; a click on nothing unpins.
+    void clickAt(double x, double y) {
+        const float radius = view.radiusSpacings * scene.params.spacing;
+        const std::optional<std::size_t> k = pickParticle(cursorRay(x, y), snap.positions, radius);
+        if (k && *k < snap.ids.size()) {
+            pin(snap.ids[*k]);
+            say("inspecting particle " + std::to_string(snap.ids[*k]) + " (click empty space to stop; N steps stage by stage while paused)");
+        } else if (pinned) {
+            pin(std::nullopt);
+        }
+    }
+    /// N: while paused, reveal the next stage of the step; after the last one (or first), take one step.
+    void nextStage() {
+        if (!pinned) {
+            say("click a particle first: the stage-by-stage walk shows what each stage does to it");
+            return;
+        }
+        runner->setPaused(true);
+        const int stages = static_cast<int>(walkStages(snap.stages).size());
+        if (view.walkShown >= 1 && view.walkShown < stages) {
+            ++view.walkShown;
+            uploadSnapshot(*renderer, snap, view);
+            return;
+        }
+        walkPending = true;
+        view.walkShown = 0;
+        runner->play([](Solver& s) {
+            s.resetTimers();
+            s.advance(s.report().dtMax > 0.0f ? s.report().dtMax : s.params().dt);  // one step
+        });
+    }
     int draggedObstacle = -1;
     glm::vec3 grabPoint{0.0f}, grabOffset{0.0f};
 
@@ -177,20 +226,35 @@ struct Demo {
 
     void handle(Key k) {
         switch (k) {
-            case Key::Pause: runner->setPaused(!runner->paused()); break;
+            case Key::Pause:
+                if (runner2) runner2->setPaused(!runner->paused());
+                runner->setPaused(!runner->paused());
+                view.walkShown = -1;
+                break;
             case Key::Step:
-                runner->setPaused(true);
-                runner->requestStep();
+                for (SimRunner* r : {runner.get(), runner2.get()}) {
+                    if (!r) continue;
+                    r->setPaused(true);
+                    r->requestStep();
+                }
                 break;
             case Key::Reset:
                 history.clear();
                 runner->reset();
+                if (runner2) runner2->reset();
                 break;
             case Key::Screenshot: screenshotPending = true; break;
             case Key::Record: toggleRecording(); break;
-            case Key::Panel: showPanel = !showPanel; break;
+            case Key::Panel:
+                if (!compare) showPanel = !showPanel;
+                break;
             case Key::Quit: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
-            default: playKeyPressed(playKeyName(k)); break;
+            case Key::NextStage:
+                if (!compare) nextStage();
+                break;
+            default:
+                if (!compare) playKeyPressed(playKeyName(k));  // compare: the two runs see the same input: none
+                break;
         }
     }
 
@@ -239,6 +303,7 @@ void onKey(GLFWwindow* w, int key, int, int action, int) {
         case GLFW_KEY_DOWN: d->keys.push_back(Key::TiltDown); break;
         case GLFW_KEY_G: d->keys.push_back(Key::Level); break;
         case GLFW_KEY_X: d->keys.push_back(Key::Shake); break;
+        case GLFW_KEY_N: d->keys.push_back(Key::NextStage); break;
         default: break;
     }
 }
@@ -252,11 +317,17 @@ void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
             d->runner->play([k](Solver& s) { s.releaseObstacle(k); });
             d->draggedObstacle = -1;
         }
+        if (d->drag == Demo::Drag::Orbit && button == GLFW_MOUSE_BUTTON_LEFT) {
+            double x = 0.0, y = 0.0;
+            glfwGetCursorPos(w, &x, &y);
+            if (!d->compare && std::abs(x - d->pressX) + std::abs(y - d->pressY) < 4.0) d->clickAt(x, y);
+        }
         d->drag = Demo::Drag::None;
         return;
     }
     if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
     glfwGetCursorPos(w, &d->lastX, &d->lastY);
+    if (d->compare) mods = 0;  // compare: the camera only (both runs see the same input: none)
     // Ctrl + drag: the mouse force (left pushes, right pulls); Shift + left drag: move an obstacle
     if (mods & GLFW_MOD_CONTROL) {
         d->drag = button == GLFW_MOUSE_BUTTON_LEFT ? Demo::Drag::Push : Demo::Drag::Pull;
@@ -275,6 +346,8 @@ void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
         }
     }
     d->drag = button == GLFW_MOUSE_BUTTON_LEFT ? Demo::Drag::Orbit : Demo::Drag::Pan;
+    d->pressX = d->lastX;
+    d->pressY = d->lastY;
 }
 
 void onCursor(GLFWwindow* w, double x, double y) {
@@ -311,12 +384,13 @@ std::optional<Key> keyFromName(const std::string& name) {
     if (name == "Down") return Key::TiltDown;
     if (name == "G") return Key::Level;
     if (name == "X") return Key::Shake;
+    if (name == "N") return Key::NextStage;
     return std::nullopt;
 }
 
 }  // namespace
 
-int runWindow(const Options& o, const Scene& startScene) {
+int runWindow(const Options& o, const Scene& startScene, const CompareView* compare) {
     const char* display = std::getenv("DISPLAY");
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
     if ((!display || !*display) && (!wayland || !*wayland)) {
@@ -388,6 +462,27 @@ int runWindow(const Options& o, const Scene& startScene) {
             return 1;
         }
         d.runner = std::make_unique<SimRunner>(first, 1.0 / o.fps, d.view.quantity, o.paused, d.view.surface);
+        if (compare) {
+            // the two runs in step: each solver waits until its frame is drawn, and frames are taken in pairs
+            d.compare = compare;
+            d.showPanel = false;
+            Scene right = compare->right;
+            const std::string loweredRight = Demo::stableStart(right);
+            if (!loweredRight.empty()) d.say("right: " + loweredRight);
+            try {
+                d.renderer2 = std::make_unique<render::Renderer>(right.domain.min, right.domain.max, right.particleCount());
+            } catch (const render::GlError& e) {
+                std::cerr << "sphdemo: " << e.what() << "\n";
+                d.runner.reset();
+                d.renderer.reset();
+                glfwDestroyWindow(window);
+                glfwTerminate();
+                return 1;
+            }
+            d.runner2 = std::make_unique<SimRunner>(right, 1.0 / o.fps, d.view.quantity, o.paused, d.view.surface);
+            d.runner->setLockstep(true);
+            d.runner2->setLockstep(true);
+        }
         if (!lowered.empty()) d.say(lowered);
         glfwSetWindowUserPointer(window, &d);
         // Ours first: ImGui's GLFW backend chains to the callbacks installed before it.
@@ -418,6 +513,7 @@ int runWindow(const Options& o, const Scene& startScene) {
             }
         }
 
+        if (o.inspect) d.pin(*o.inspect);
         std::vector<std::pair<int, Key>> scripted;
         for (const std::string& p : o.press) {
             const auto at = p.rfind('@');
@@ -472,11 +568,23 @@ int runWindow(const Options& o, const Scene& startScene) {
             // solver (in lockstep) waits rather than a frame being dropped.
             const bool room = (!d.recorder || d.recorder->hasRoom()) && (!d.video || d.video->hasRoom());
             bool fresh = false;
-            if (room && d.runner->take(d.snap)) {
+            // compare: frames are taken in pairs, so the halves always show the same simulated time
+            const bool pair = !d.compare || (d.runner->hasNew() && d.runner2->hasNew());
+            if (d.compare && room && pair && d.runner2->take(d.snap2)) {
+                d.cost2.push(d.snap2);
+                uploadSnapshot(*d.renderer2, d.snap2, d.view);
+            }
+            if (room && pair && d.runner->take(d.snap)) {
+                d.cost1.push(d.snap);
                 fresh = true;
                 if (d.snap.generation != d.generation) {
                     d.generation = d.snap.generation;
                     d.history.clear();
+                    if (d.pinned) d.pin(d.pinned);  // a reset or a new scene: follow the same id again
+                }
+                if (d.walkPending) {
+                    d.walkPending = false;
+                    d.view.walkShown = 1;  // the new step: its first stage
                 }
                 d.history.push(d.snap, d.scene.name, 1.0 / o.fps);
                 d.surfaceUploadMs = uploadSnapshot(*d.renderer, d.snap, d.view);
@@ -492,7 +600,13 @@ int runWindow(const Options& o, const Scene& startScene) {
             if (fw > 0 && fh > 0) {
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
                 const int left = d.showPanel ? static_cast<int>(d.panelRight * static_cast<float>(fw) / std::max(1, ww)) : 0;
-                drawSnapshot(*d.renderer, d.camera, d.snap, d.view, d.scene.params.spacing, fw, fh, left);
+                if (d.compare) {
+                    const int half = fw / 2;
+                    drawSnapshot(*d.renderer, d.camera, d.snap, d.view, d.scene.params.spacing, half, fh, 0, 0);
+                    drawSnapshot(*d.renderer2, d.camera, d.snap2, d.view, d.compare->right.params.spacing, fw - half, fh, 0, half);
+                } else {
+                    drawSnapshot(*d.renderer, d.camera, d.snap, d.view, d.scene.params.spacing, fw, fh, left);
+                }
                 // Recordings hold the 3D view without the panel, one image per simulated frame.
                 const bool newFrame = fresh && d.snap.steps > 0 && d.snap.frame != d.lastRecordedFrame;
                 if (newFrame && (d.recorder || d.video)) {
@@ -525,6 +639,11 @@ int runWindow(const Options& o, const Scene& startScene) {
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
             PanelActions actions;
+            if (d.compare) {
+                drawCompareLabel(compareLabel(d.compare->leftSettings, d.snap, d.cost1.msPerStep()), 8.0f, 8.0f, "left");
+                drawCompareLabel(compareLabel(d.compare->rightSettings, d.snap2, d.cost2.msPerStep()), 0.5f * static_cast<float>(ww) + 8.0f, 8.0f,
+                                 "right");
+            }
             if (d.showPanel) {
                 PanelInput in;
                 in.snapshot = &d.snap;
@@ -542,6 +661,8 @@ int runWindow(const Options& o, const Scene& startScene) {
                 in.message = d.runner->error().empty() ? d.message : "solver stopped: " + d.runner->error();
                 in.surfaceUploadMs = d.surfaceUploadMs;
                 in.play = &d.play;
+                in.description = d.scene.description;
+                in.notes = d.scene.notes;
                 const ViewSettings before = d.view;
                 drawPanel(in, d.params, d.effects, d.view, actions);
                 if (d.view.quantity != before.quantity) d.runner->setQuantity(d.view.quantity);
@@ -564,6 +685,12 @@ int runWindow(const Options& o, const Scene& startScene) {
             if (actions.paramsChanged) d.runner->setParams(d.params);
             if (actions.effectsChanged) d.runner->setEffects(d.effects);
             if (actions.shake) d.handle(Key::Shake);
+            if (actions.unpin) d.pin(std::nullopt);
+            if (actions.walkNext) d.handle(Key::NextStage);
+            if (d.view.inspectorArrows != d.uploadedView.inspectorArrows) {
+                uploadSnapshot(*d.renderer, d.snap, d.view);
+                d.uploadedView = d.view;
+            }
             if (actions.togglePause) d.handle(Key::Pause);
             if (actions.step) d.handle(Key::Step);
             if (actions.reset) d.handle(Key::Reset);
@@ -614,6 +741,7 @@ int runWindow(const Options& o, const Scene& startScene) {
             }
         }
         d.runner.reset();
+        d.runner2.reset();
         const double wall = glfwGetTime() - startTime;
         char line[160];
         std::snprintf(line, sizeof line, "%d frames drawn in %.2f s (%.1f fps), %d simulated frames", drawn, wall,
@@ -623,6 +751,7 @@ int runWindow(const Options& o, const Scene& startScene) {
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
         d.renderer.reset();
+        d.renderer2.reset();
     }
     glfwDestroyWindow(window);
     glfwTerminate();

@@ -47,6 +47,8 @@ Renderer::Renderer(glm::vec3 domainMin, glm::vec3 domainMax, std::size_t capacit
     createMesh(solids_);
     glGenVertexArrays(1, &markerVao_);
     glGenBuffers(1, &markerVbo_);
+    glGenVertexArrays(1, &highlightVao_);
+    glGenBuffers(1, &highlightVbo_);
     GLfloat range[2] = {1.0f, 64.0f};
     glGetFloatv(GL_POINT_SIZE_RANGE, range);
     maxPointSize_ = range[1];
@@ -79,6 +81,8 @@ Renderer::~Renderer() {
     destroyMesh(solids_);
     glDeleteVertexArrays(1, &markerVao_);
     glDeleteBuffers(1, &markerVbo_);
+    glDeleteVertexArrays(1, &highlightVao_);
+    glDeleteBuffers(1, &highlightVbo_);
     glDeleteVertexArrays(1, &meshVao_);
     const GLuint buffers[] = {positionVbo_, scalarVbo_, lineVbo_, floorVbo_, meshPositionVbo_, meshNormalVbo_, meshIbo_};
     glDeleteBuffers(7, buffers);
@@ -255,24 +259,58 @@ void Renderer::uploadSolids(std::span<const glm::vec3> positions, std::span<cons
     solidGroups_ = std::move(groups);
 }
 
-void Renderer::setMarker(std::span<const glm::vec3> segments, glm::vec3 colour) {
-    markerVertices_ = segments.size();
-    markerColour_ = colour;
-    if (segments.empty()) return;
-    glBindVertexArray(markerVao_);
-    glBindBuffer(GL_ARRAY_BUFFER, markerVbo_);
-    if (segments.size() > markerCap_) {
-        markerCap_ = segments.size() + 64;
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(markerCap_ * sizeof(glm::vec3)), nullptr, GL_STREAM_DRAW);
+namespace {
+
+/// Concatenates the groups' points into `vbo` (attribute 0 of `vao`, growing it as needed) and returns
+/// each group's range.
+template <class Group, class Points>
+std::vector<std::pair<std::size_t, std::size_t>> fillPoints(GLuint vao, GLuint vbo, std::size_t& cap, const std::vector<Group>& groups,
+                                                            Points points) {
+    std::vector<glm::vec3> all;
+    std::vector<std::pair<std::size_t, std::size_t>> ranges;
+    for (const Group& g : groups) {
+        ranges.emplace_back(all.size(), points(g).size());
+        all.insert(all.end(), points(g).begin(), points(g).end());
+    }
+    if (all.empty()) return ranges;
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    if (all.size() > cap) {
+        cap = all.size() + 64;
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(cap * sizeof(glm::vec3)), nullptr, GL_STREAM_DRAW);
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
         glEnableVertexAttribArray(0);
     }
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(segments.size_bytes()), segments.data());
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(all.size() * sizeof(glm::vec3)), all.data());
     glBindVertexArray(0);
+    return ranges;
+}
+
+}  // namespace
+
+void Renderer::setMarker(std::span<const glm::vec3> segments, glm::vec3 colour) {
+    setMarkers({LineGroup{std::vector<glm::vec3>(segments.begin(), segments.end()), colour}});
+}
+
+void Renderer::setMarkers(const std::vector<LineGroup>& groups) {
+    const auto r = fillPoints(markerVao_, markerVbo_, markerCap_, groups, [](const LineGroup& g) -> const auto& { return g.segments; });
+    markerRanges_.clear();
+    for (std::size_t k = 0; k < groups.size(); ++k)
+        if (r[k].second > 0) markerRanges_.push_back({r[k].first, r[k].second, groups[k].colour});
+}
+
+void Renderer::setHighlights(const std::vector<HighlightGroup>& groups) {
+    const auto r = fillPoints(highlightVao_, highlightVbo_, highlightCap_, groups,
+                              [](const HighlightGroup& g) -> const auto& { return g.positions; });
+    highlightRanges_.clear();
+    for (std::size_t k = 0; k < groups.size(); ++k)
+        if (r[k].second > 0) highlightRanges_.push_back({r[k].first, r[k].second, groups[k].colour});
 }
 
 void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameContent& content) {
-    glViewport(0, 0, v.width, v.height);
+    glViewport(v.originX, 0, v.width, v.height);
+    glEnable(GL_SCISSOR_TEST);  // the clear stays inside this frame
+    glScissor(v.originX, 0, v.width, v.height);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
@@ -287,7 +325,7 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
     glBindVertexArray(emptyVao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     const int left = std::clamp(v.sceneLeft, 0, v.width - 1);
-    glViewport(left, 0, v.width - left, v.height);
+    glViewport(v.originX + left, 0, v.width - left, v.height);
 
     const glm::mat4 viewProj = v.projection * v.view;
     glEnable(GL_DEPTH_TEST);
@@ -343,6 +381,17 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
         glUniform1i(particles_.uniform("uColormap"), 0);
         glBindVertexArray(particleVao_);
         glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count_));
+        if (!highlightRanges_.empty()) {
+            // full-precision positions, a little larger: they cover the particle they mark
+            glUniform3f(particles_.uniform("uOffset"), 0.0f, 0.0f, 0.0f);
+            glUniform1f(particles_.uniform("uRadius_m"), 1.15f * style.radius_m);
+            glUniform1i(particles_.uniform("uWater"), 2);
+            glBindVertexArray(highlightVao_);
+            for (const Range& g : highlightRanges_) {
+                glUniform3f(particles_.uniform("uFlat"), g.colour.x, g.colour.y, g.colour.z);
+                glDrawArrays(GL_POINTS, static_cast<GLint>(g.first), static_cast<GLsizei>(g.count));
+            }
+        }
     }
     if (mesh && content.particles) {
         // Translucent over the particles: blended, depth-tested against them, not writing depth.
@@ -359,15 +408,18 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
     glUniform4f(lines_.uniform("uColour"), 0.72f, 0.75f, 0.80f, 1.0f);
     glBindVertexArray(lineVao_);
     glDrawArrays(GL_LINES, 0, 24);
-    if (markerVertices_ > 0) {
-        glDisable(GL_DEPTH_TEST);  // the marker shows through the water
-        glUniform4f(lines_.uniform("uColour"), markerColour_.x, markerColour_.y, markerColour_.z, 1.0f);
+    if (!markerRanges_.empty()) {
+        glDisable(GL_DEPTH_TEST);  // markers and arrows show through the water
         glBindVertexArray(markerVao_);
-        glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(markerVertices_));
+        for (const Range& g : markerRanges_) {
+            glUniform4f(lines_.uniform("uColour"), g.colour.x, g.colour.y, g.colour.z, 1.0f);
+            glDrawArrays(GL_LINES, static_cast<GLint>(g.first), static_cast<GLsizei>(g.count));
+        }
         glEnable(GL_DEPTH_TEST);
     }
     glBindVertexArray(0);
     glUseProgram(0);
+    glDisable(GL_SCISSOR_TEST);
 }
 
 void readPixelsUpright(int width, int height, std::vector<std::uint8_t>& rgb) {

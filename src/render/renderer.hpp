@@ -42,6 +42,7 @@ struct FrameView {
     int width = 1;   ///< viewport, pixels
     int height = 1;
     int sceneLeft = 0;  ///< the 3D view fills x in [sceneLeft, width) (e.g. right of a panel); the background all
+    int originX = 0;    ///< the frame's left edge in the framebuffer (side-by-side views); nothing outside it is touched
 };
 
 class Renderer {
@@ -83,6 +84,19 @@ public:
     /// Line segments (pairs of world points) drawn over everything in `colour`: the mouse force's marker.
     /// Empty: none.
     void setMarker(std::span<const glm::vec3> segments, glm::vec3 colour);
+    /// Several groups of segments, each in its colour (the marker and the inspector's arrows).
+    struct LineGroup {
+        std::vector<glm::vec3> segments;
+        glm::vec3 colour{1.0f};
+    };
+    void setMarkers(const std::vector<LineGroup>& groups);
+    /// Particles drawn again in a flat colour, a little larger than the others (the inspected particle
+    /// and its neighbours). Empty: none.
+    struct HighlightGroup {
+        std::vector<glm::vec3> positions;
+        glm::vec3 colour{1.0f};
+    };
+    void setHighlights(const std::vector<HighlightGroup>& groups);
 
     /// Draws into the bound framebuffer (viewport set from `v`).
     void draw(const FrameView& v, const ParticleStyle& style, const FrameContent& content = {});
@@ -103,8 +117,14 @@ private:
     MeshBuffers solids_;
     std::vector<SolidGroup> solidGroups_;
     GLuint markerVao_ = 0, markerVbo_ = 0;
-    std::size_t markerCap_ = 0, markerVertices_ = 0;
-    glm::vec3 markerColour_{1.0f};
+    std::size_t markerCap_ = 0;
+    struct Range {
+        std::size_t first = 0, count = 0;
+        glm::vec3 colour{1.0f};
+    };
+    std::vector<Range> markerRanges_, highlightRanges_;
+    GLuint highlightVao_ = 0, highlightVbo_ = 0;
+    std::size_t highlightCap_ = 0;
     GLuint meshVao_ = 0, meshPositionVbo_ = 0, meshNormalVbo_ = 0, meshIbo_ = 0;
     std::size_t meshVertexCap_ = 0, meshIndexCap_ = 0, meshIndices_ = 0;
     GLuint particleVao_ = 0, positionVbo_ = 0, scalarVbo_ = 0;

@@ -25,7 +25,7 @@ namespace {
 // The keys each table may hold. An unknown key is an error that lists these.
 const std::map<std::string, std::vector<std::string>, std::less<>>& allowedKeys() {
     static const std::map<std::string, std::vector<std::string>, std::less<>> keys = {
-        {"", {"name", "description", "effects", "domain", "particles", "fluid", "solver", "dfsph", "pbf", "boundary", "camera",
+        {"", {"name", "description", "notes", "effects", "domain", "particles", "fluid", "solver", "dfsph", "pbf", "boundary", "camera",
               "obstacle", "body", "emitter", "drain", "motion"}},
         {"obstacle", {"name", "shape", "center", "size", "radius", "file", "scale", "rotation_deg", "path", "loop", "draggable"}},
         {"body", {"name", "shape", "center", "size", "radius", "file", "scale", "rotation_deg", "density", "velocity",
@@ -493,6 +493,21 @@ Scene buildScene(toml::table& root, const std::string& label, const std::string&
     Scene s;
     s.name = r.string(root, "", "name", defaultName);
     s.description = r.string(root, "", "description", "");
+    // notes: the panel's "try this" lines
+    if (const toml::node* n = root.get("notes")) {
+        const toml::array* a = n->as_array();
+        if (!a) r.fail(n, "notes", "must be an array of strings, e.g. notes = [\"raise B and watch the compression fall\"]");
+        if (a->size() > kMaxNotes) r.fail(n, "notes", "has " + std::to_string(a->size()) + " lines; allowed: at most " + std::to_string(kMaxNotes));
+        for (const toml::node& e : *a) {
+            const auto line = e.value<std::string>();
+            if (!line) r.fail(&e, "notes", "every entry must be a string");
+            if (line->empty() || line->size() > kMaxNoteLength)
+                r.fail(&e, "notes", "a line has " + std::to_string(line->size()) + " characters; allowed: 1 to " + std::to_string(kMaxNoteLength));
+            if (std::any_of(line->begin(), line->end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
+                r.fail(&e, "notes", "a line holds a control character (a newline?); write one line per entry");
+            s.notes.push_back(*line);
+        }
+    }
 
     // effects
     if (const toml::node* n = root.get("effects")) {
@@ -807,6 +822,7 @@ std::string Scene::describe() const {
     std::ostringstream o;
     o << "scene       " << name << "  (" << file.string() << ")\n";
     if (!description.empty()) o << "            " << description << "\n";
+    for (const std::string& n : notes) o << "  try this: " << n << "\n";
     o << "domain      " << fmt(domain.min) << " .. " << fmt(domain.max) << " m\n";
     o << "particles   " << particleCount() << " fluid in " << blocks.size() << " block(s), spacing " << fmt(p.spacing)
       << " m, mass " << fmt(mass) << " kg each (limit " << maxParticles << ")\n";

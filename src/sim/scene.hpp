@@ -60,6 +60,7 @@ enum class OutsidePolicy { Error, Drop, Clamp };
 struct Scene {
     std::string name;
     std::string description;
+    std::vector<std::string> notes;  ///< "try this" lines for the panel (at most kMaxNotes of kMaxNoteLength)
     std::filesystem::path file;
     Box domain;
     std::vector<FluidBlock> blocks;
@@ -92,6 +93,8 @@ struct Scene {
 
 /// Hard ceiling for particles.max_count.
 inline constexpr std::int64_t kParticleLimit = 5'000'000;
+inline constexpr std::size_t kMaxNotes = 12;          ///< a scene's notes lines
+inline constexpr std::size_t kMaxNoteLength = 240;
 
 /// Loads and validates a scene file, then applies `overrides` ("KEY=VALUE", KEY a dotted scene key or
 /// one of the lecture's aliases h, B, mu, dt, gamma, rho0, spacing, kernel, boundary), and validates

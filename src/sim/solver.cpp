@@ -374,7 +374,9 @@ void Solver::projectNewState(float dt) {
     {
         ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Pressure)]);
         stages::Context c = context();
+        const glm::vec3 v0 = probing_ ? state_.velocity[indexOfId(probe_.id)] : glm::vec3(0.0f);
         pressure_->project(c, dt);
+        if (probing_) probeSolveDv_ += state_.velocity[indexOfId(probe_.id)] - v0;
         noteSolve();
     }
     collectBodyForces(dt);  // for the bodies' next step
@@ -424,10 +426,13 @@ void Solver::computeForces() {
     refreshDensity();
     std::fill(state_.acceleration.begin(), state_.acceleration.end(), glm::vec3(0.0f));
     stages::Context c = context();
+    probeStart();
     if (pressure_ && runs(Stage::Pressure)) {
         // DFSPH's divergence-free solve: it corrects the velocities before the other forces act
         ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Pressure)]);
+        const glm::vec3 v0 = probing_ ? state_.velocity[indexOfId(probe_.id)] : glm::vec3(0.0f);
         pressure_->beforeForces(c, lastDt_);
+        if (probing_) probeSolveDv_ += state_.velocity[indexOfId(probe_.id)] - v0;
     }
     // WCSPH takes the viscous term into its loop over the pairs: one read of each neighbour per step.
     const bool fused = pressure_ && runs(Stage::Viscosity) && pressure_->fusesViscosity();
@@ -446,7 +451,117 @@ void Solver::computeForces() {
             default: break;
         }
     }
+    probeForces();
     if (pressure_ && !pressure_->correctsVelocities() && !pressure_->projects()) collectBodyForces(lastDt_);  // WCSPH
+}
+
+std::size_t Solver::indexOfId(std::uint32_t id) const {
+    const auto it = std::find(state_.id.begin(), state_.id.end(), id);
+    return static_cast<std::size_t>(it - state_.id.begin());
+}
+
+void Solver::inspect(std::optional<std::uint32_t> id) {
+    inspectId_ = id;
+    inspection_.reset();
+    if (!id) return;
+    // its state and neighbours now, before a step has been taken with it followed
+    probeStart();
+    if (probing_) {
+        probe_.time_s = time_;
+        inspection_ = probe_;
+    }
+    probing_ = false;
+}
+
+void Solver::probeStart() {
+    probing_ = false;
+    if (!inspectId_) return;
+    const std::size_t i = indexOfId(*inspectId_);
+    if (i >= state_.size()) {
+        inspection_.reset();  // drained
+        return;
+    }
+    probing_ = true;
+    probeSolveDv_ = glm::vec3(0.0f);
+    Inspection& p = probe_;
+    p = Inspection{};
+    p.id = *inspectId_;
+    p.time_s = stepStart_;
+    p.position = state_.position[i];
+    p.velocity = state_.velocity[i];
+    p.positionAfter = p.position;
+    p.velocityAfter = p.velocity;
+    if (!state_.density.empty() && derivedFresh_) p.density = state_.density[i];
+    if (!state_.pressure.empty() && derivedFresh_ && params_.method == PressureMethod::Wcsph) p.pressure = state_.pressure[i];
+    p.pressureFromSolve = pressure_ && runs(Stage::Pressure) && params_.method != PressureMethod::Wcsph;
+    if (!runs(Stage::Neighbors) || !derivedFresh_) return;
+    // the neighbours as the passes see them: the sorted coordinates, within the support
+    const float* x = grid_.sortedX().data();
+    const float* y = grid_.sortedY().data();
+    const float* z = grid_.sortedZ().data();
+    const float s2 = support_ * support_;
+    std::vector<std::pair<float, std::uint32_t>> found;
+    fluidNb_.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+        for (std::uint32_t n = b; n < e; ++n) {
+            const auto j = static_cast<std::uint32_t>(spanIndex<decltype(exact)>(idx, n));
+            const float dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+            const float r2 = dx * dx + dy * dy + dz * dz;
+            if (j != i && r2 < s2) found.emplace_back(std::sqrt(r2), state_.id[j]);
+        }
+    });
+    std::sort(found.begin(), found.end());
+    for (const auto& [r, id] : found) {
+        p.neighbors.push_back(id);
+        p.distances.push_back(r);
+    }
+    if (boundary_) {
+        const float* wx = boundary_->grid.sortedX().data();
+        const float* wy = boundary_->grid.sortedY().data();
+        const float* wz = boundary_->grid.sortedZ().data();
+        wallNb_.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+            for (std::uint32_t n = b; n < e; ++n) {
+                const auto j = static_cast<std::uint32_t>(spanIndex<decltype(exact)>(idx, n));
+                const float dx = x[i] - wx[j], dy = y[i] - wy[j], dz = z[i] - wz[j];
+                if (dx * dx + dy * dy + dz * dz < s2) ++p.wallNeighbors;
+            }
+        });
+    }
+}
+
+void Solver::probeForces() {
+    if (!probing_) return;
+    const std::size_t i = indexOfId(probe_.id);
+    stages::Context c = context();
+    ForceTerms& t = probe_.terms;
+    glm::vec3 fluid(0.0f), walls(0.0f);
+    if (pressure_ && runs(Stage::Pressure) && pressure_->pressureTerms(c, i, fluid, walls)) {
+        t.pressure = fluid;
+        t.walls = walls;
+    }
+    if (runs(Stage::Viscosity)) t.viscosity = stages::viscosityOf(c, i);
+    if (runs(Stage::Gravity)) t.gravity = params_.gravity;
+    if (runs(Stage::External)) {
+        t.external = -tankAcceleration(stepStart_);
+        if (pointer_) t.external += pointerAcceleration(*pointer_, state_.position[i], state_.velocity[i]);
+    }
+    probe_.acceleration = state_.acceleration[i];
+}
+
+void Solver::probeAfterStep(float dt) {
+    if (!probing_) return;
+    const std::size_t i = indexOfId(probe_.id);
+    probing_ = false;
+    if (i >= state_.size()) return;
+    probe_.dt = dt;
+    probe_.positionAfter = state_.position[i];
+    probe_.velocityAfter = state_.velocity[i];
+    if (probe_.pressureFromSolve) {
+        // the solves act on v: their change of v over the step is the pressure's acceleration, and the
+        // solver's own acceleration is the particle's whole change of v
+        probe_.terms.pressure = probeSolveDv_ / dt;
+        probe_.acceleration = (probe_.velocityAfter - probe_.velocity) / dt;
+    }
+    inspection_ = probe_;
 }
 
 void Solver::integrate(float dt) {
@@ -459,7 +574,9 @@ void Solver::integrate(float dt) {
         {
             ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Pressure)]);
             stages::Context c = context();
+            const glm::vec3 v0 = probing_ ? state_.velocity[indexOfId(probe_.id)] : glm::vec3(0.0f);
             pressure_->correctVelocities(c, dt);
+            if (probing_) probeSolveDv_ += state_.velocity[indexOfId(probe_.id)] - v0;
             noteSolve();
         }
         collectBodyForces(dt);
@@ -488,6 +605,7 @@ void Solver::finishStep(float dt) {
     clampToDomain();
     derivedFresh_ = false;
     projectNewState(dt);
+    probeAfterStep(dt);
     lastDt_ = dt;
     ++steps_;
     ++timedSteps_;

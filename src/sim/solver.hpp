@@ -29,6 +29,7 @@
 
 #include "sim/boundary_particles.hpp"
 #include "sim/effects.hpp"
+#include "sim/inspection.hpp"
 #include "sim/interaction.hpp"
 #include "sim/solids.hpp"
 #include "sim/solver_params.hpp"
@@ -203,7 +204,21 @@ public:
     /// Fluid particles the solids' collision put back outside a solid since the start.
     [[nodiscard]] std::uint64_t solidContacts() const { return solidContacts_; }
 
+    // ---- teach: the inspector (README "Teach") ----
+    /// Follows fluid particle `id` (its index in the initial order, ParticleState::id): every step
+    /// records its state, neighbours and force terms (inspection()). nullopt stops it; costs nothing then.
+    void inspect(std::optional<std::uint32_t> id);
+    [[nodiscard]] std::optional<std::uint32_t> inspected() const { return inspectId_; }
+    /// The inspected particle in the last step (or, before any step, its state and neighbours after
+    /// prime()); nullopt when none is inspected or it has left (drained).
+    [[nodiscard]] const std::optional<Inspection>& inspection() const { return inspection_; }
+
 private:
+    /// The inspector's records during a step (see inspect()); each is a no-op unless a particle is followed.
+    void probeStart();
+    void probeForces();
+    void probeAfterStep(float dt);
+    [[nodiscard]] std::size_t indexOfId(std::uint32_t id) const;
     /// stages_ from the effects and from what the scene elements and the player need now.
     void resolveStages();
     /// Sizes every per-particle array for the current count and the stages that run.
@@ -280,6 +295,11 @@ private:
     };
     std::vector<SolidMotion> savedSolids_;
     std::vector<Effect> sceneEffects_;
+    std::optional<std::uint32_t> inspectId_;
+    std::optional<Inspection> inspection_;
+    Inspection probe_;                // being recorded in the current step
+    bool probing_ = false;            // the followed particle is in this step
+    glm::vec3 probeSolveDv_{0.0f};    // DFSPH, PBF: the solves' change of the particle's velocity in the step
     float support_ = 0.0f;
     float particleMass_ = 0.0f;
     double time_ = 0.0;

@@ -225,6 +225,7 @@ int Solver::advance(double seconds) {
         if (bad.empty()) {
             ++steps_;
             ++timedSteps_;
+            probeAfterStep(dt);
         } else {
             restoreState();
             ++retries_;

@@ -124,6 +124,8 @@ DensityRange computeDensity(Context& c);
 /// viscosity.cpp. a_i += mu / rho_i sum_j V_j L(r_ij) (v_j - v_i), on its own (when no pressure pass
 /// takes it into its loop over the pairs).
 void addViscosity(Context& c);
+/// Particle i's viscous acceleration as the pass computes it (for the inspector; velocities gathered).
+[[nodiscard]] glm::vec3 viscosityOf(const Context& c, std::size_t i);
 /// Copies the sorted velocities into work.vx, vy, vz (the viscous term's SoA input).
 void gatherVelocities(Context& c);
 

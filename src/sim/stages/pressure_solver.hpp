@@ -56,6 +56,12 @@ public:
     /// After the new state's sort, neighbours and density: may move particles (positions and
     /// velocities of state; the caller clamps, resyncs the grid and recomputes the density).
     virtual void project(Context& /*c*/, float /*dt*/) {}
+    /// For the inspector (Solver::inspect), after addForces: particle i's pressure acceleration from
+    /// the fluid and from the walls' samples (and repulsion), as addForces added them. False for the
+    /// solvers whose pressure acts through their solves (the solver then measures their change of v).
+    virtual bool pressureTerms(const Context& /*c*/, std::size_t /*i*/, glm::vec3& /*fluid*/, glm::vec3& /*walls*/) const {
+        return false;
+    }
     /// For a body's force (solid_coupling.cpp): per fluid particle the coefficient c_i with which the
     /// walls' samples pushed it over the step just solved (the fluid got -m c_i Psi_b grad W_ib from
     /// sample b, the sample gets the opposite), and, for WCSPH, each sample's own p_b / rho_b^2

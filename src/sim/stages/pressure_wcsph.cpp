@@ -85,87 +85,109 @@ Vec3Sum wallPushSpan(const K k, const std::uint32_t* __restrict idx, std::uint32
     return {ax, ay, az};
 }
 
+/// What the pressure pass reads, from the Context (after the wall pressure and, with Visc, the
+/// velocities' SoA are in place).
+struct PassInputs {
+    std::size_t n;
+    float s2, eps2, m;
+    const float *px, *py, *pz, *q, *vx, *vy, *vz, *vol, *rho;
+    const std::uint32_t* id;
+    const BoundaryParticles* wall;
+    const float *wx, *wy, *wz, *psi, *wallQ;
+    const Neighborhood& fluid;
+    const Neighborhood* walls;
+    int selfCoincident;
+    float repulsionD;
+    const SolverParams& params;
+    const Box& domain;
+
+    template <bool Visc>
+    static PassInputs from(const Context& c) {
+        const auto f = c.fluidXYZ();
+        const auto w = c.wallArrays();
+        return PassInputs{c.size(), c.support2(), c.coincident2(), c.particleMass, f.x, f.y, f.z, c.work.q.data(),
+                          Visc ? c.work.vx.data() : nullptr, Visc ? c.work.vy.data() : nullptr, Visc ? c.work.vz.data() : nullptr,
+                          Visc ? c.work.vol.data() : nullptr, c.state.density.data(), c.state.id.data(), c.boundary, w.x, w.y, w.z,
+                          w.psi, c.boundary ? c.work.wallQ.data() : nullptr, c.fluid, c.walls, c.fluid.holdsSelf() ? 1 : 0,
+                          c.boundary ? wallRepulsionStrength(c.params, c.domain) : 0.0f, c.params, c.domain};
+    }
+};
+
+/// One particle's sums: the fluid's pressure push, the same accumulator carried on over the walls'
+/// push and repulsion (`total`: what the pass adds, in its order), and sum_j V_j L (v_j - v_i).
+struct ParticleTerms {
+    glm::vec3 fluid, total, lap;
+};
+
+template <bool Visc, class K>
+ParticleTerms particleTerms(const PassInputs& in, const K& k, std::size_t i) {
+    const float axis = 0.57735027f;  // (1, 1, 1) / sqrt(3)
+    const float *px = in.px, *py = in.py, *pz = in.pz, *q = in.q;
+    const float xi = px[i], yi = py[i], zi = pz[i];
+    const float qi = q[i];
+    const float ui = Visc ? in.vx[i] : 0.0f, vi = Visc ? in.vy[i] : 0.0f, wi = Visc ? in.vz[i] : 0.0f;
+    const float m = in.m;
+    PairSums s{0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0};
+    in.fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+        const PairSums d = wcsphSpan<decltype(exact), Visc>(k, idx, b, e, px, py, pz, q, in.vx, in.vy, in.vz, in.vol, xi, yi,
+                                                             zi, qi, ui, vi, wi, in.s2, in.eps2);
+        s.ax += m * d.ax;
+        s.ay += m * d.ay;
+        s.az += m * d.az;
+        s.lx += d.lx;
+        s.ly += d.ly;
+        s.lz += d.lz;
+        s.coincident += d.coincident;
+    });
+    if (s.coincident > in.selfCoincident) {
+        // Rare: the direction x_ij / r is meaningless, so push along a fixed axis with a sign set by
+        // the ids. F_ij = -F_ji still holds and the force is finite. Its size is the gradient's peak
+        // (the cubic spline's gradient vanishes at r = 0: the pair would otherwise never separate).
+        in.fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+            for (std::uint32_t nn = b; nn < e; ++nn) {
+                const std::uint32_t j = spanIndex<decltype(exact)>(idx, nn);
+                const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+                if (dx * dx + dy * dy + dz * dz > in.eps2 || j == i) continue;
+                const float f = -m * (qi + q[j]) * k.gradient(k.gradientPeak()) * (in.id[i] < in.id[j] ? axis : -axis);
+                s.ax += f;
+                s.ay += f;
+                s.az += f;
+            }
+        });
+    }
+    const glm::vec3 fluid(s.ax, s.ay, s.az);
+    if (in.wall) {
+        // Wall samples are neighbours with Akinci's mass Psi_b and Adami's pressure (walls.cpp);
+        // only a push: the fluid's own share is clamped at 0 here, so it never pulls into a wall.
+        const float qpos = std::max(qi, 0.0f);
+        in.walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+            const Vec3Sum d = wallPushSpan<decltype(exact)>(k, idx, b, e, in.wx, in.wy, in.wz, in.psi, in.wallQ, xi, yi, zi, qpos,
+                                                            in.s2, in.eps2);
+            s.ax += d.x;
+            s.ay += d.y;
+            s.az += d.z;
+        });
+        const glm::vec3 rep = wallRepulsion({xi, yi, zi}, in.repulsionD, in.params, in.domain);
+        s.ax += rep.x;
+        s.ay += rep.y;
+        s.az += rep.z;
+    }
+    return {fluid, glm::vec3(s.ax, s.ay, s.az), glm::vec3(s.lx, s.ly, s.lz)};
+}
+
 template <bool Visc, class K>
 void pressurePass(Context& c, const K& k) {
     if (c.boundary) computeWallPressure(c);
     if constexpr (Visc) gatherVelocities(c);
-    const std::size_t n = c.size();
-    const float s2 = c.support2();
-    const float eps2 = c.coincident2();
-    const auto pxSet_ = c.fluidXYZ();
-    const float *px = pxSet_.x, *py = pxSet_.y, *pz = pxSet_.z;
-    const float m = c.particleMass;
-    const float* q = c.work.q.data();
-    const float* vx = Visc ? c.work.vx.data() : nullptr;
-    const float* vy = Visc ? c.work.vy.data() : nullptr;
-    const float* vz = Visc ? c.work.vz.data() : nullptr;
-    const float* vol = Visc ? c.work.vol.data() : nullptr;
-    const float* rho = c.state.density.data();
-    const std::uint32_t* id = c.state.id.data();
+    const PassInputs in = PassInputs::from<Visc>(c);
     glm::vec3* acc = c.state.acceleration.data();
-    const BoundaryParticles* wall = c.boundary;
-    const auto wxSet_ = c.wallArrays();
-    const float *wx = wxSet_.x, *wy = wxSet_.y, *wz = wxSet_.z, *psi = wxSet_.psi;
-    const float* wallQ = wall ? c.work.wallQ.data() : nullptr;
-    const Neighborhood& fluid = c.fluid;
-    const Neighborhood* walls = c.walls;
-    const int selfCoincident = fluid.holdsSelf() ? 1 : 0;
-    const float axis = 0.57735027f;  // (1, 1, 1) / sqrt(3)
-    const float repulsionD = wall ? wallRepulsionStrength(c.params, c.domain) : 0.0f;
-    const SolverParams& params = c.params;
-    const Box& domain = c.domain;
     const float mu = c.params.mu;
 #pragma omp parallel for schedule(dynamic, 256)  // pair work varies; each sum still has one order
-    for (std::size_t i = 0; i < n; ++i) {
-        const float xi = px[i], yi = py[i], zi = pz[i];
-        const float qi = q[i];
-        const float ui = Visc ? vx[i] : 0.0f, vi = Visc ? vy[i] : 0.0f, wi = Visc ? vz[i] : 0.0f;
-        PairSums s{0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0};
-        fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-            const PairSums d = wcsphSpan<decltype(exact), Visc>(k, idx, b, e, px, py, pz, q, vx, vy, vz, vol, xi, yi, zi, qi,
-                                                                 ui, vi, wi, s2, eps2);
-            s.ax += m * d.ax;
-            s.ay += m * d.ay;
-            s.az += m * d.az;
-            s.lx += d.lx;
-            s.ly += d.ly;
-            s.lz += d.lz;
-            s.coincident += d.coincident;
-        });
-        if (s.coincident > selfCoincident) {
-            // Rare: the direction x_ij / r is meaningless, so push along a fixed axis with a sign set by
-            // the ids. F_ij = -F_ji still holds and the force is finite. Its size is the gradient's peak
-            // (the cubic spline's gradient vanishes at r = 0: the pair would otherwise never separate).
-            fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-                for (std::uint32_t nn = b; nn < e; ++nn) {
-                    const std::uint32_t j = spanIndex<decltype(exact)>(idx, nn);
-                    const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
-                    if (dx * dx + dy * dy + dz * dz > eps2 || j == i) continue;
-                    const float f = -m * (qi + q[j]) * k.gradient(k.gradientPeak()) * (id[i] < id[j] ? axis : -axis);
-                    s.ax += f;
-                    s.ay += f;
-                    s.az += f;
-                }
-            });
-        }
-        if (wall) {
-            // Wall samples are neighbours with Akinci's mass Psi_b and Adami's pressure (walls.cpp);
-            // only a push: the fluid's own share is clamped at 0 here, so it never pulls into a wall.
-            const float qpos = std::max(qi, 0.0f);
-            walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-                const Vec3Sum d = wallPushSpan<decltype(exact)>(k, idx, b, e, wx, wy, wz, psi, wallQ, xi, yi, zi, qpos, s2, eps2);
-                s.ax += d.x;
-                s.ay += d.y;
-                s.az += d.z;
-            });
-            const glm::vec3 rep = wallRepulsion({xi, yi, zi}, repulsionD, params, domain);
-            s.ax += rep.x;
-            s.ay += rep.y;
-            s.az += rep.z;
-        }
-        glm::vec3 a(s.ax, s.ay, s.az);
+    for (std::size_t i = 0; i < in.n; ++i) {
+        const ParticleTerms t = particleTerms<Visc>(in, k, i);
+        glm::vec3 a = t.total;
         // a_i = mu / rho_i * lap v (viscosity.cpp)
-        if constexpr (Visc) a += (mu / rho[i]) * glm::vec3(s.lx, s.ly, s.lz);
+        if constexpr (Visc) a += (mu / in.rho[i]) * t.lap;
         acc[i] += a;
     }
 }
@@ -207,6 +229,17 @@ public:
         coef.resize(n);
         for (std::size_t i = 0; i < n; ++i) coef[i] = std::max(c.work.q[i], 0.0f);
         sampleQ.assign(c.work.wallQ.begin(), c.work.wallQ.end());
+    }
+
+    bool pressureTerms(const Context& c, std::size_t i, glm::vec3& fluid, glm::vec3& walls) const override {
+        // after addForces: the wall pressure is in place; the same sums in the same order as the pass
+        const PassInputs in = PassInputs::from<false>(c);
+        withKernel(c.params.kernel, c.params.h, [&](const auto& k) {
+            const ParticleTerms t = particleTerms<false>(in, k, i);
+            fluid = t.fluid;
+            walls = t.total - t.fluid;
+        });
+        return true;
     }
 };
 

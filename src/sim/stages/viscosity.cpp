@@ -30,10 +30,9 @@ void gatherVelocities(Context& c) {
 
 namespace {
 
+/// sum_j V_j L(r_ij) (v_j - v_i) of particle i (the velocities' SoA gathered).
 template <class K>
-void viscosityPass(Context& c, const K& k) {
-    gatherVelocities(c);
-    const std::size_t n = c.size();
+glm::vec3 viscousSum(const Context& c, const K& k, std::size_t i) {
     const float s2 = c.support2();
     const auto pxSet_ = c.fluidXYZ();
     const float *px = pxSet_.x, *py = pxSet_.y, *pz = pxSet_.z;
@@ -41,26 +40,36 @@ void viscosityPass(Context& c, const K& k) {
     const float* vy = c.work.vy.data();
     const float* vz = c.work.vz.data();
     const float* vol = c.work.vol.data();
+    const float xi = px[i], yi = py[i], zi = pz[i];
+    const float ui = vx[i], vi = vy[i], wi = vz[i];
+    float lx = 0.0f, ly = 0.0f, lz = 0.0f;
+    c.fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+        const Vec3Sum d = viscositySpan<decltype(exact)>(k, idx, b, e, px, py, pz, vx, vy, vz, vol, xi, yi, zi, ui, vi, wi, s2);
+        lx += d.x;
+        ly += d.y;
+        lz += d.z;
+    });
+    return {lx, ly, lz};
+}
+
+template <class K>
+void viscosityPass(Context& c, const K& k) {
+    gatherVelocities(c);
+    const std::size_t n = c.size();
     const float* rho = c.state.density.data();
     glm::vec3* acc = c.state.acceleration.data();
-    const Neighborhood& fluid = c.fluid;
     const float mu = c.params.mu;
 #pragma omp parallel for schedule(dynamic, 256)  // pair work varies; each sum still has one order
-    for (std::size_t i = 0; i < n; ++i) {
-        const float xi = px[i], yi = py[i], zi = pz[i];
-        const float ui = vx[i], vi = vy[i], wi = vz[i];
-        float lx = 0.0f, ly = 0.0f, lz = 0.0f;
-        fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-            const Vec3Sum d = viscositySpan<decltype(exact)>(k, idx, b, e, px, py, pz, vx, vy, vz, vol, xi, yi, zi, ui, vi, wi, s2);
-            lx += d.x;
-            ly += d.y;
-            lz += d.z;
-        });
-        acc[i] += (mu / rho[i]) * glm::vec3(lx, ly, lz);
-    }
+    for (std::size_t i = 0; i < n; ++i) acc[i] += (mu / rho[i]) * viscousSum(c, k, i);
 }
 
 }  // namespace
+
+glm::vec3 viscosityOf(const Context& c, std::size_t i) {
+    glm::vec3 a(0.0f);
+    withKernel(c.params.kernel, c.params.h, [&](const auto& k) { a = (c.params.mu / c.state.density[i]) * viscousSum(c, k, i); });
+    return a;
+}
 
 void addViscosity(Context& c) {
     withKernel(c.params.kernel, c.params.h, [&](const auto& k) { viscosityPass(c, k); });
