@@ -43,7 +43,7 @@ add_dependencies(render_tests sphdemo)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # The app room's pieces in-process (solver thread, panel rules).
-add_executable(app_unit_tests app/sim_runner_test.cpp app/play_input_test.cpp)
+add_executable(app_unit_tests app/sim_runner_test.cpp app/play_input_test.cpp app/inspector_test.cpp)
 target_link_libraries(app_unit_tests PRIVATE sphapp GTest::gtest_main)
 target_compile_definitions(app_unit_tests PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
 gtest_discover_tests(app_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")

@@ -71,10 +71,15 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
     auto* inspectOpt = app.add_option("--inspect", inspect, "Inspect fluid particle ID (0-based, the scene's initial order): its "
                                                             "neighbours, density, pressure and force terms, drawn into the frames "
                                                             "and, headless, written to DIR/inspect.csv")
-                           ->type_name("ID")->check(CLI::Range(std::int64_t{0}, std::int64_t{kParticleLimit - 1}));
+                           ->type_name("ID");
     try {
         app.parse(argc, argv);
-        if (inspectOpt->count() > 0) o.inspect = static_cast<std::uint32_t>(inspect);
+        if (inspectOpt->count() > 0) {
+            // the scene's own count is checked once it has loaded (main.cpp)
+            if (inspect < 0 || inspect >= kParticleLimit)
+                throw CLI::ValidationError("--inspect", std::to_string(inspect) + " is not a particle id; allowed: an id from 0 to the scene's count - 1");
+            o.inspect = static_cast<std::uint32_t>(inspect);
+        }
         o.renderGiven = render->count() > 0;
         if (sizeOpt->count() > 0) {
             int w = 0, h = 0;

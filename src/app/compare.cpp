@@ -58,12 +58,23 @@ std::vector<std::string> compareLabel(const std::string& settings, const Snapsho
     std::snprintf(b, sizeof b, "%.3g ms/step  \u00b7  %d steps/frame  \u00b7  %s", msPerStep, s.steps,
                   std::string(methodName(s.params.method)).c_str());
     l.emplace_back(b);
+    if (s.quantity != ColorQuantity::Water) {
+        std::snprintf(b, sizeof b, "%s %.4g .. %.4g %s", std::string(colorQuantityName(s.quantity)).c_str(), s.rangeMin, s.rangeMax,
+                      std::string(colorQuantityUnit(s.quantity)).c_str());
+        l.emplace_back(b);
+    }
     if (s.stats.compressionAvgPct)
         std::snprintf(b, sizeof b, "compression %.3g %% avg, %.3g %% max", *s.stats.compressionAvgPct, *s.stats.compressionMaxPct);
     else
         std::snprintf(b, sizeof b, "compression: no density stage");
     l.emplace_back(b);
     return l;
+}
+
+void shareColorRange(Snapshot& a, Snapshot& b) {
+    const float lo = std::min(a.rangeMin, b.rangeMin), hi = std::max(a.rangeMax, b.rangeMax);
+    a.rangeMin = b.rangeMin = lo;
+    a.rangeMax = b.rangeMax = hi;
 }
 
 void drawCompareLabel(const std::vector<std::string>& lines, float x, float y, const char* id) {
@@ -135,9 +146,12 @@ std::optional<CompareOptions> parseCompare(int argc, char** argv, bool window, i
     app.add_option("--render", o.render, "What is drawn: points, surface or points+surface")
         ->check(CLI::IsMember({"points", "surface", "points+surface"}))->capture_default_str();
     app.add_option("--threads", o.threads, "Solver threads (default: OMP_NUM_THREADS, else all cores)")->check(CLI::Range(1, 256));
+    app.add_flag("--same-scale", o.sameScale, "One colour scale for both halves (default: each its own, as its single run draws it)");
     app.add_flag("--window", o.window, "Show the two views live in a window instead of writing frames");
     app.add_option("--quit-after", o.quitAfter, "Window: quit after drawing N frames (0: run until closed)")->check(CLI::Range(0, 100'000'000));
     app.add_flag("--paused", o.paused, "Window: start paused");
+    app.add_option("--press", o.press, "Window: press KEY at drawn frame N (space, S, R, P, V, Esc), e.g. P@30")->type_name("KEY@N")
+        ->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     try {
         app.parse(argc, argv);
         if (sizeOpt->count() > 0) {
@@ -147,6 +161,13 @@ std::optional<CompareOptions> parseCompare(int argc, char** argv, bool window, i
                 throw CLI::ValidationError("--size", "'" + size + "' is not WxH with 32 <= W <= 8192, 16 <= H <= 8192 (e.g. 1280x720)");
             o.width = w;
             o.height = h;
+        }
+        for (const std::string& k : o.press) {
+            const auto at = k.rfind('@');
+            const std::string key = at == std::string::npos ? "" : k.substr(0, at);
+            const bool known = key == "space" || key == "S" || key == "R" || key == "P" || key == "V" || key == "Esc";
+            if (!known || at + 1 >= k.size() || k.find_first_not_of("0123456789", at + 1) != std::string::npos)
+                throw CLI::ValidationError("--press", "'" + k + "' is not KEY@FRAME with KEY one of space, S, R, P, V, Esc");
         }
         if (o.left.empty() && o.right.empty())
             throw CLI::ValidationError("--left/--right", "give at least one setting to compare, e.g. --left kernel=cubic_spline --right kernel=muller");
@@ -241,7 +262,8 @@ int runHeadlessCompare(const CompareOptions& o, CompareScenes scenes) {
     }
     std::fprintf(csv, "frame,time_s");
     for (const char* s : {"left", "right"})
-        std::fprintf(csv, ",%s_steps,%s_ms_step,%s_compression_avg_pct,%s_compression_max_pct,%s_particles", s, s, s, s, s);
+        std::fprintf(csv, ",%s_steps,%s_ms_step,%s_compression_avg_pct,%s_compression_max_pct,%s_particles,%s_color_min,%s_color_max", s, s,
+                     s, s, s, s, s);
     std::fprintf(csv, "\n");
     for (int k = 0; k < 2; ++k) {
         sides[k].solver = std::make_unique<Solver>(sceneOf[k]->setup());
@@ -271,6 +293,10 @@ int runHeadlessCompare(const CompareOptions& o, CompareScenes scenes) {
             if (surfaceSettings.enabled) computeSurface(*s.solver, surfaceSettings, grid, s.snap);
             fillSnapshot(*s.solver, view.quantity, f, steps, 1, s.snap);
             s.cost.push(s.snap);
+        }
+        if (o.sameScale) shareColorRange(sides[0].snap, sides[1].snap);
+        for (int k = 0; k < 2; ++k) {
+            Side& s = sides[k];
             s.target->bind();
             uploadSnapshot(*s.renderer, s.snap, view);
             drawSnapshot(*s.renderer, camera, s.snap, view, sceneOf[k]->params.spacing, s.width, o.height);
@@ -296,9 +322,10 @@ int runHeadlessCompare(const CompareOptions& o, CompareScenes scenes) {
         std::fprintf(csv, "%d,%.6f", f, f / o.fps);
         for (const Side& s : sides) {
             const FrameStats& st = s.snap.stats;
-            std::fprintf(csv, ",%d,%.4f,%s,%s,%zu", s.snap.steps, s.snap.msPerStep,
+            std::fprintf(csv, ",%d,%.4f,%s,%s,%zu,%.6g,%.6g", s.snap.steps, s.snap.msPerStep,
                          st.compressionAvgPct ? std::to_string(*st.compressionAvgPct).c_str() : "",
-                         st.compressionMaxPct ? std::to_string(*st.compressionMaxPct).c_str() : "", st.particles);
+                         st.compressionMaxPct ? std::to_string(*st.compressionMaxPct).c_str() : "", st.particles, s.snap.rangeMin,
+                         s.snap.rangeMax);
         }
         std::fprintf(csv, "\n");
         if (std::fflush(csv) != 0 || std::ferror(csv)) return finish("cannot write " + csvPath.string() + ": " + std::strerror(errno), 1);
@@ -357,6 +384,8 @@ int runCompareCommand(int argc, char** argv, bool window) {
     w.paused = o->paused;
     w.video = o->video;
     w.out = o->out;
+    w.press = o->press;
+    w.sameScale = o->sameScale;
     CompareView view{scenes.right, settingsText(o->left), settingsText(o->right)};
     return runWindow(w, scenes.left, &view);
 }

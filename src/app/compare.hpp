@@ -27,7 +27,12 @@ struct CompareOptions {
     bool window = false;
     int quitAfter = 0;                     ///< window: quit after this many drawn frames
     bool paused = false;
+    std::vector<std::string> press;        ///< window: KEY@N (space, S, R, P, V, Esc)
+    bool sameScale = false;                ///< one colour scale for both halves (else each its own, as a single run)
 };
+
+/// Both snapshots' colour ranges widened to the union of the two (--same-scale).
+void shareColorRange(Snapshot& a, Snapshot& b);
 
 /// "kernel=muller, solver.B=3000", or "the scene as it is" for no settings.
 [[nodiscard]] std::string settingsText(const std::vector<std::string>& sets);

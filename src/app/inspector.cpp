@@ -124,7 +124,7 @@ KernelPlot kernelPlot(KernelKind kind, float h, int samples, const Inspection* i
             p.family = "cubic spline (Monaghan & Lattanzio 1985), support 2h";
             p.wName = "W(r)";
             p.dwName = "dW/dr (pressure)";
-            p.lapName = "lap W (the true Laplacian)";
+            p.lapName = "lap W (true Laplacian)";
             p.formulas = {"q = r/h, sigma = 3 / (2 pi h^3)",
                           "W = sigma (2/3 - q^2 + q^3/2) for q < 1,  sigma (2 - q)^3 / 6 for 1 <= q < 2",
                           "dW/dr = sigma/h (-2q + 3q^2/2),  -sigma/h (2 - q)^2 / 2",
@@ -135,7 +135,7 @@ KernelPlot kernelPlot(KernelKind kind, float h, int samples, const Inspection* i
             p.family = "Mueller et al. 2003: poly6, spiky, viscosity kernels, support h";
             p.wName = "poly6 W(r) (density)";
             p.dwName = "spiky dW/dr (pressure)";
-            p.lapName = "viscosity-kernel lap W (viscosity)";
+            p.lapName = "visc. kernel lap W (viscosity)";
             p.formulas = {"W_poly6 = 315 / (64 pi h^9) (h^2 - r^2)^3",
                           "dW_spiky/dr = -45 / (pi h^6) (h - r)^2   (does not vanish at r = 0)",
                           "lap W_visc = 45 / (pi h^6) (h - r)   (positive: viscosity only damps)"};
@@ -145,7 +145,7 @@ KernelPlot kernelPlot(KernelKind kind, float h, int samples, const Inspection* i
             p.family = "Gaussian, truncated at 3h";
             p.wName = "W(r)";
             p.dwName = "dW/dr (pressure)";
-            p.lapName = "lap W (the true Laplacian)";
+            p.lapName = "lap W (true Laplacian)";
             p.formulas = {"W = exp(-r^2/h^2) / (pi^(3/2) h^3)", "dW/dr = -2 r / h^2 W",
                           "lap W = (4 r^2 / h^4 - 6 / h^2) W; viscosity uses L = -2 W' r / (r^2 + 0.01 h^2)"};
             fill(Gaussian{h}, Gaussian{h}, Gaussian{h});
@@ -187,17 +187,37 @@ std::vector<std::string> inspectorLines(const Inspection& in, const std::vector<
     if (has(stages, Stage::Density)) {
         char pr[48];
         std::snprintf(pr, sizeof pr, "%.4g Pa", in.pressure);
-        std::snprintf(b, sizeof b, "rho = %.2f kg/m^3   p = %s", in.density, in.pressureFromSolve ? "(no EOS: the solver's own)" : pr);
+        std::snprintf(b, sizeof b, "rho = %.2f kg/m^3   p = %s", in.density, in.pressureFromSolve ? "in the solve" : pr);
         l.emplace_back(b);
     }
     std::snprintf(b, sizeof b, "%zu neighbours, %zu wall samples", in.neighbors.size(), in.wallNeighbors);
     l.emplace_back(b);
     for (const TermView& t : termViews(in, stages)) {
-        std::snprintf(b, sizeof b, "%-9s %s  |a| = %.3g m/s^2", std::string(t.name).c_str(), vec(t.value).c_str(), glm::length(t.value));
+        std::snprintf(b, sizeof b, "%-9s %s  %.3g m/s^2", std::string(t.name).c_str(), vec(t.value).c_str(), glm::length(t.value));
         l.emplace_back(b);
     }
     std::snprintf(b, sizeof b, "solver    %s", vec(in.acceleration).c_str());
     l.emplace_back(b);
+    return l;
+}
+
+std::vector<std::string> overlayLines(const Inspection& in, const std::vector<Stage>& stages) {
+    std::vector<std::string> l;
+    char b[160];
+    std::snprintf(b, sizeof b, "particle %u   t = %.4f s", in.id, in.time_s);
+    l.emplace_back(b);
+    if (in.pressureFromSolve) std::snprintf(b, sizeof b, "rho %.2f kg/m^3", in.density);
+    else std::snprintf(b, sizeof b, "rho %.2f kg/m^3   p %.4g Pa", in.density, in.pressure);
+    l.emplace_back(b);
+    std::snprintf(b, sizeof b, "%zu neighbours, %zu wall samples", in.neighbors.size(), in.wallNeighbors);
+    l.emplace_back(b);
+    for (const TermView& t : termViews(in, stages)) {
+        if (t.name == "sum")
+            std::snprintf(b, sizeof b, "%-10s %.3g m/s^2 (solver %.3g)", "sum", glm::length(t.value), glm::length(in.acceleration));
+        else
+            std::snprintf(b, sizeof b, "%-10s %.3g m/s^2", std::string(t.name).c_str(), glm::length(t.value));
+        l.emplace_back(b);
+    }
     return l;
 }
 

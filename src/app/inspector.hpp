@@ -55,7 +55,12 @@ struct KernelPlot {
 /// The fluid particle whose drawn sphere (radius_m) the ray meets first: its index in `positions`.
 [[nodiscard]] std::optional<std::size_t> pickParticle(const Ray& ray, std::span<const glm::vec3> positions, float radius_m);
 
-/// The inspector's rows as text (the panel's table; --inspect's overlay): state, then the terms.
+/// The inspector's rows as text (the panel's table): the state, then one row per term (termViews'
+/// order), then the solver's own acceleration.
 [[nodiscard]] std::vector<std::string> inspectorLines(const Inspection& in, const std::vector<Stage>& stages);
+/// The compact form drawn into frames (--inspect): three state rows, then one row per term with its
+/// magnitude (the arrows show the directions), the sum with the solver's own beside it.
+[[nodiscard]] std::vector<std::string> overlayLines(const Inspection& in, const std::vector<Stage>& stages);
+inline constexpr std::size_t kOverlayStateRows = 3;
 
 }  // namespace sph::app

@@ -310,6 +310,7 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
         }
     }
     if (s.inspection && ImGui::CollapsingHeader("Inspector", ImGuiTreeNodeFlags_DefaultOpen)) drawInspectorSection(s, view, out, in.paused);
+    if (s.inspection) ImGui::SetNextItemOpen(true, ImGuiCond_Once);  // opens with the first pinned particle
     if (ImGui::CollapsingHeader("Kernel")) drawKernelSection(s);
 
     // The design's four, with units and the ranges stability allows.
@@ -645,12 +646,11 @@ void drawInspectorWindow(const Snapshot& s, float x, float y) {
     ImGui::SetNextWindowBgAlpha(0.75f);
     ImGui::Begin("inspector", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoInputs |
                                            ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
-    const std::vector<std::string> lines = inspectorLines(*s.inspection, s.stages);
+    const std::vector<std::string> lines = overlayLines(*s.inspection, s.stages);
     const std::vector<TermView> terms = termViews(*s.inspection, s.stages);
-    const std::size_t stateRows = lines.size() - terms.size() - 1;
     for (std::size_t k = 0; k < lines.size(); ++k) {
-        if (k >= stateRows && k < stateRows + terms.size()) {
-            const glm::vec3 c = terms[k - stateRows].colour;
+        if (k >= kOverlayStateRows && k - kOverlayStateRows < terms.size()) {
+            const glm::vec3 c = terms[k - kOverlayStateRows].colour;
             ImGui::TextColored(ImVec4(c.x, c.y, c.z, 1.0f), "%s", lines[k].c_str());
         } else {
             ImGui::TextUnformatted(lines[k].c_str());

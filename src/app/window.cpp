@@ -126,6 +126,13 @@ struct Demo {
             pin(std::nullopt);
         }
     }
+    /// The stage just revealed, on the terminal too (a log of the walk).
+    void sayStage() {
+        const std::vector<Stage> walk = walkStages(snap.stages);
+        if (!snap.inspection || view.walkShown < 1 || view.walkShown > static_cast<int>(walk.size())) return;
+        say("stage " + std::to_string(view.walkShown) + "/" + std::to_string(walk.size()) + ": " +
+            walkLine(walk[static_cast<std::size_t>(view.walkShown - 1)], *snap.inspection));
+    }
     /// N: while paused, reveal the next stage of the step; after the last one (or first), take one step.
     void nextStage() {
         if (!pinned) {
@@ -133,10 +140,12 @@ struct Demo {
             return;
         }
         runner->setPaused(true);
+        if (walkPending) return;  // the step is being taken: its first stage shows when it arrives
         const int stages = static_cast<int>(walkStages(snap.stages).size());
         if (view.walkShown >= 1 && view.walkShown < stages) {
             ++view.walkShown;
             uploadSnapshot(*renderer, snap, view);
+            sayStage();
             return;
         }
         walkPending = true;
@@ -513,7 +522,10 @@ int runWindow(const Options& o, const Scene& startScene, const CompareView* comp
             }
         }
 
-        if (o.inspect) d.pin(*o.inspect);
+        if (o.inspect) {
+            d.pin(*o.inspect);
+            d.say("inspecting particle " + std::to_string(*o.inspect) + " (N, while paused: its step stage by stage)");
+        }
         std::vector<std::pair<int, Key>> scripted;
         for (const std::string& p : o.press) {
             const auto at = p.rfind('@');
@@ -570,12 +582,13 @@ int runWindow(const Options& o, const Scene& startScene, const CompareView* comp
             bool fresh = false;
             // compare: frames are taken in pairs, so the halves always show the same simulated time
             const bool pair = !d.compare || (d.runner->hasNew() && d.runner2->hasNew());
-            if (d.compare && room && pair && d.runner2->take(d.snap2)) {
-                d.cost2.push(d.snap2);
-                uploadSnapshot(*d.renderer2, d.snap2, d.view);
-            }
+            if (d.compare && room && pair && d.runner2->take(d.snap2)) d.cost2.push(d.snap2);
             if (room && pair && d.runner->take(d.snap)) {
                 d.cost1.push(d.snap);
+                if (d.compare) {
+                    if (o.sameScale) shareColorRange(d.snap, d.snap2);
+                    uploadSnapshot(*d.renderer2, d.snap2, d.view);
+                }
                 fresh = true;
                 if (d.snap.generation != d.generation) {
                     d.generation = d.snap.generation;
@@ -585,6 +598,7 @@ int runWindow(const Options& o, const Scene& startScene, const CompareView* comp
                 if (d.walkPending) {
                     d.walkPending = false;
                     d.view.walkShown = 1;  // the new step: its first stage
+                    d.sayStage();
                 }
                 d.history.push(d.snap, d.scene.name, 1.0 / o.fps);
                 d.surfaceUploadMs = uploadSnapshot(*d.renderer, d.snap, d.view);

@@ -381,17 +381,6 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
         glUniform1i(particles_.uniform("uColormap"), 0);
         glBindVertexArray(particleVao_);
         glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count_));
-        if (!highlightRanges_.empty()) {
-            // full-precision positions, a little larger: they cover the particle they mark
-            glUniform3f(particles_.uniform("uOffset"), 0.0f, 0.0f, 0.0f);
-            glUniform1f(particles_.uniform("uRadius_m"), 1.15f * style.radius_m);
-            glUniform1i(particles_.uniform("uWater"), 2);
-            glBindVertexArray(highlightVao_);
-            for (const Range& g : highlightRanges_) {
-                glUniform3f(particles_.uniform("uFlat"), g.colour.x, g.colour.y, g.colour.z);
-                glDrawArrays(GL_POINTS, static_cast<GLint>(g.first), static_cast<GLsizei>(g.count));
-            }
-        }
     }
     if (mesh && content.particles) {
         // Translucent over the particles: blended, depth-tested against them, not writing depth.
@@ -401,6 +390,26 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
         drawMesh(0.45f);
         glDepthMask(GL_TRUE);
         glDisable(GL_BLEND);
+    }
+    if (!highlightRanges_.empty()) {
+        // X-ray: each group shows through the fluid and the groups before it (depth cleared), in depth
+        // order within itself; full-precision positions, a little larger than the particles they mark
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        glUseProgram(particles_.id());
+        glUniformMatrix4fv(particles_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
+        glUniformMatrix4fv(particles_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
+        const float pixelsPerUnit = 0.5f * static_cast<float>(v.height) / std::tan(0.5f * glm::radians(v.fovDeg));
+        glUniform1f(particles_.uniform("uPixelsPerUnitAtOne"), pixelsPerUnit);
+        glUniform1f(particles_.uniform("uMaxPointSize"), maxPointSize_);
+        glUniform3f(particles_.uniform("uOffset"), 0.0f, 0.0f, 0.0f);
+        glUniform1f(particles_.uniform("uRadius_m"), 1.15f * style.radius_m);
+        glUniform1i(particles_.uniform("uWater"), 2);
+        glBindVertexArray(highlightVao_);
+        for (const Range& g : highlightRanges_) {
+            glClear(GL_DEPTH_BUFFER_BIT);
+            glUniform3f(particles_.uniform("uFlat"), g.colour.x, g.colour.y, g.colour.z);
+            glDrawArrays(GL_POINTS, static_cast<GLint>(g.first), static_cast<GLsizei>(g.count));
+        }
     }
 
     glUseProgram(lines_.id());

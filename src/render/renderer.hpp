@@ -90,8 +90,8 @@ public:
         glm::vec3 colour{1.0f};
     };
     void setMarkers(const std::vector<LineGroup>& groups);
-    /// Particles drawn again in a flat colour, a little larger than the others (the inspected particle
-    /// and its neighbours). Empty: none.
+    /// Particles drawn again in a flat colour, a little larger than the others, through everything
+    /// drawn before them (the inspected particle's neighbours, then the particle itself). Empty: none.
     struct HighlightGroup {
         std::vector<glm::vec3> positions;
         glm::vec3 colour{1.0f};

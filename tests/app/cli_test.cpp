@@ -1,7 +1,10 @@
 // The command line as users and scripts see it: exit codes, messages, output files, determinism.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
+#include <stdexcept>
+#include <vector>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
@@ -629,4 +632,118 @@ TEST(Play, TheShippedScriptRunsAsTheReadmeSays) {
     const Table t = readCsv(out / "stats.csv");
     EXPECT_EQ(t.rows[30][t.col("pointer")], "push");
     fs::remove_all(out);
+}
+
+// ---- teach: --inspect, scene notes, sphdemo compare (README "Teach") ----
+
+namespace {
+
+std::vector<std::vector<std::string>> csvRows(const fs::path& file) {
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream in(slurp(file));
+    for (std::string line; std::getline(in, line);) {
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+        rows.push_back(cells);
+    }
+    return rows;
+}
+
+double column(const std::vector<std::vector<std::string>>& rows, std::size_t r, const std::string& name) {
+    const auto& h = rows.at(0);
+    const auto it = std::find(h.begin(), h.end(), name);
+    if (it == h.end()) throw std::runtime_error("no column " + name);
+    return std::stod(rows.at(r).at(static_cast<std::size_t>(it - h.begin())));
+}
+
+}  // namespace
+
+TEST(Teach, InspectWritesTheParticlesTermsEveryFrameAndTheyAddUp) {
+    const fs::path out = tempDir("inspect");
+    const Result r = run("--headless hydrostatic --inspect 500 --frames 6 --set particles.spacing=0.02 --set solver.h=0.03 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto rows = csvRows(out / "inspect.csv");
+    ASSERT_EQ(rows.size(), 8u);  // header + frames 0..6
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+        EXPECT_EQ(column(rows, k, "id"), 500.0);
+        EXPECT_GT(column(rows, k, "density"), 900.0);
+        EXPECT_GT(column(rows, k, "neighbors"), 10.0);
+        for (const char* axis : {"x", "y", "z"}) {
+            const double sum = column(rows, k, std::string("a_sum_") + axis), own = column(rows, k, std::string("a_solver_") + axis);
+            EXPECT_NEAR(sum, own, 1e-3 + 1e-4 * std::abs(own)) << "frame " << k - 1 << " " << axis;
+        }
+    }
+    EXPECT_NEAR(column(rows, 6, "a_gravity_z"), -9.81, 1e-6);
+    EXPECT_EQ(column(rows, 6, "pressure_from_solve"), 0.0);  // WCSPH: the pressure term is the EOS force
+}
+
+TEST(Teach, AnInspectIdOutsideTheSceneExitsTwoAndWritesNothing) {
+    const fs::path out = tempDir("inspect-bad");
+    fs::remove_all(out);
+    const Result r = run("--headless free_fall --inspect 4000000 --frames 2 --out " + out.string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.output, HasSubstr("--inspect 4000000: free_fall starts with"));
+    EXPECT_THAT(r.output, HasSubstr("allowed: an id from 0 to"));
+    EXPECT_FALSE(fs::exists(out));
+    const Result n = run("--headless free_fall --inspect -3 --frames 2 --out " + out.string());
+    EXPECT_EQ(n.code, 2);
+    EXPECT_THAT(n.output, HasSubstr("allowed: an id from 0"));
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Teach, SceneNotesAreCheckedAndListed) {
+    const Result c = run("--check lecture");
+    EXPECT_EQ(c.code, 0);
+    EXPECT_THAT(c.output, HasSubstr("try this: B = 3 Pa is the lecture's value"));
+    const fs::path dir = tempDir("notes");
+    fs::create_directories(dir);
+    const auto write = [&](const std::string& notes) {
+        std::ofstream(dir / "n.toml") << "name = \"n\"\nnotes = " << notes
+                                      << "\neffects = [\"gravity\"]\n[domain]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\n"
+                                         "[[fluid]]\nmin = [0.1, 0.1, 0.1]\nmax = [0.3, 0.3, 0.3]\n";
+        return run("--check " + (dir / "n.toml").string());
+    };
+    EXPECT_EQ(write("[\"one\", \"two\"]").code, 0);
+    Result r = write("\"just one\"");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.output, HasSubstr("notes: must be an array of strings"));
+    r = write("[\"ok\", 3]");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.output, HasSubstr("every entry must be a string"));
+    r = write("[\"" + std::string(300, 'x') + "\"]");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.output, HasSubstr("allowed: 1 to 240"));
+    r = write("[\"a\\nb\"]");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.output, HasSubstr("control character"));
+    std::string thirteen = "[";
+    for (int k = 0; k < 13; ++k) thirteen += k ? ", \"a\"" : "\"a\"";
+    r = write(thirteen + "]");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.output, HasSubstr("at most 12"));
+}
+
+TEST(Teach, CompareRefusesBadSettingsBeforeWritingAnything) {
+    const fs::path out = tempDir("compare-bad");
+    fs::remove_all(out);
+    Result r = run("compare splash --left solver.B=abc --right kernel=muller --frames 1 --out " + out.string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.output, HasSubstr("--left: "));
+    EXPECT_THAT(r.output, HasSubstr("solver.B"));
+    r = run("compare splash --left kernel=cubic_spline --right kernel=nonsense --frames 1 --out " + out.string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.output, HasSubstr("--right: "));
+    r = run("compare splash --frames 1 --out " + out.string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.output, HasSubstr("give at least one setting to compare"));
+    r = run("compare splash --left B --frames 1 --out " + out.string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.output, HasSubstr("is not KEY=VALUE"));
+    r = run("compare splash --left kernel=muller --size 10x10 --out " + out.string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_FALSE(fs::exists(out));
+    const Result h = run("compare --help");
+    EXPECT_EQ(h.code, 0);
+    EXPECT_THAT(h.output, HasSubstr("--left"));
 }

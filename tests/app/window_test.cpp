@@ -206,3 +206,53 @@ TEST(Window, ScriptedPlayInputRunsInTheWindow) {
     EXPECT_THAT(out, HasSubstr("90 frames drawn"));
     fs::remove_all(dir);
 }
+
+// The inspector in the window: --inspect pins a particle, and N (paused) takes one step and reveals
+// it stage by stage, each stage said on the terminal too; the seventh N starts the next step.
+TEST(Window, TheInspectorWalksAPausedStepStageByStage) {
+    if (skipWithoutXvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+    const fs::path dir = tempDir("walk");
+    std::string presses;
+    for (int k = 0; k < 7; ++k) presses += " --press N@" + std::to_string(10 + 12 * k);
+    std::string out;
+    const int rc = run(inXvfb("dam_break --size 640x360 --paused --inspect 4000" + presses + " --quit-after 110 --out " + dir.string()), out);
+    ASSERT_EQ(rc, 0) << out;
+    EXPECT_THAT(out, HasSubstr("inspecting particle 4000"));
+    for (const char* line : {"stage 1/6: neighbours: ", "stage 2/6: density: rho = ", "stage 3/6: pressure: a = ",
+                             "stage 4/6: viscosity: a = ", "stage 5/6: gravity: a = (+0, +0, -9.81)", "stage 6/6: integrate (dt = "})
+        EXPECT_THAT(out, HasSubstr(line)) << out;
+    // the seventh press: a new step, from its first stage again
+    const auto first = out.find("stage 1/6"), again = out.rfind("stage 1/6");
+    EXPECT_NE(first, again) << out;
+    fs::remove_all(dir);
+}
+
+// --compare: two views side by side in the window, one camera, each half with its label.
+TEST(Window, CompareShowsTheTwoRunsSideBySide) {
+    if (skipWithoutXvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+    const fs::path dir = tempDir("compare");
+    std::string out;
+    const int rc = run(inXvfb("--compare splash --left kernel=cubic_spline --right kernel=muller --right solver.h=0.05 --size 640x360 "
+                              "--quit-after 60 --press P@50 --out " + dir.string()),
+                       out);
+    ASSERT_EQ(rc, 0) << out;
+    EXPECT_THAT(out, HasSubstr("60 frames drawn"));
+    const auto shots = filesIn(dir, "screenshot_");
+    ASSERT_EQ(shots.size(), 1u) << out;
+    const sph::test::Image img = sph::test::loadPng(shots[0]);
+    ASSERT_EQ(img.width, 640);
+    // each half shows fluid (viridis: saturated pixels) below its label, and its label's yellow title
+    for (int half = 0; half < 2; ++half) {
+        int fluid = 0, title = 0;
+        for (int y = 0; y < 360; ++y)
+            for (int x = 320 * half; x < 320 * half + 320; ++x) {
+                const glm::ivec3 c = img.at(x, y);
+                const int hi = std::max({c.x, c.y, c.z}), lo = std::min({c.x, c.y, c.z});
+                if (y >= 90 && hi - lo > 60) ++fluid;
+                if (y < 40 && c.x > 200 && c.y > 170 && c.z < 150) ++title;
+            }
+        EXPECT_GT(fluid, 2000) << "half " << half;
+        EXPECT_GT(title, 20) << "half " << half << ": no label";
+    }
+    fs::remove_all(dir);
+}

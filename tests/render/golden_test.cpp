@@ -47,7 +47,7 @@ bool glMissing(const std::string& output) {
 }
 
 struct GoldenCase {
-    std::string name, scene, color, render = "points";
+    std::string name, scene, color, render = "points", extra;
     int frames = 0;
 };
 
@@ -60,6 +60,7 @@ std::vector<GoldenCase> goldenCases() {
         GoldenCase c;
         if (ss >> c.name >> c.scene >> c.frames >> c.color) {
             ss >> c.render;  // optional
+            std::getline(ss, c.extra);  // the options after it, if any
             cases.push_back(c);
         }
     }
@@ -103,17 +104,17 @@ TEST_P(Golden, FrameMatchesGoldenImage) {
     const fs::path dir = tempDir(c.name);
     std::string out;
     const int rc = runQuiet("--headless " + c.scene + " --render " + c.render + " --size 320x240 --frames " +
-                                std::to_string(c.frames) + " --color " + c.color + " --out " + dir.string(),
+                                std::to_string(c.frames) + " --color " + c.color + " --out " + dir.string() + " " + c.extra,
                             &out);
     if (glMissing(out)) GTEST_SKIP() << "no EGL context on this machine: " << out;
     ASSERT_EQ(rc, 0) << out;
     const Image frame = sph::test::loadPng(dir / frameFile(c.frames));
     ASSERT_FALSE(frame.empty()) << "no " << frameFile(c.frames) << " in " << dir;
-    EXPECT_EQ(frame.width, 320);
-    EXPECT_EQ(frame.height, 240);
     const fs::path goldenFile = fs::path(SPHDEMO_GOLDEN_DIR) / (c.name + ".png");
     const Image golden = sph::test::loadPng(goldenFile);
     ASSERT_FALSE(golden.empty()) << goldenFile << " is missing: run scripts/update-goldens and look at the images";
+    EXPECT_EQ(frame.width, c.extra.find("--size") == std::string::npos ? 320 : golden.width);
+    EXPECT_EQ(frame.height, c.extra.find("--size") == std::string::npos ? 240 : golden.height);
     const sph::test::ImageDiff d = sph::test::compareImages(frame, golden, 24);
     EXPECT_LE(d.meanAbs, 0.5) << c.name << ": mean abs difference " << d.meanAbs << " (0..255); frame kept in " << dir;
     EXPECT_LE(d.shareDiffering, 0.005) << c.name << ": " << 100 * d.shareDiffering << " % of pixels differ by > 24";
@@ -124,6 +125,68 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenes, Golden, ::testing::ValuesIn(goldenCases(
                          [](const auto& info) { return info.param.name; });
 
 TEST(GoldenCases, ListIsNotEmpty) { EXPECT_GE(goldenCases().size(), 4u); }
+
+// `sphdemo compare`: each half equals the frame of the single run with that half's settings (the
+// golden tolerance), below the label band; the labels are drawn (the band differs from the single
+// run); and the frame matches tests/golden/compare_kernel.png below the band. (The labels hold ms per
+// step, a measurement: they are not golden.) The command is the one scripts/update-goldens runs.
+TEST(GoldenCompare, EachHalfIsTheSingleRunWithItsSettingsAndIsLabelled) {
+    const fs::path dir = tempDir("compare");
+    std::string out;
+    const std::string left = "--set kernel=cubic_spline", right = "--set kernel=muller --set solver.h=0.05";
+    int rc = runQuiet("compare splash --left kernel=cubic_spline --right kernel=muller --right solver.h=0.05 --frames 6 --size 640x300 --out " +
+                          (dir / "both").string(),
+                      &out);
+    if (glMissing(out) || out.find("cannot render headless") != std::string::npos) GTEST_SKIP() << out;
+    ASSERT_EQ(rc, 0) << out;
+    EXPECT_NE(out.find("left  kernel=cubic_spline"), std::string::npos) << out;
+    const Image both = sph::test::loadPng(dir / "both" / frameFile(6));
+    ASSERT_EQ(both.width, 640);
+    ASSERT_EQ(both.height, 300);
+    const int band = 100;  // the labels: four lines at font scale 1 end above this row
+    const auto rows = readCsv(dir / "both" / "compare.csv");
+    ASSERT_EQ(rows.size(), 8u);  // header, frames 0..6
+    int k = 0;
+    for (const std::string& sets : {left, right}) {
+        const fs::path single = dir / ("single" + std::to_string(k));
+        rc = runQuiet("--headless splash " + sets + " --render points --frames 6 --size 320x300 --out " + single.string(), &out);
+        ASSERT_EQ(rc, 0) << out;
+        const Image one = sph::test::loadPng(single / frameFile(6));
+        ASSERT_EQ(one.width, 320);
+        const Image half = sph::test::crop(both, 320 * k, 0, 320, 300);
+        const sph::test::ImageDiff below = sph::test::compareImages(sph::test::crop(half, 0, band, 320, 300 - band),
+                                                                    sph::test::crop(one, 0, band, 320, 300 - band), 24);
+        EXPECT_LE(below.meanAbs, 0.5) << "half " << k;
+        EXPECT_LE(below.shareDiffering, 0.005) << "half " << k;
+        const sph::test::ImageDiff label = sph::test::compareImages(sph::test::crop(half, 0, 0, 200, band), sph::test::crop(one, 0, 0, 200, band), 24);
+        EXPECT_GT(label.shareDiffering, 0.05) << "half " << k << ": no label drawn over the view";
+        // and its numbers are the single run's
+        const auto stats = readCsv(single / "stats.csv");
+        const std::string side = k == 0 ? "left_" : "right_";
+        EXPECT_EQ(cell(rows, 7, side + "steps"), cell(stats, 7, "steps"));
+        EXPECT_NEAR(cell(rows, 7, side + "compression_avg_pct"), cell(stats, 7, "compression_avg_pct"),
+                    1e-4 * cell(stats, 7, "compression_avg_pct") + 1e-6);
+        ++k;
+    }
+    const Image golden = sph::test::loadPng(fs::path(SPHDEMO_GOLDEN_DIR) / "compare_kernel.png");
+    ASSERT_FALSE(golden.empty()) << "tests/golden/compare_kernel.png is missing: run scripts/update-goldens";
+    const sph::test::ImageDiff g = sph::test::compareImages(sph::test::crop(both, 0, band, 640, 300 - band), sph::test::crop(golden, 0, band, 640, 300 - band), 24);
+    EXPECT_LE(g.meanAbs, 0.5);
+    EXPECT_LE(g.shareDiffering, 0.005);
+    EXPECT_GT(cell(rows, 7, "right_ms_step"), 0.0);
+    // each half its own colour scale (as its single run), unless --same-scale
+    EXPECT_NE(cell(rows, 7, "left_color_max"), cell(rows, 7, "right_color_max"));
+    rc = runQuiet("compare splash --left kernel=cubic_spline --right kernel=muller --right solver.h=0.05 --frames 3 --size 128x64 --same-scale --out " +
+                      (dir / "same").string(),
+                  &out);
+    ASSERT_EQ(rc, 0) << out;
+    const auto same = readCsv(dir / "same" / "compare.csv");
+    for (std::size_t r = 1; r < same.size(); ++r) {
+        EXPECT_EQ(cell(same, r, "left_color_max"), cell(same, r, "right_color_max"));
+        EXPECT_EQ(cell(same, r, "left_color_min"), cell(same, r, "right_color_min"));
+    }
+    if (!HasFailure()) fs::remove_all(dir);
+}
 
 // Frame 0 is the scene's initial lattice, known without the solver: every particle centre must land on
 // a water pixel, every water pixel must lie within a sprite's radius of a projected centre, and the top

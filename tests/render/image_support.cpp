@@ -43,4 +43,17 @@ ImageDiff compareImages(const Image& a, const Image& b, int threshold) {
     return d;
 }
 
+Image crop(const Image& a, int x, int y, int w, int h) {
+    Image c;
+    x = std::clamp(x, 0, a.width);
+    y = std::clamp(y, 0, a.height);
+    c.width = std::clamp(w, 0, a.width - x);
+    c.height = std::clamp(h, 0, a.height - y);
+    c.rgb.resize(3 * static_cast<std::size_t>(c.width) * static_cast<std::size_t>(c.height));
+    for (int r = 0; r < c.height; ++r)
+        std::copy_n(a.rgb.data() + 3 * (static_cast<std::size_t>(y + r) * a.width + x), 3 * static_cast<std::size_t>(c.width),
+                    c.rgb.data() + 3 * static_cast<std::size_t>(r) * c.width);
+    return c;
+}
+
 }  // namespace sph::test

@@ -28,6 +28,8 @@ struct ImageDiff {
     double shareDiffering = 0.0; ///< share of pixels whose largest channel difference exceeds the threshold
 };
 ImageDiff compareImages(const Image& a, const Image& b, int threshold);
+/// The w x h part of `a` whose top-left pixel is (x, y) (clipped to the image).
+Image crop(const Image& a, int x, int y, int w, int h);
 
 /// Water-coloured (blue) sphere pixel, as opposed to the neutral grey background, floor and box lines.
 inline bool isWaterPixel(glm::ivec3 c) { return c.z > c.x + 40 && c.z > c.y + 10; }
