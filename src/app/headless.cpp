@@ -198,6 +198,22 @@ struct HeadlessGraphics {
         return "";
     }
 
+    /// One ImGui frame of what `draw` draws, over the frame in the framebuffer.
+    template <class F>
+    static void imguiFrame(const Options& o, const Snapshot& s, F draw) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.DisplaySize = ImVec2(static_cast<float>(o.width), static_cast<float>(o.height));
+        io.DeltaTime = static_cast<float>(1.0 / o.fps);
+        // Twice on the first frame: ImGui sizes a new window's contents in the frame before it draws it.
+        for (int pass = s.frame == 0 ? 0 : 1; pass < 2; ++pass) {
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui::NewFrame();
+            draw();
+            ImGui::Render();
+        }
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    }
+
     /// Draws `s` and reads it back into rgb (upright).
     void frame(const Options& o, const Scene& scene, const Snapshot& s, double wallFps) {
         target->bind();
@@ -227,30 +243,11 @@ struct HeadlessGraphics {
             std::vector<Effect> effects = s.effects;
             ViewSettings view2 = view;
             PanelActions actions;
-            ImGuiIO& io = ImGui::GetIO();
-            io.DisplaySize = ImVec2(static_cast<float>(o.width), static_cast<float>(o.height));
-            io.DeltaTime = static_cast<float>(1.0 / o.fps);
-            // Twice on the first frame: ImGui sizes a new window's contents in the frame before it draws it.
-            for (int pass = s.frame == 0 ? 0 : 1; pass < 2; ++pass) {
-                ImGui_ImplOpenGL3_NewFrame();
-                ImGui::NewFrame();
-                drawPanel(in, params, effects, view2, actions);
-                ImGui::Render();
-            }
-            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            imguiFrame(o, s, [&] { drawPanel(in, params, effects, view2, actions); });
             panelRight = actions.panelRight_px;
         } else if (imgui) {
             // --inspect without the panel: the inspector's numbers in a corner of the frame
-            ImGuiIO& io = ImGui::GetIO();
-            io.DisplaySize = ImVec2(static_cast<float>(o.width), static_cast<float>(o.height));
-            io.DeltaTime = static_cast<float>(1.0 / o.fps);
-            for (int pass = s.frame == 0 ? 0 : 1; pass < 2; ++pass) {
-                ImGui_ImplOpenGL3_NewFrame();
-                ImGui::NewFrame();
-                drawInspectorWindow(s, 8.0f, 8.0f);
-                ImGui::Render();
-            }
-            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            imguiFrame(o, s, [&] { drawInspectorWindow(s, 8.0f, 8.0f); });
         }
         render::readPixelsUpright(o.width, o.height, rgb);
     }
@@ -318,8 +315,11 @@ int runHeadless(const Options& o, const Scene& scene) {
     solver.prime();
     std::FILE* inspectCsv = nullptr;
     const fs::path inspectPath = dir / "inspect.csv";
-    if (o.inspect) {
-        solver.inspect(*o.inspect);
+    std::optional<std::uint32_t> following = o.inspect;  // --inspect, then the script's inspect events
+    const bool scriptInspects =
+        std::any_of(script.begin(), script.end(), [](const ScriptEvent& e) { return e.kind == ScriptEvent::Kind::Inspect; });
+    if (o.inspect || scriptInspects) {
+        if (o.inspect) solver.inspect(*o.inspect);
         inspectCsv = std::fopen(inspectPath.c_str(), "w");
         if (!inspectCsv) {
             std::fclose(csv);
@@ -363,13 +363,17 @@ int runHeadless(const Options& o, const Scene& scene) {
                         again.effects = solver.effects();
                         solver = Solver(again.setup());
                         solver.prime();
-                        if (o.inspect) solver.inspect(*o.inspect);
+                        if (following) solver.inspect(following);  // the same id in the new run
                     }  // the window's other keys (pause, step, panel, record, screenshot, quit): every frame is written here
                     break;
                 }
                 case ScriptEvent::Kind::Set:
                     solver.setParams(paramsForSet(e, play));
                     if (e.effects != solver.effects()) solver.setEffects(e.effects);
+                    break;
+                case ScriptEvent::Kind::Inspect:
+                    following = e.particle;
+                    solver.inspect(following);
                     break;
             }
         }

@@ -21,7 +21,7 @@ std::string join(const std::vector<std::string>& v) {
 }  // namespace
 
 const std::vector<std::string>& knownKeys() {
-    static const std::vector<std::string> keys = {"Left", "Right", "Up", "Down", "G", "X", "R", "P", "space", "S", "V", "Tab", "Esc"};
+    static const std::vector<std::string> keys = {"Left", "Right", "Up", "Down", "G", "X", "R", "P", "space", "S", "V", "Tab", "Esc", "N"};
     return keys;
 }
 
@@ -135,7 +135,7 @@ std::vector<ScriptEvent> loadScript(const std::filesystem::path& file, const Sce
     if (!list) return events;
     if (!list->is_array_of_tables()) throw SceneError(label + ": event: must be a list of [[event]] tables");
     std::vector<std::string> cumulative = sets;
-    const std::vector<std::string> allowed = {"time", "pointer", "screen", "ray", "radius", "strength", "key", "set", "drag", "to", "release"};
+    const std::vector<std::string> allowed = {"time", "pointer", "screen", "ray", "radius", "strength", "key", "set", "drag", "to", "release", "inspect"};
     for (std::size_t i = 0; i < list->size(); ++i) {
         const toml::table& t = *(*list)[i].as_table();
         const std::string name = "event." + std::to_string(i);
@@ -172,8 +172,9 @@ std::vector<ScriptEvent> loadScript(const std::filesystem::path& file, const Sce
         const auto when = number("time", 0.0, 1e6);
         if (!when) fail(&t, "time", "is required (simulated seconds)");
         e.time_s = *when;
-        const int kinds = (t.get("pointer") ? 1 : 0) + (t.get("key") ? 1 : 0) + (t.get("set") ? 1 : 0) + (t.get("drag") ? 1 : 0);
-        if (kinds != 1) fail(&t, "", "needs exactly one of pointer, key, set, drag");
+        const int kinds = (t.get("pointer") ? 1 : 0) + (t.get("key") ? 1 : 0) + (t.get("set") ? 1 : 0) + (t.get("drag") ? 1 : 0) +
+                          (t.get("inspect") ? 1 : 0);
+        if (kinds != 1) fail(&t, "", "needs exactly one of pointer, key, set, drag, inspect");
         if (const toml::node* n = t.get("pointer")) {
             e.kind = ScriptEvent::Kind::Pointer;
             const std::string g = n->value<std::string>().value_or("");
@@ -218,6 +219,13 @@ std::vector<ScriptEvent> loadScript(const std::filesystem::path& file, const Sce
             if (!same) fail(n, "set", "'" + e.set + "' changes the particle set; allowed live: solver, dfsph, pbf, boundary and effects keys");
             e.params = next.params;
             e.effects = next.effects;
+        } else if (const toml::node* n = t.get("inspect")) {
+            e.kind = ScriptEvent::Kind::Inspect;
+            const auto id = n->value<std::int64_t>();
+            const auto count = static_cast<std::int64_t>(scene.particleCount());
+            if (!id || *id < -1 || *id >= count)
+                fail(n, "inspect", "allowed: a particle id from 0 to " + std::to_string(count - 1) + ", or -1 to stop");
+            if (*id >= 0) e.particle = static_cast<std::uint32_t>(*id);
         } else if (const toml::node* n = t.get("drag")) {
             e.kind = ScriptEvent::Kind::Drag;
             const auto idx = n->value<std::int64_t>();

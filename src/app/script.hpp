@@ -12,7 +12,7 @@
 //   strength = 40
 //   [[event]]
 //   time = 1.0
-//   key = "X"                      # a key as the window has it: Left Right Up Down G X R P space S V Tab Esc
+//   key = "X"                      # a key as the window has it: Left Right Up Down G X R P space S V Tab Esc N
 //   [[event]]
 //   time = 1.5
 //   set = "solver.mu=2.0"          # a live change, as --set (solver, dfsph, pbf, boundary, effects)
@@ -20,6 +20,9 @@
 //   time = 2.0
 //   drag = 0                       # obstacle index (Shift + drag)
 //   to = [0.6, 0.2, 0.1]           # where to move it (at most kDragSpeed); or release = true
+//   [[event]]
+//   time = 2.5
+//   inspect = 300                  # follow fluid particle 300 (as --inspect, a click); -1 stops
 // A bad file is refused before the run with its line and the allowed values (exit 2).
 
 #include <filesystem>
@@ -39,7 +42,7 @@
 namespace sph::app {
 
 struct ScriptEvent {
-    enum class Kind { Pointer, Key, Set, Drag };
+    enum class Kind { Pointer, Key, Set, Drag, Inspect };
     enum class Gesture { Push, Pull, Release };
     double time_s = 0.0;
     int line = 0;
@@ -58,6 +61,8 @@ struct ScriptEvent {
     // drag
     int obstacle = -1;
     std::optional<glm::vec3> to;
+    // inspect: the particle to follow, nullopt to stop
+    std::optional<std::uint32_t> particle;
 };
 
 /// Reads and checks a script for `scene` (which was loaded with `sets`). Throws SceneError naming the

@@ -560,6 +560,9 @@ int runWindow(const Options& o, const Scene& startScene, const CompareView* comp
                     case ScriptEvent::Kind::Key:
                         if (auto k = keyFromName(e.key)) d.keys.push_back(*k);
                         break;
+                    case ScriptEvent::Kind::Inspect:
+                        if (!d.compare) d.pin(e.particle);
+                        break;
                     case ScriptEvent::Kind::Set:
                         d.params = paramsForSet(e, d.play);
                         d.runner->setParams(d.params);

@@ -747,3 +747,29 @@ TEST(Teach, CompareRefusesBadSettingsBeforeWritingAnything) {
     EXPECT_EQ(h.code, 0);
     EXPECT_THAT(h.output, HasSubstr("--left"));
 }
+
+// A script can pin and unpin (a replayable lesson): inspect.csv follows the events.
+TEST(Teach, AScriptsInspectEventsPinAndUnpin) {
+    const fs::path dir = tempDir("inspect-script");
+    fs::create_directories(dir);
+    std::ofstream(dir / "s.toml") << "[[event]]\ntime = 0.05\ninspect = 100\n[[event]]\ntime = 0.1\ninspect = -1\n";
+    const fs::path out = dir / "out";
+    const Result r = run("--headless free_fall --frames 9 --script " + (dir / "s.toml").string() + " --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto rows = csvRows(out / "inspect.csv");
+    ASSERT_EQ(rows.size(), 11u);
+    // frame k's events run at its start (t = (k - 1) / 60): pinned in frames 4..6, the rows hold the id
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+        const int frame = static_cast<int>(k) - 1;
+        const bool pinned = frame >= 4 && frame <= 6;
+        EXPECT_EQ(rows[k].size() > 2 && !rows[k][2].empty(), pinned) << "frame " << frame;
+        if (pinned) {
+            EXPECT_EQ(rows[k][2], "100");
+        }
+    }
+    std::ofstream(dir / "bad.toml") << "[[event]]\ntime = 0.05\ninspect = 4000\n";
+    const Result b = run("--headless free_fall --frames 2 --script " + (dir / "bad.toml").string() + " --out " + (dir / "bad").string());
+    EXPECT_EQ(b.code, 2);
+    EXPECT_THAT(b.output, HasSubstr("inspect: allowed: a particle id from 0 to 3999, or -1 to stop"));
+    EXPECT_FALSE(fs::exists(dir / "bad"));
+}

@@ -120,7 +120,8 @@ struct ParticleTerms {
 };
 
 template <bool Visc, class K>
-ParticleTerms particleTerms(const PassInputs& in, const K& k, std::size_t i) {
+// always inlined into the pass: as a call, the lecture (795 neighbours, candidate ranges) ran 2-4 % slower
+[[gnu::always_inline]] inline ParticleTerms particleTerms(const PassInputs& in, const K& k, std::size_t i) {
     const float axis = 0.57735027f;  // (1, 1, 1) / sqrt(3)
     const float *px = in.px, *py = in.py, *pz = in.pz, *q = in.q;
     const float xi = px[i], yi = py[i], zi = pz[i];
