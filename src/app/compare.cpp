@@ -23,6 +23,7 @@
 #include "app/scene_drawing.hpp"
 #include "app/window.hpp"
 #include "render/renderer.hpp"
+#include "sim/atomic_file.hpp"
 
 namespace sph::app {
 
@@ -253,13 +254,14 @@ int runHeadlessCompare(const CompareOptions& o, CompareScenes scenes) {
         }
     }
     const fs::path csvPath = dir / "compare.csv";
-    std::FILE* csv = std::fopen(csvPath.c_str(), "w");
-    if (!csv) {
+    PartFile csvFile;  // compare.csv.part until the run ends (never a truncated compare.csv)
+    if (const std::string e = csvFile.open(csvPath); !e.empty()) {
         pngs->finish();
         if (video) video->finish();
-        std::cerr << "sphdemo compare: cannot write " << csvPath.string() << ": " << std::strerror(errno) << "\n";
+        std::cerr << "sphdemo compare: " << e << "\n";
         return 1;
     }
+    std::FILE* csv = csvFile.get();
     std::fprintf(csv, "frame,time_s");
     for (const char* s : {"left", "right"})
         std::fprintf(csv, ",%s_steps,%s_ms_step,%s_compression_avg_pct,%s_compression_max_pct,%s_particles,%s_color_min,%s_color_max", s, s,
@@ -271,7 +273,11 @@ int runHeadlessCompare(const CompareOptions& o, CompareScenes scenes) {
     }
     surface::ScalarGrid grid;
     const auto finish = [&](const std::string& what, int rc) {
-        std::fclose(csv);
+        if (rc == 3) {
+            if (const std::string e = csvFile.commit(); !e.empty()) std::cerr << "sphdemo compare: " << e << "\n";
+        } else {
+            csvFile.discard();
+        }
         pngs->finish();
         if (video) video->finish();
         if (!what.empty()) std::cerr << "sphdemo compare: " << what << "\n";
@@ -342,7 +348,7 @@ int runHeadlessCompare(const CompareOptions& o, CompareScenes scenes) {
         const std::string ve = video->finish();
         if (e.empty()) e = ve;
     }
-    if (std::fclose(csv) != 0 && e.empty()) e = "cannot write " + csvPath.string() + ": " + std::strerror(errno);
+    if (const std::string ce = csvFile.commit(); !ce.empty() && e.empty()) e = ce;
     if (!e.empty()) {
         std::cerr << "sphdemo compare: " << e << "\n";
         return 1;

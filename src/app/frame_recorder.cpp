@@ -180,7 +180,8 @@ std::string FrameRecorder::writeFrame(const Frame& f) {
                std::to_string(f.width) + "x" + std::to_string(f.height) + " during the video";
     }
     if (std::fwrite(f.rgb.data(), 1, f.rgb.size(), pipe_) != f.rgb.size()) {
-        return "ffmpeg stopped taking frames for " + target_.string() + " (" + std::strerror(errno) + ")";
+        return "ffmpeg stopped taking frames for " + target_.string() + " (" + std::strerror(errno) +
+               "): its own message is above (a full disk reads \"No space left on device\"); no video was kept";
     }
     return "";
 }

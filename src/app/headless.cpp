@@ -25,6 +25,7 @@
 #include "app/scene_drawing.hpp"
 #include "app/script.hpp"
 #include "render/renderer.hpp"
+#include "sim/atomic_file.hpp"
 #include "sim/frame_stats.hpp"
 #include "sim/particle_ply.hpp"
 
@@ -292,12 +293,15 @@ int runHeadless(const Options& o, const Scene& scene) {
                   << (ec ? ec.message() : "a file of that name exists") << "\n";
         return 1;
     }
+    // stats.csv (and inspect.csv) are written as NAME.part and renamed when the run ends (a run that
+    // fails to write, or is killed, never leaves a truncated NAME)
     const fs::path csvPath = dir / "stats.csv";
-    std::FILE* csv = std::fopen(csvPath.c_str(), "w");
-    if (!csv) {
-        std::cerr << "sphdemo: cannot write " << csvPath.string() << ": " << std::strerror(errno) << "\n";
+    PartFile csvFile;
+    if (const std::string e = csvFile.open(csvPath); !e.empty()) {
+        std::cerr << "sphdemo: " << e << "\n";
         return 1;
     }
+    std::FILE* csv = csvFile.get();
     // PNG frames unless only a video was asked for.
     std::unique_ptr<FrameRecorder> pngs, video;
     std::string recErr;
@@ -306,13 +310,13 @@ int runHeadless(const Options& o, const Scene& scene) {
     }
     if (recErr.empty() && !o.video.empty()) video = FrameRecorder::video(o.video, o.width, o.height, o.fps, recErr);
     if (!recErr.empty()) {
-        std::fclose(csv);
         std::cerr << "sphdemo: " << recErr << "\n";
         return 1;
     }
 
     Solver solver(scene.setup());
     solver.prime();
+    PartFile inspectFile;
     std::FILE* inspectCsv = nullptr;
     const fs::path inspectPath = dir / "inspect.csv";
     std::optional<std::uint32_t> following = o.inspect;  // --inspect, then the script's inspect events
@@ -320,12 +324,11 @@ int runHeadless(const Options& o, const Scene& scene) {
         std::any_of(script.begin(), script.end(), [](const ScriptEvent& e) { return e.kind == ScriptEvent::Kind::Inspect; });
     if (o.inspect || scriptInspects) {
         if (o.inspect) solver.inspect(*o.inspect);
-        inspectCsv = std::fopen(inspectPath.c_str(), "w");
-        if (!inspectCsv) {
-            std::fclose(csv);
-            std::cerr << "sphdemo: cannot write " << inspectPath.string() << ": " << std::strerror(errno) << "\n";
+        if (const std::string e = inspectFile.open(inspectPath); !e.empty()) {
+            std::cerr << "sphdemo: " << e << "\n";
             return 1;
         }
+        inspectCsv = inspectFile.get();
         writeInspectHeader(inspectCsv);
     }
     PlaySettings play;
@@ -393,8 +396,8 @@ int runHeadless(const Options& o, const Scene& scene) {
         return true;
     };
     const auto fail = [&](const std::string& what) {
-        std::fclose(csv);
-        if (inspectCsv) std::fclose(inspectCsv);
+        csvFile.discard();
+        inspectFile.discard();
         if (pngs) pngs->finish();
         if (video) video->finish();
         if (!what.empty()) std::cerr << "\nsphdemo: " << what << "\n";
@@ -455,11 +458,16 @@ int runHeadless(const Options& o, const Scene& scene) {
         const int steps = solver.advance(frameSeconds);
         if (solver.failed()) {
             // The blow-up guard gave up: the last good state is kept; say why and leave with code 3.
-            stats.row(frame, solver.time(), steps, solver);
-            std::fclose(csv);
-            if (inspectCsv) std::fclose(inspectCsv);
+            // the record up to the failure is complete: it keeps its name
+            const bool written = stats.row(frame, solver.time(), steps, solver);
+            std::string e = written ? csvFile.commit() : "cannot write " + csvPath.string();
+            if (inspectCsv) {
+                const std::string ie = writeInspectRow(inspectCsv, frame, solver) ? inspectFile.commit() : "cannot write " + inspectPath.string();
+                if (e.empty()) e = ie;
+            }
             if (pngs) pngs->finish();
             if (video) video->finish();
+            if (!e.empty()) std::cerr << "\nsphdemo: " << e << "\n";
             std::fprintf(stderr, "%ssphdemo: the simulation blew up in frame %d (t = %.4f s): %s. Try a smaller solver.dt, a lower B or "
                          "solver.adaptive_dt = true.\n", tty ? "\n" : "", frame, solver.time(), solver.failure().c_str());
             return 3;
@@ -483,15 +491,10 @@ int runHeadless(const Options& o, const Scene& scene) {
     }
     if (!err.empty()) return fail(err);
     const double loopSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
-    if (inspectCsv && std::fclose(inspectCsv) != 0) {
-        std::fclose(csv);
-        std::cerr << "\nsphdemo: cannot write " << inspectPath.string() << ": " << std::strerror(errno) << "\n";
-        return 1;
+    if (inspectCsv) {
+        if (const std::string e = inspectFile.commit(); !e.empty()) return fail(e);
     }
-    if (std::fclose(csv) != 0) {
-        std::cerr << "\nsphdemo: cannot write " << csvPath.string() << ": " << std::strerror(errno) << "\n";
-        return 1;
-    }
+    if (const std::string e = csvFile.commit(); !e.empty()) return fail(e);
     if (tty) std::printf("\n");
     std::printf("sphdemo: %s: %d frames (%.3f s simulated, %zu particles) -> %s", scene.name.c_str(), o.frames,
                 o.frames / o.fps, solver.state().size(), csvPath.string().c_str());
