@@ -13,6 +13,8 @@ option(SPHDEMO_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 option(SPHDEMO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPHDEMO_BUILD_BENCH "Build the Google Benchmark executable sphbench" ON)
 option(SPHDEMO_FUZZ "Build the libFuzzer target scene_fuzzer (clang; ASan + UBSan; scripts/fuzz)" OFF)
+set(SPHDEMO_SANITIZE "" CACHE STRING "Sanitizer build (scripts/sanitize): address (ASan + UBSan) or thread (TSan)")
+set_property(CACHE SPHDEMO_SANITIZE PROPERTY STRINGS "" address thread)
 
 # Every dependency is a Debian package (see README.md, "Dependencies"); nothing is downloaded.
 find_package(OpenMP REQUIRED)
@@ -40,6 +42,17 @@ if(SPHDEMO_FUZZ)
   # Coverage for libFuzzer and the sanitizers on everything the fuzzer reaches (scripts/fuzz).
   add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -fno-sanitize-recover=undefined -Wno-pass-failed)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(SPHDEMO_SANITIZE STREQUAL "address")
+  # Any report fails the test that ran into it (UBSan does not recover; ASan and LSan end the process).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(SPHDEMO_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT SPHDEMO_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "SPHDEMO_SANITIZE='${SPHDEMO_SANITIZE}': allowed: address, thread (or empty)")
 endif()
 
 set(SPHDEMO_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets")

@@ -12,6 +12,7 @@ add_library(sphapp STATIC
   script.cpp
   scene_drawing.cpp
   sim_runner.cpp
+  soak.cpp
   study.cpp
   window.cpp
 )

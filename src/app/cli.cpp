@@ -67,6 +67,10 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
     app.add_option("--export-mesh-every", o.exportMeshEvery,
                    "Headless: write DIR/surface_NNNNN.ply (the marching-cubes mesh) every K frames (0: never)")
         ->check(CLI::Range(0, 10'000'000));
+    app.add_option("--soak", o.soak, "Window: the soak test, a seeded random walk of inputs for N drawn frames, then quit "
+                                     "(exit 1 if an invariant broke; README \"Reliability\")")
+        ->type_name("FRAMES")->check(CLI::Range(1, 100'000'000));
+    app.add_option("--soak-seed", o.soakSeed, "Window: the soak test's seed")->capture_default_str();
     std::int64_t inspect = -1;
     auto* inspectOpt = app.add_option("--inspect", inspect, "Inspect fluid particle ID (0-based, the scene's initial order): its "
                                                             "neighbours, density, pressure and force terms, drawn into the frames "

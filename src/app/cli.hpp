@@ -35,6 +35,8 @@ struct Options {
     float surfaceSmoothing = 0.0f; ///< colour-field smoothing length, m (0: one spacing)
     int exportMeshEvery = 0;       ///< headless: DIR/surface_NNNNN.ply every K frames
     std::string script;            ///< --script FILE: timed input events (app/script.hpp)
+    int soak = 0;                  ///< window: the soak test's random walk for this many drawn frames (app/soak.hpp)
+    std::uint64_t soakSeed = 1;
     bool sameScale = false;        ///< --compare window: one colour scale for both views
     std::optional<std::uint32_t> inspect;  ///< --inspect ID: follow this particle (inspector overlay, inspect.csv)
 };

@@ -147,6 +147,7 @@ void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, s
         out.pointerCentre = out.pointer->origin + along * out.pointer->direction;
     }
     out.ids.assign(s.id.begin(), s.id.end());
+    out.domain = solver.domain();
     out.inspection = solver.inspection();
     out.neighborPositions.clear();
     if (out.inspection) {

@@ -61,6 +61,7 @@ struct Snapshot {
     double time_s = 0.0;
     std::vector<glm::vec3> positions;  ///< m
     std::vector<std::uint32_t> ids;    ///< each particle's id (ParticleState::id), for picking
+    Box domain;                        ///< of the solver that made the frame
     std::vector<float> scalar;         ///< the colour quantity per particle (empty for water)
     ColorQuantity quantity = ColorQuantity::Speed;
     float rangeMin = 0.0f, rangeMax = 1.0f;  ///< the legend's ends: the data's range (density: rho0 -+ max deviation)

@@ -245,6 +245,18 @@ std::string keepDtStable(SolverParams& p) {
     return b;
 }
 
+std::string keepSupportValid(SolverParams& p, float spacing) {
+    const float perH = kernelSupport(p.kernel, 1.0f);  // support / h of the kernel family
+    const float lo = kMinSupportSpacings * spacing / perH, hi = kMaxSupportSpacings * spacing / perH;
+    if (p.h >= lo * 0.9999f && p.h <= hi * 1.0001f) return "";
+    const float h = std::clamp(p.h, lo, hi);
+    char b[200];
+    std::snprintf(b, sizeof b, "h %s to %.3g mm: the %s kernel's support must be %.1f .. %.0f spacings", h > p.h ? "raised" : "lowered",
+                  1e3 * h, std::string(kernelName(p.kernel)).c_str(), kMinSupportSpacings, kMaxSupportSpacings);
+    p.h = h;
+    return b;
+}
+
 void setupImGuiStyle(float scale) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is the program's, not a file in the working folder
@@ -324,7 +336,9 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
     float hMm = p.h * 1e3f;
     char fmt[64];
     std::snprintf(fmt, sizeof fmt, "%%.2f mm (%.2f spacings)", p.h / spacing);
-    if (ImGui::SliderFloat("h", &hMm, 1e3f * spacing, 2.5e3f * spacing, fmt)) p.h = hMm * 1e-3f;
+    // from one spacing, or from the least the kernel's support allows (Mueller's: 1.2 spacings)
+    const float hLo = std::max(spacing, kMinSupportSpacings * spacing / kernelSupport(p.kernel, 1.0f));
+    if (ImGui::SliderFloat("h", &hMm, 1e3f * hLo, 2.5e3f * spacing, fmt)) p.h = hMm * 1e-3f;
     float mu = p.mu;
     if (ImGui::SliderFloat("mu", &mu, 0.0f, 1000.0f, "%.4g Pa s", ImGuiSliderFlags_Logarithmic)) p.mu = mu;
     float rho0 = p.rho0;
@@ -381,6 +395,7 @@ void drawPanel(const PanelInput& in, SolverParams& params, std::vector<Effect>& 
         float maxDtMs = b.maxDt * 1e3f;
         if (ImGui::SliderFloat("max dt", &maxDtMs, 0.1f, 50.0f, "%.3g ms", ImGuiSliderFlags_Logarithmic)) b.maxDt = maxDtMs * 1e-3f;
     }
+    if (const std::string notice = keepSupportValid(p, spacing); !notice.empty()) out.notice = notice;
     if (!(p == params)) {
         params = p;
         out.paramsChanged = true;

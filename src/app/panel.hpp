@@ -142,6 +142,10 @@ void drawInspectorWindow(const Snapshot& s, float x, float y);
 
 /// Lowers dt to the stability limits of the other parameters. Returns the notice ("" if unchanged).
 [[nodiscard]] std::string keepDtStable(SolverParams& p);
+/// Keeps h's kernel support within kMinSupportSpacings .. kMaxSupportSpacings of `spacing` (a kernel
+/// switch to Mueller's, whose support is h, not 2h, would otherwise leave a particle without neighbours).
+/// Returns the notice ("" if unchanged).
+[[nodiscard]] std::string keepSupportValid(SolverParams& p, float spacing);
 
 /// The ImGui style and font the demo uses (DejaVu Sans from Debian's fonts-dejavu-core when present).
 void setupImGuiStyle(float scale);

@@ -65,7 +65,7 @@ void uploadInspector(render::Renderer& r, const Snapshot& s, const ViewSettings&
         if (termRevealed(t.name, walk, view.walkShown)) lines.push_back({arrowSegments(pinned, t.value, s.params.spacing), t.colour});
 }
 
-void uploadMarker(render::Renderer& r, const Snapshot& s, std::vector<render::Renderer::LineGroup>& lines) {
+void uploadMarker(const Snapshot& s, std::vector<render::Renderer::LineGroup>& lines) {
     if (!s.pointer) return;
     // a ring of the force's radius about the ray, and the ray itself through it
     const PointerForce& p = *s.pointer;
@@ -92,7 +92,7 @@ double uploadSnapshot(render::Renderer& r, const Snapshot& s, const ViewSettings
     r.uploadParticles(s.positions, s.scalar);
     uploadSolids(r, s);
     std::vector<render::Renderer::LineGroup> lines;
-    uploadMarker(r, s, lines);
+    uploadMarker(s, lines);
     uploadInspector(r, s, view, lines);
     r.setMarkers(lines);
     if (!s.hasSurface) {

@@ -15,6 +15,7 @@
 
 #include <glad/gl.h>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -29,6 +30,7 @@
 #include "app/compare.hpp"
 #include "app/inspector.hpp"
 #include "app/sim_runner.hpp"
+#include "app/soak.hpp"
 
 namespace sph::app {
 
@@ -202,6 +204,21 @@ struct Demo {
         if (!lowered.empty()) say(lowered);
     }
 
+    /// A new particle set at `spacing` (the panel's spacing slider): h keeps its ratio to the spacing.
+    void changeSpacing(float spacing) {
+        Scene s = scene;
+        s.params = params;
+        s.effects = effects;
+        s.params.h = params.h / scene.params.spacing * spacing;
+        s.params.spacing = spacing;
+        if (s.particleCount() > s.maxParticles) {
+            say("spacing " + std::to_string(spacing * 1e3f) + " mm would make " + std::to_string(s.particleCount()) +
+                " particles, above this scene's particles.max_count " + std::to_string(s.maxParticles));
+        } else {
+            applyScene(std::move(s));
+        }
+    }
+
     void setDraggable(const Scene& s) {
         draggable.clear();
         for (const ObstacleSpec& o : s.obstacles) draggable.push_back(o.draggable && o.path.empty());
@@ -293,6 +310,151 @@ struct Demo {
 };
 
 Demo* demoOf(GLFWwindow* w) { return static_cast<Demo*>(glfwGetWindowUserPointer(w)); }
+
+/// The soak test in the window (--soak FRAMES): applies SoakPlan's actions through the same paths the
+/// panel, the keys and the mouse use, checks every new frame (finite, inside the domain, the solver
+/// running) and samples the resident memory after each return home.
+class SoakRun {
+public:
+    SoakRun(const Options& o, const Scene& home) : plan_(o.soakSeed, soakScenes()), home_(home), frames_(o.soak) {
+        baseSpacing_ = home.params.spacing;
+    }
+
+    void frame(Demo& d, int drawn) {
+        check(d);
+        if (pushUntil_ >= 0 && drawn >= pushUntil_) {
+            d.releasePointer();
+            pushUntil_ = -1;
+        }
+        if (sampleAt_ >= 0 && drawn >= sampleAt_) {
+            homeRss_.push_back(residentBytes());
+            std::printf("soak: frame %d home visit %zu: resident %.1f MB\n", drawn, homeRss_.size(), homeRss_.back() / 1048576.0);
+            sampleAt_ = -1;
+        }
+        for (const SoakAction& a : plan_.at(drawn)) {
+            ++actions_;
+            apply(d, a, drawn);
+        }
+        if (drawn + 1 >= frames_) glfwSetWindowShouldClose(d.window, GLFW_TRUE);
+    }
+
+    /// Prints the summary; returns the exit code (0, or 1 if an invariant broke).
+    int finish(Demo& d) {
+        check(d);
+        double growth = 0.0;
+        // after warm-up: the second visit home is the reference (the first still fills allocator pools)
+        if (homeRss_.size() >= 3)
+            for (std::size_t k = 2; k < homeRss_.size(); ++k) growth = std::max(growth, static_cast<double>(homeRss_[k]) / homeRss_[1] - 1.0);
+        std::printf("soak: %d frames checked, %d actions, %zu home visits, resident at home %.1f -> %.1f MB (max growth after warm-up "
+                    "%+.1f %%), %d non-finite, %d outside the domain, %d solver stops\n",
+                    checked_, actions_, homeRss_.size(), homeRss_.empty() ? 0.0 : homeRss_.front() / 1048576.0,
+                    homeRss_.empty() ? 0.0 : homeRss_.back() / 1048576.0, 100.0 * growth, nonFinite_, outside_, stops_);
+        const bool ok = nonFinite_ == 0 && outside_ == 0 && stops_ == 0 && growth <= 0.05;
+        if (!ok) std::printf("soak: FAILED\n");
+        return ok ? 0 : 1;
+    }
+
+private:
+    static std::vector<std::string> soakScenes() {
+        // the shipped scenes that play near real time (the lecture's 64,000 particles would slow the walk)
+        return {"splash", "dam_break", "hydrostatic", "free_fall", "droplet", "fountain", "ball_drop", "obstacle_dam", "slosh"};
+    }
+
+    void check(Demo& d) {
+        if (d.snap.generation == lastGeneration_ && d.snap.frame == lastFrame_) return;
+        lastGeneration_ = d.snap.generation;
+        lastFrame_ = d.snap.frame;
+        ++checked_;
+        const Box& box = d.snap.domain;  // the solver's that made the frame (a new scene may be on its way)
+        const float slack = 1e-4f;
+        int bad = 0, out = 0;
+        for (const glm::vec3& x : d.snap.positions) {
+            if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) ++bad;
+            else if (glm::any(glm::lessThan(x, box.min - slack)) || glm::any(glm::greaterThan(x, box.max + slack))) ++out;
+        }
+        if (!std::isfinite(d.snap.stats.kineticEnergyJ) || !std::isfinite(d.snap.stats.maxSpeedMps)) ++bad;
+        if (bad || out) std::printf("soak: frame %d (generation %llu): %d non-finite, %d outside\n", d.snap.frame,
+                                    static_cast<unsigned long long>(d.snap.generation), bad, out);
+        nonFinite_ += bad;
+        outside_ += out;
+        const std::string err = d.runner->error();
+        if (!err.empty() && err != lastError_) {
+            ++stops_;
+            std::printf("soak: the solver stopped: %s\n", err.c_str());
+        }
+        lastError_ = err;
+    }
+
+    /// A live change as the panel makes it: its rules for h's support and a fixed dt apply.
+    void live(Demo& d) {
+        if (const std::string n = keepSupportValid(d.params, d.scene.params.spacing); !n.empty()) d.say(n);
+        if (d.params.method == PressureMethod::Wcsph && !d.params.adaptiveDt) {
+            if (const std::string n = keepDtStable(d.params); !n.empty()) d.say(n);
+        }
+        d.runner->setParams(d.params);
+    }
+
+    void apply(Demo& d, const SoakAction& a, int drawn) {
+        using K = SoakAction::Kind;
+        std::printf("soak: frame %d: %s\n", drawn, describe(a).c_str());
+        switch (a.kind) {
+            case K::H: d.params.h = static_cast<float>(a.value) * d.scene.params.spacing; live(d); break;
+            case K::B: d.params.B = static_cast<float>(a.value); live(d); break;
+            case K::Mu: d.params.mu = static_cast<float>(a.value); live(d); break;
+            case K::Dt: d.params.dt = static_cast<float>(a.value); live(d); break;
+            case K::Kernel: d.params.kernel = static_cast<KernelKind>(a.index); live(d); break;
+            case K::Method: d.params.method = static_cast<PressureMethod>(a.index); live(d); break;
+            case K::Walls: d.params.boundary = static_cast<BoundaryMethod>(a.index); live(d); break;
+            case K::Effect: {
+                const Effect e = kAllEffects[static_cast<std::size_t>(a.index)];
+                const auto it = std::find(d.effects.begin(), d.effects.end(), e);
+                if (it != d.effects.end()) d.effects.erase(it);
+                else d.effects.push_back(e);
+                d.runner->setEffects(d.effects);
+                break;
+            }
+            case K::Reset: d.handle(Key::Reset); break;
+            case K::Spacing: d.changeSpacing(static_cast<float>(a.value) * baseSpacing_); break;
+            case K::Scene: {
+                Scene s = loadScene(resolveScene(a.name));
+                baseSpacing_ = s.params.spacing;
+                d.applyScene(std::move(s));
+                break;
+            }
+            case K::Record: d.handle(Key::Record); break;
+            case K::Screenshot: d.handle(Key::Screenshot); break;
+            case K::Pause: d.handle(Key::Pause); break;
+            case K::Push: {
+                int ww = 0, wh = 0;
+                glfwGetWindowSize(d.window, &ww, &wh);
+                d.drag = Demo::Drag::Push;
+                d.pointerAt(0.5 * ww, 0.5 * wh);
+                d.drag = Demo::Drag::None;
+                pushUntil_ = drawn + static_cast<int>(a.value * 60.0);
+                break;
+            }
+            case K::Pin: d.pin(static_cast<std::uint32_t>(a.index % std::max<std::size_t>(1, d.scene.particleCount()))); break;
+            case K::Home:
+                if (d.runner->paused()) d.handle(Key::Pause);
+                d.pin(std::nullopt);
+                baseSpacing_ = home_.params.spacing;
+                d.applyScene(home_);
+                sampleAt_ = drawn + 3 * SoakPlan::kActionEvery;
+                break;
+        }
+    }
+
+    SoakPlan plan_;
+    Scene home_;
+    int frames_;
+    float baseSpacing_ = 0.0f;
+    int pushUntil_ = -1, sampleAt_ = -1;
+    std::vector<std::size_t> homeRss_;
+    int actions_ = 0, checked_ = 0, nonFinite_ = 0, outside_ = 0, stops_ = 0;
+    std::uint64_t lastGeneration_ = ~std::uint64_t{0};
+    int lastFrame_ = -1;
+    std::string lastError_;
+};
 
 void onKey(GLFWwindow* w, int key, int, int action, int) {
     if (action != GLFW_PRESS) return;
@@ -522,6 +684,8 @@ int runWindow(const Options& o, const Scene& startScene, const CompareView* comp
             }
         }
 
+        std::unique_ptr<SoakRun> soak;
+        if (o.soak > 0) soak = std::make_unique<SoakRun>(o, first);
         if (o.inspect) {
             d.pin(*o.inspect);
             d.say("inspecting particle " + std::to_string(*o.inspect) + " (N, while paused: its step stage by stage)");
@@ -721,20 +885,8 @@ int runWindow(const Options& o, const Scene& startScene, const CompareView* comp
                     d.say(e.what());
                 }
             }
-            if (actions.spacing_m) {
-                Scene s = d.scene;
-                s.params = d.params;
-                s.effects = d.effects;
-                s.params.h = d.params.h / d.scene.params.spacing * *actions.spacing_m;
-                s.params.spacing = *actions.spacing_m;
-                if (s.particleCount() > s.maxParticles) {
-                    d.say("spacing " + std::to_string(*actions.spacing_m * 1e3f) + " mm would make " +
-                          std::to_string(s.particleCount()) + " particles, above this scene's particles.max_count " +
-                          std::to_string(s.maxParticles));
-                } else {
-                    d.applyScene(std::move(s));
-                }
-            }
+            if (actions.spacing_m) d.changeSpacing(*actions.spacing_m);
+            if (soak) soak->frame(d, drawn);
 
             // At most kMaxDrawFps: without vsync (Xvfb, some drivers) the loop would otherwise spin and take
             // the cores the solver needs.
@@ -748,6 +900,7 @@ int runWindow(const Options& o, const Scene& startScene, const CompareView* comp
             if (o.quitAfter > 0 && drawn >= o.quitAfter) glfwSetWindowShouldClose(window, GLFW_TRUE);
         }
         if (d.recorder) d.toggleRecording();
+        if (soak && soak->finish(d) != 0) rc = 1;
         if (d.video) {
             const std::string err = d.video->finish();
             if (!err.empty()) {

@@ -120,6 +120,10 @@ enum class KernelKind { CubicSpline, Muller, Gaussian };
 [[nodiscard]] std::string_view kernelName(KernelKind kind);
 /// Support radius (metres) of the kernel set for smoothing length h.
 [[nodiscard]] float kernelSupport(KernelKind kind, float h);
+/// The supports a particle set can use, in spacings: below 1.2 a particle has (almost) no neighbours and
+/// the pressure solvers throw it about; above 12 a step costs thousands of pairs per particle. Scene files
+/// are checked against it, and the panel keeps a live h inside it (keepSupportValid).
+inline constexpr float kMinSupportSpacings = 1.2f, kMaxSupportSpacings = 12.0f;
 
 /// The three functions the solver needs from a kernel family, with their constants precomputed and
 /// written branch-free so that the neighbour loops vectorise (tests check them against the plain

@@ -596,7 +596,7 @@ Scene buildScene(toml::table& root, const std::string& label, const std::string&
         const toml::table* t = root.get_as<toml::table>("solver");
         const toml::node* at = t && t->get("h") ? t->get("h") : static_cast<const toml::node*>(t);
         const float ratio = kernelSupport(p.kernel, p.h) / p.spacing;
-        if (!(ratio >= 1.2f && ratio <= 12.0f))
+        if (!(ratio >= kMinSupportSpacings && ratio <= kMaxSupportSpacings))
             r.fail(at, "solver.h",
                    "kernel support " + fmt(kernelSupport(p.kernel, p.h)) + " m (" + std::string(kernelName(p.kernel)) +
                        ", h = " + fmt(p.h) + ") is " + fmt(ratio) +

@@ -152,3 +152,23 @@ TEST(SimRunner, SurfaceIsComputedOnlyWhenEnabled) {
     ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return !x.hasSurface; }));
     EXPECT_EQ(s.mesh.triangleCount(), 0u);
 }
+
+// A kernel switch keeps h's support inside what a particle set can use (found by the soak test:
+// splash's h = 1 spacing with Mueller's kernel, support h, left particles without neighbours and PBF
+// threw one at 1e5 m/s).
+TEST(Panel, KeepSupportValidKeepsTheKernelsSupportBetweenItsLimits) {
+    SolverParams p;
+    const float spacing = 0.025f;
+    p.h = spacing;  // splash's
+    p.kernel = KernelKind::CubicSpline;
+    EXPECT_EQ(keepSupportValid(p, spacing), "");  // support 2 spacings
+    p.kernel = KernelKind::Muller;
+    const std::string why = keepSupportValid(p, spacing);
+    EXPECT_NEAR(p.h, 1.2f * spacing, 1e-6f);
+    EXPECT_NE(why.find("h raised to 30 mm"), std::string::npos) << why;
+    EXPECT_NE(why.find("1.2 .. 12 spacings"), std::string::npos) << why;
+    p.kernel = KernelKind::Gaussian;  // support 3h
+    p.h = 5.0f * spacing;
+    EXPECT_NE(keepSupportValid(p, spacing).find("lowered"), std::string::npos);
+    EXPECT_NEAR(kernelSupport(p.kernel, p.h), 12.0f * spacing, 1e-5f);
+}

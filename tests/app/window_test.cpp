@@ -256,3 +256,30 @@ TEST(Window, CompareShowsTheTwoRunsSideBySide) {
     }
     fs::remove_all(dir);
 }
+
+// The soak test, short: 1,500 drawn frames of a seeded random walk of inputs (sliders to their ends,
+// kernel, method, walls, effects, resets, spacing and scene changes, recording, screenshots, the mouse
+// force, pinning): no non-finite value, no particle outside the domain, the solver never stops,
+// resident memory at the home visits within 5 % after warm-up, and every file written is whole.
+TEST(Window, SoakRandomWalkKeepsTheInvariants) {
+    if (skipWithoutXvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+    const fs::path dir = tempDir("soak");
+    std::string out;
+    const int rc = run(inXvfb("--soak 1500 --soak-seed 7 --size 640x360 --out " + dir.string(), "640x360x24"), out);
+    EXPECT_EQ(rc, 0) << out.substr(out.size() > 4000 ? out.size() - 4000 : 0);
+    EXPECT_THAT(out, HasSubstr("0 non-finite, 0 outside the domain, 0 solver stops"));
+    EXPECT_THAT(out, HasSubstr("4 home visits"));
+    EXPECT_THAT(out, Not(HasSubstr("FAILED")));
+    // every file the walk wrote (screenshots, recordings) is whole; no part file is left
+    int pngs = 0;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+        if (!e.is_regular_file()) continue;
+        EXPECT_NE(e.path().extension(), ".part") << e.path();
+        if (e.path().extension() == ".png") {
+            ++pngs;
+            EXPECT_FALSE(sph::test::loadPng(e.path()).empty()) << e.path();
+        }
+    }
+    EXPECT_GT(pngs, 0);
+    if (!HasFailure()) fs::remove_all(dir);
+}

@@ -1,0 +1,66 @@
+#pragma once
+// The soak test's driver (`sphdemo --soak FRAMES [--soak-seed S]`, scripts/soak): a seeded random walk
+// of what a player does in the window, one action every few drawn frames: sliders to their ends and
+// back (h, B, mu, dt), kernel, method and wall switches, effects off and on, resets, spacing changes,
+// scene switches, recording on and off, screenshots, the mouse force, pinning a particle. It starts
+// with a tour of every scene at the walk's finest spacing (so buffers that keep their largest size
+// have it before the first sample); every
+// kHomeEvery frames it returns home (the first scene at its own spacing and settings) and the window
+// samples its resident memory there, so leaks show as growth between visits to the same state.
+// The plan is pure (no window): the same seed gives the same actions at the same frames.
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace sph::app {
+
+struct SoakAction {
+    enum class Kind {
+        H,          ///< h to `value` spacings
+        B,          ///< WCSPH stiffness, Pa
+        Mu,         ///< viscosity, Pa s
+        Dt,         ///< fixed dt, s (kept stable by the panel's rule)
+        Kernel,     ///< `index`: cubic spline, Mueller, Gaussian
+        Method,     ///< `index`: WCSPH, DFSPH, PBF
+        Walls,      ///< `index`: clamp, wall particles
+        Effect,     ///< toggle effect `index` (gravity, pressure, viscosity)
+        Reset,
+        Spacing,    ///< the particle set at `value` times the scene's spacing (resets)
+        Scene,      ///< switch to scene `name`
+        Record,     ///< V: start or stop recording
+        Screenshot, ///< P
+        Pause,      ///< space
+        Push,       ///< the mouse force at the view's centre, `value` seconds of it
+        Pin,        ///< inspect particle `index` (modulo the count)
+        Home,       ///< back to the first scene, its spacing and settings; memory is sampled a few frames later
+    };
+    Kind kind = Kind::Reset;
+    double value = 0.0;
+    int index = 0;
+    std::string name;
+};
+
+[[nodiscard]] std::string describe(const SoakAction& a);
+
+class SoakPlan {
+public:
+    static constexpr int kActionEvery = 15;  ///< drawn frames between actions
+    static constexpr int kHomeEvery = 300;   ///< drawn frames between returns home (the first after the tour)
+    SoakPlan(std::uint64_t seed, std::vector<std::string> scenes);
+    /// The action for drawn frame `frame`, if any (call once per frame, in order).
+    [[nodiscard]] std::vector<SoakAction> at(int frame);
+
+private:
+    std::mt19937_64 rng_;
+    std::vector<std::string> scenes_;
+    double uniform(double lo, double hi);
+    int pick(int n);
+};
+
+/// Resident set size of this process, bytes (/proc/self/statm), after returning freed heap pages to
+/// the system (malloc_trim); 0 if unknown.
+[[nodiscard]] std::size_t residentBytes();
+
+}  // namespace sph::app
