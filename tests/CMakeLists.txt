@@ -54,7 +54,9 @@ add_executable(study_tests app/study_test.cpp)
 target_link_libraries(study_tests PRIVATE sphapp GTest::gmock GTest::gtest_main)
 target_compile_definitions(study_tests PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
 add_test(NAME Study.TinyStudyTradesGoTheExpectedWay COMMAND study_tests)
-set_tests_properties(Study.TinyStudyTradesGoTheExpectedWay PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+# It compares what settings cost in wall time: it runs alone (RUN_SERIAL), not beside another test
+# (with ctest -j2 the Mueller and clamp runs once measured 6 % dearer than their references).
+set_tests_properties(Study.TinyStudyTradesGoTheExpectedWay PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # The window under Xvfb.
 add_executable(window_tests app/window_test.cpp render/image_support.cpp)
