@@ -34,7 +34,7 @@ struct SoakAction {
         Pause,      ///< space
         Push,       ///< the mouse force at the view's centre, `value` seconds of it
         Pin,        ///< inspect particle `index` (modulo the count)
-        Home,       ///< back to the first scene, its spacing and settings; memory is sampled a few frames later
+        Home,       ///< back to the first scene, its spacing and settings, running, not recording; memory is sampled a few frames later
     };
     Kind kind = Kind::Reset;
     double value = 0.0;

@@ -435,7 +435,10 @@ private:
             }
             case K::Pin: d.pin(static_cast<std::uint32_t>(a.index % std::max<std::size_t>(1, d.scene.particleCount()))); break;
             case K::Home:
+                // home is the same state every visit: running, not recording (a recorder's queue of
+                // frames in flight is not memory kept), nothing pinned, the first scene
                 if (d.runner->paused()) d.handle(Key::Pause);
+                if (d.recorder) d.toggleRecording();
                 d.pin(std::nullopt);
                 baseSpacing_ = home_.params.spacing;
                 d.applyScene(home_);
