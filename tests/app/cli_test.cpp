@@ -638,24 +638,8 @@ TEST(Play, TheShippedScriptRunsAsTheReadmeSays) {
 
 namespace {
 
-std::vector<std::vector<std::string>> csvRows(const fs::path& file) {
-    std::vector<std::vector<std::string>> rows;
-    std::istringstream in(slurp(file));
-    for (std::string line; std::getline(in, line);) {
-        std::vector<std::string> cells;
-        std::stringstream ss(line);
-        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-        rows.push_back(cells);
-    }
-    return rows;
-}
-
-double column(const std::vector<std::vector<std::string>>& rows, std::size_t r, const std::string& name) {
-    const auto& h = rows.at(0);
-    const auto it = std::find(h.begin(), h.end(), name);
-    if (it == h.end()) throw std::runtime_error("no column " + name);
-    return std::stod(rows.at(r).at(static_cast<std::size_t>(it - h.begin())));
-}
+/// A number of readCsv's table: row `r` (0 = frame 0), column `name`.
+double number(const Table& t, std::size_t r, const std::string& name) { return std::stod(t.rows.at(r).at(t.col(name))); }
 
 }  // namespace
 
@@ -663,19 +647,19 @@ TEST(Teach, InspectWritesTheParticlesTermsEveryFrameAndTheyAddUp) {
     const fs::path out = tempDir("inspect");
     const Result r = run("--headless hydrostatic --inspect 500 --frames 6 --set particles.spacing=0.02 --set solver.h=0.03 --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.output;
-    const auto rows = csvRows(out / "inspect.csv");
-    ASSERT_EQ(rows.size(), 8u);  // header + frames 0..6
-    for (std::size_t k = 1; k < rows.size(); ++k) {
-        EXPECT_EQ(column(rows, k, "id"), 500.0);
-        EXPECT_GT(column(rows, k, "density"), 900.0);
-        EXPECT_GT(column(rows, k, "neighbors"), 10.0);
+    const Table rows = readCsv(out / "inspect.csv");
+    ASSERT_EQ(rows.rows.size(), 7u);  // frames 0..6
+    for (std::size_t k = 0; k < rows.rows.size(); ++k) {
+        EXPECT_EQ(number(rows, k, "id"), 500.0);
+        EXPECT_GT(number(rows, k, "density"), 900.0);
+        EXPECT_GT(number(rows, k, "neighbors"), 10.0);
         for (const char* axis : {"x", "y", "z"}) {
-            const double sum = column(rows, k, std::string("a_sum_") + axis), own = column(rows, k, std::string("a_solver_") + axis);
-            EXPECT_NEAR(sum, own, 1e-3 + 1e-4 * std::abs(own)) << "frame " << k - 1 << " " << axis;
+            const double sum = number(rows, k, std::string("a_sum_") + axis), own = number(rows, k, std::string("a_solver_") + axis);
+            EXPECT_NEAR(sum, own, 1e-3 + 1e-4 * std::abs(own)) << "frame " << k << " " << axis;
         }
     }
-    EXPECT_NEAR(column(rows, 6, "a_gravity_z"), -9.81, 1e-6);
-    EXPECT_EQ(column(rows, 6, "pressure_from_solve"), 0.0);  // WCSPH: the pressure term is the EOS force
+    EXPECT_NEAR(number(rows, 6, "a_gravity_z"), -9.81, 1e-6);
+    EXPECT_EQ(number(rows, 6, "pressure_from_solve"), 0.0);  // WCSPH: the pressure term is the EOS force
 }
 
 TEST(Teach, AnInspectIdOutsideTheSceneExitsTwoAndWritesNothing) {
@@ -756,15 +740,15 @@ TEST(Teach, AScriptsInspectEventsPinAndUnpin) {
     const fs::path out = dir / "out";
     const Result r = run("--headless free_fall --frames 9 --script " + (dir / "s.toml").string() + " --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.output;
-    const auto rows = csvRows(out / "inspect.csv");
-    ASSERT_EQ(rows.size(), 11u);
+    const Table rows = readCsv(out / "inspect.csv");
+    ASSERT_EQ(rows.rows.size(), 10u);
     // frame k's events run at its start (t = (k - 1) / 60): pinned in frames 4..6, the rows hold the id
-    for (std::size_t k = 1; k < rows.size(); ++k) {
-        const int frame = static_cast<int>(k) - 1;
+    for (std::size_t frame = 0; frame < rows.rows.size(); ++frame) {
         const bool pinned = frame >= 4 && frame <= 6;
-        EXPECT_EQ(rows[k].size() > 2 && !rows[k][2].empty(), pinned) << "frame " << frame;
+        const std::string& id = rows.rows[frame].at(rows.col("id"));
+        EXPECT_EQ(!id.empty(), pinned) << "frame " << frame;
         if (pinned) {
-            EXPECT_EQ(rows[k][2], "100");
+            EXPECT_EQ(id, "100");
         }
     }
     std::ofstream(dir / "bad.toml") << "[[event]]\ntime = 0.05\ninspect = 4000\n";
