@@ -54,9 +54,13 @@ add_executable(study_tests app/study_test.cpp)
 target_link_libraries(study_tests PRIVATE sphapp GTest::gmock GTest::gtest_main)
 target_compile_definitions(study_tests PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
 add_test(NAME Study.TinyStudyTradesGoTheExpectedWay COMMAND study_tests)
-# It compares what settings cost in wall time: it runs alone (RUN_SERIAL), not beside another test
-# (with ctest -j2 the Mueller and clamp runs once measured 6 % dearer than their references).
-set_tests_properties(Study.TinyStudyTradesGoTheExpectedWay PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE ENVIRONMENT "OMP_WAIT_POLICY=passive")
+# It compares what settings cost in CPU time, on one thread: wall time counts what other programs take
+# of the cores too, and two OpenMP threads of these small runs are mostly their barriers (under
+# stress-ng --cpu 2 both flipped a comparison; one thread's CPU time held in every loaded run). It still
+# runs alone (RUN_SERIAL): beside another test (ctest -j2) the Mueller and clamp runs once measured
+# 6 % dearer than their references in wall time.
+set_tests_properties(Study.TinyStudyTradesGoTheExpectedWay PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+                     ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=1")
 
 # The window under Xvfb.
 add_executable(window_tests app/window_test.cpp render/image_support.cpp)

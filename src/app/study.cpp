@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -36,6 +37,22 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
+/// CPU time of the whole process (all its threads), ms.
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+/// Wall time and the process's CPU time since it was made: the study reports both; the CPU time
+/// does not count what another program on the machine takes of the cores (wall time does).
+struct Stopwatch {
+    Clock::time_point wall0 = Clock::now();
+    double cpu0 = processCpuMs();
+    [[nodiscard]] double wallMs() const { return msSince(wall0); }
+    [[nodiscard]] double cpuMs() const { return processCpuMs() - cpu0; }
+};
+
 std::string num(double v) {
     char b[32];
     std::snprintf(b, sizeof b, "%g", v);
@@ -46,7 +63,7 @@ std::string num(double v) {
 struct TankResult {
     double bottomErrPct = 0.0;    ///< mean density of the deepest 10 % of the particles, % above rho0
     double pressureErrPct = 0.0;  ///< RMS of layer pressure - rho0 g (H - z), % of rho0 g H
-    double msPerSimS = 0.0;
+    double msPerSimS = 0.0, cpuMsPerSimS = 0.0;
     long long steps = 0;
     std::size_t particles = 0;
     unsigned long long retries = 0;
@@ -65,12 +82,13 @@ TankResult runTank(const StudyPlan& plan, const fs::path& assets, const std::vec
     const double rho0 = s.params().rho0, g = std::abs(s.params().gravity.z), H = plan.tankDepthM;
     TankResult r;
     r.particles = s.state().size();
-    double wallMs = 0.0;
+    double wallMs = 0.0, cpuMs = 0.0;
     int sampled = 0;
     for (int f = 1; f <= frames && !s.failed(); ++f) {
-        const auto t0 = Clock::now();
+        const Stopwatch t;
         s.advance(1.0 / 60.0);
-        wallMs += msSince(t0);
+        wallMs += t.wallMs();
+        cpuMs += t.cpuMs();
         const FrameStats fs = measure(s);
         r.maxSpeed = std::max(r.maxSpeed, fs.maxSpeedMps);
         if (f <= frames - averaged) continue;
@@ -113,6 +131,7 @@ TankResult runTank(const StudyPlan& plan, const fs::path& assets, const std::vec
     r.retries = s.retryCount();
     r.steps = static_cast<long long>(s.stepCount());
     r.msPerSimS = s.time() > 0.0 ? wallMs / s.time() : 0.0;
+    r.cpuMsPerSimS = s.time() > 0.0 ? cpuMs / s.time() : 0.0;
     return r;
 }
 
@@ -126,6 +145,7 @@ StudyRow tankRow(const std::string& study, const std::string& parameter, const s
     row.errorName = pressureError ? "pressure error" : "bottom density error";
     row.error = pressureError ? t.pressureErrPct : t.bottomErrPct;
     row.msPerSimS = t.msPerSimS;
+    row.cpuMsPerSimS = t.cpuMsPerSimS;
     row.steps = t.steps;
     row.particles = t.particles;
     row.stable = !t.failed && t.retries == 0;
@@ -228,9 +248,9 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
         for (double sp : plan.spacings) {
             const Scene scene = loadScene(assets / "scenes" / "dam_break.toml", {"spacing=" + num(sp), "h=" + num(1.2 * sp)});
             Solver s(scene.setup());
-            const auto t0 = Clock::now();
+            const Stopwatch t;
             const SurgeComparison c = compareSurgeFront(s, measured, 0.2, plan.damBreakTMax);
-            const double ms = msSince(t0);
+            const double ms = t.wallMs(), cpu = t.cpuMs();
             StudyRow row;
             row.study = "spacing";
             row.scene = "dam_break";
@@ -239,6 +259,7 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
             row.errorName = "surge-front error";
             row.error = 100.0 * c.rmsRelError;
             row.msPerSimS = s.time() > 0.0 ? ms / s.time() : 0.0;
+            row.cpuMsPerSimS = s.time() > 0.0 ? cpu / s.time() : 0.0;
             row.steps = static_cast<long long>(s.stepCount());
             row.particles = s.state().size();
             row.stable = !s.failed() && s.retryCount() == 0;
@@ -277,7 +298,7 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
             sets.push_back("h=" + num(1.2 * plan.solverDamBreakSpacing));
             const Scene scene = loadScene(assets / "scenes" / "dam_break.toml", sets);
             Solver s(scene.setup());
-            const auto t0 = Clock::now();
+            const Stopwatch t;
             double compression = 0.0;
             int frames = 0;
             // frames of 1/120 s: no method's own step is cut by the sampling
@@ -285,7 +306,7 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
                 compression += measure(s).compressionAvgPct.value_or(0.0);
                 ++frames;
             });
-            const double ms = msSince(t0);
+            const double ms = t.wallMs(), cpu = t.cpuMs();
             StudyRow row;
             row.study = "pressure_solver";
             row.scene = "dam_break";
@@ -297,6 +318,7 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
             row.error = row.compressionPct;
             row.surgeErrPct = 100.0 * c.rmsRelError;
             row.msPerSimS = s.time() > 0.0 ? ms / s.time() : 0.0;
+            row.cpuMsPerSimS = s.time() > 0.0 ? cpu / s.time() : 0.0;
             row.steps = static_cast<long long>(s.stepCount());
             row.particles = s.state().size();
             row.stable = !s.failed() && s.retryCount() == 0;
@@ -316,13 +338,15 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
             sp.particleVolume_m3 = spacing * spacing * spacing;
             ScalarGrid grid;
             Mesh mesh;
-            std::vector<double> ms;
+            std::vector<double> ms, cpu;
             for (int rep = 0; rep < 5; ++rep) {  // median of 5
-                const auto t0 = Clock::now();
+                const Stopwatch t;
                 reconstructSurface(ball, sp, grid, mesh);
-                ms.push_back(msSince(t0));
+                ms.push_back(t.wallMs());
+                cpu.push_back(t.cpuMs());
             }
             std::sort(ms.begin(), ms.end());
+            std::sort(cpu.begin(), cpu.end());
             StudyRow row;
             row.study = "surface_step";
             row.scene = "lattice ball, R = " + num(plan.ballRadiusM) + " m";
@@ -331,6 +355,7 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
             row.errorName = "volume error";
             row.error = 100.0 * std::abs(enclosedVolume(mesh) / exact - 1.0);
             row.msPerSimS = 60.0 * ms[ms.size() / 2];
+            row.cpuMsPerSimS = 60.0 * cpu[cpu.size() / 2];
             row.steps = 5;
             row.particles = ball.size();
             add(row);
@@ -342,7 +367,7 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
 std::string studyCsv(const std::vector<StudyRow>& rows) {
     std::ostringstream o;
     o << "study,scene,parameter,value,error_measure,error_pct,wall_ms_per_sim_s,steps,particles,threads,stable,retries,max_speed_mps,"
-         "method,compression_avg_pct,surge_err_pct\n";
+         "method,compression_avg_pct,surge_err_pct,cpu_ms_per_sim_s\n";
     char b[128], v[32];
     for (const StudyRow& r : rows) {
         std::snprintf(b, sizeof b, "%.6g,%.6g,", r.error, r.msPerSimS);
@@ -353,7 +378,8 @@ std::string studyCsv(const std::vector<StudyRow>& rows) {
         if (std::isfinite(r.compressionPct)) o << num(r.compressionPct);
         o << ",";
         if (std::isfinite(r.surgeErrPct)) o << num(r.surgeErrPct);
-        o << "\n";
+        std::snprintf(b, sizeof b, ",%.6g\n", r.cpuMsPerSimS);
+        o << b;
     }
     return o.str();
 }

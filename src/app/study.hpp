@@ -21,6 +21,9 @@ struct StudyRow {
     std::string errorName;   ///< what `error` measures
     double error = 0.0;      ///< percent
     double msPerSimS = 0.0;  ///< wall ms per simulated second (surface: per second of frames at 60 fps)
+    /// the same in the process's CPU time (all threads; OpenMP's spin-waits included unless
+    /// OMP_WAIT_POLICY=passive): unlike wall time, not raised by another program on the cores
+    double cpuMsPerSimS = 0.0;
     long long steps = 0;     ///< solver steps (surface: reconstructions)
     std::size_t particles = 0;
     int threads = 1;

@@ -2,10 +2,13 @@
 
 #include "sim/atomic_file.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
+#include <numeric>
 #include <vector>
 
 namespace sph {
@@ -16,10 +19,16 @@ std::string writeParticlesPly(const std::filesystem::path& file, const Solver& s
     const std::size_t n = s.size();
     const float rho0 = solver.params().rho0;
 
-    // Rows in initial (id) order: 8 floats each.
+    // Rows in id order (the initial order; emitted particles after, by age), 8 floats each. Ids are
+    // not 0 .. n-1 once a source has emitted or drained particles: sorted, not used as row numbers
+    // (as row numbers they wrote past the rows: heap corruption in the fountain's exports).
+    std::vector<std::uint32_t> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return s.id[a] < s.id[b]; });
     std::vector<float> rows(n * 8);
-    for (std::size_t k = 0; k < n; ++k) {
-        float* r = &rows[static_cast<std::size_t>(s.id[k]) * 8];
+    for (std::size_t row = 0; row < n; ++row) {
+        const std::size_t k = order[row];
+        float* r = &rows[row * 8];
         r[0] = s.position[k].x;
         r[1] = s.position[k].y;
         r[2] = s.position[k].z;

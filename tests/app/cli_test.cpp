@@ -5,7 +5,9 @@
 #include <array>
 #include <stdexcept>
 #include <vector>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -509,10 +511,12 @@ fs::path writeFile(const fs::path& dir, const std::string& name, const std::stri
 
 }  // namespace
 
-// Emitted and drained counts add up in stats.csv, and the budget holds.
-TEST(Play, FountainCountsAddUpInStatsCsv) {
+// Emitted and drained counts add up in stats.csv, and the budget holds. The PLY exports of a scene
+// whose particle ids are no longer 0 .. n-1 (drained ones leave gaps, emitted ones count on) are whole:
+// the writer used ids as row numbers and wrote past its rows (heap corruption, abort at frame 60).
+TEST(Play, FountainCountsAddUpInStatsCsvAndItsPlyExportsAreWhole) {
     const fs::path out = tempDir("fountain");
-    const Result r = run("--headless fountain --frames 120 --out " + out.string());
+    const Result r = run("--headless fountain --frames 120 --export-every 60 --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.output;
     const Table t = readCsv(out / "stats.csv");
     ASSERT_EQ(t.rows.size(), 121u);
@@ -524,6 +528,24 @@ TEST(Play, FountainCountsAddUpInStatsCsv) {
     }
     EXPECT_GT(std::stol(t.rows.back()[e]), 400) << "the nozzle ran";
     EXPECT_GT(std::stol(t.rows.back()[d]), 0) << "the overflow took water";
+    for (const int frame : {60, 120}) {
+        char name[32];
+        std::snprintf(name, sizeof name, "particles_%05d.ply", frame);
+        const std::string ply = slurp(out / name);
+        const std::size_t body = ply.find("end_header\n") + 11;
+        const long n = std::stol(t.rows[static_cast<std::size_t>(frame)][p]);
+        ASSERT_THAT(ply, HasSubstr("element vertex " + std::to_string(n) + "\n")) << name;
+        ASSERT_EQ(ply.size(), body + static_cast<std::size_t>(n) * 8u * 4u) << name;
+        std::vector<float> v(static_cast<std::size_t>(n) * 8u);
+        std::memcpy(v.data(), ply.data() + body, v.size() * sizeof(float));
+        int empty = 0, nonFinite = 0;
+        for (std::size_t k = 0; k < v.size(); k += 8) {
+            for (std::size_t c = 0; c < 8; ++c) nonFinite += std::isfinite(v[k + c]) ? 0 : 1;
+            empty += v[k + 6] > 0.0f ? 0 : 1;  // every row was written: a density, not a zero gap
+        }
+        EXPECT_EQ(nonFinite, 0) << name;
+        EXPECT_EQ(empty, 0) << name << ": rows without a density";
+    }
     fs::remove_all(out);
 }
 

@@ -1,5 +1,8 @@
 // The accuracy study, reduced ("tiny": seconds): each sweep's trade goes the expected way. Directions
-// only, never absolute times (those depend on the machine; the README quotes the quick study's).
+// only, never absolute times (those depend on the machine; the README quotes the quick study's), and
+// in the process's CPU time: wall time also counts what another program takes of the cores (under
+// stress-ng --cpu 2 a dt sweep's wall-time cost once came out 8572 vs 9243 ms, the wrong way round).
+// ctest runs it on one thread (tests/CMakeLists.txt says why).
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -35,6 +38,7 @@ TEST(Study, EverySweepRunsAndEveryRowIsFinite) {
     for (const StudyRow& r : tinyStudy()) {
         EXPECT_TRUE(std::isfinite(r.error) && r.error >= 0.0) << r.study << " " << r.value;
         EXPECT_GT(r.msPerSimS, 0.0) << r.study << " " << r.value;
+        EXPECT_GT(r.cpuMsPerSimS, 0.0) << r.study << " " << r.value;
         EXPECT_GT(r.particles, 0u);
         EXPECT_GE(r.threads, 1);
     }
@@ -47,7 +51,7 @@ TEST(Study, StiffnessBuysDensityAccuracyWithSteps) {
     ASSERT_EQ(r.size(), 2u);
     EXPECT_LT(r[1].error, 0.2 * r[0].error) << "error falls as B rises";
     EXPECT_GT(r[1].steps, 4 * r[0].steps) << "the CFL step shrinks as c rises";
-    EXPECT_GT(r[1].msPerSimS, r[0].msPerSimS) << "cost rises as B rises";
+    EXPECT_GT(r[1].cpuMsPerSimS, r[0].cpuMsPerSimS) << "cost rises as B rises";
     EXPECT_NEAR(r[0].error, 100.0 * 1000.0 * 9.81 * 0.1 / (7.0 * 1e3), 0.5 * 14.0) << "about rho0 g H / (gamma B)";
 }
 
@@ -59,7 +63,7 @@ TEST(Study, ShorterFixedStepCostsTimeAndBuysNoDensityAccuracy) {
     const auto r = sweep("dt");
     ASSERT_EQ(r.size(), 3u);
     EXPECT_GE(r[2].steps, 3.9 * static_cast<double>(r[1].steps)) << "ceil(frame / dt) steps a frame: 334 against 84";
-    EXPECT_GT(r[2].msPerSimS, 1.5 * r[1].msPerSimS) << "cost rises as dt falls";
+    EXPECT_GT(r[2].cpuMsPerSimS, 1.5 * r[1].cpuMsPerSimS) << "cost rises as dt falls";
     EXPECT_TRUE(r[1].stable && r[2].stable);
     EXPECT_GT(r[2].error, 0.5 * r[1].error) << "no real gain below the limit";
     EXPECT_FALSE(r[0].stable) << "beyond the acoustic limit";
@@ -75,7 +79,7 @@ TEST(Study, FinerSpacingCostsMoreOnTheDamBreak) {
     const auto r = sweep("spacing");
     ASSERT_EQ(r.size(), 2u);
     EXPECT_GT(r[1].particles, 2 * r[0].particles);
-    EXPECT_GT(r[1].msPerSimS, r[0].msPerSimS);
+    EXPECT_GT(r[1].cpuMsPerSimS, r[0].cpuMsPerSimS);
     EXPECT_LT(r[1].error, 25.0) << "the front stays within 25 % of Martin & Moyce";
 }
 
@@ -84,7 +88,7 @@ TEST(Study, MullerAtEqualHIsCheaperAndLessAccurateThanTheCubicSpline) {
     const auto r = sweep("kernel");
     ASSERT_EQ(r.size(), 2u);
     EXPECT_EQ(r[0].value, "cubic_spline");
-    EXPECT_LT(r[1].msPerSimS, r[0].msPerSimS);
+    EXPECT_LT(r[1].cpuMsPerSimS, r[0].cpuMsPerSimS);
     EXPECT_GT(r[1].error, r[0].error);
 }
 
@@ -94,14 +98,14 @@ TEST(Study, WallParticlesBuyPressureAccuracyOverTheClamp) {
     ASSERT_EQ(r.size(), 2u);
     EXPECT_EQ(r[0].value, "clamp");
     EXPECT_LT(r[1].error, r[0].error);
-    EXPECT_GT(r[1].msPerSimS, r[0].msPerSimS);
+    EXPECT_GT(r[1].cpuMsPerSimS, r[0].cpuMsPerSimS);
 }
 
 TEST(Study, FinerSurfaceStepBuysVolumeAccuracyWithTime) {
     const auto r = sweep("surface_step");
     ASSERT_EQ(r.size(), 2u);
     EXPECT_LT(r[1].error, r[0].error);
-    EXPECT_GT(r[1].msPerSimS, r[0].msPerSimS);
+    EXPECT_GT(r[1].cpuMsPerSimS, r[0].cpuMsPerSimS);
 }
 
 TEST(Study, CsvHasOneLinePerRunAndTheIssuesColumns) {
@@ -129,7 +133,7 @@ TEST(Study, EachPressureSolversKnobBuysCompressionWithTime) {
             const std::string label = std::string(scene) + ", " + method;
             EXPECT_TRUE(runs[0].stable && runs[1].stable) << label;
             EXPECT_LT(runs[1].compressionPct, 0.5 * runs[0].compressionPct) << label << ": the tighter setting compresses less";
-            EXPECT_GT(runs[1].msPerSimS, runs[0].msPerSimS) << label << ": and costs more";
+            EXPECT_GT(runs[1].cpuMsPerSimS, runs[0].cpuMsPerSimS) << label << ": and costs more";
             if (std::string(scene) == "dam_break") {
                 EXPECT_LT(runs[1].surgeErrPct, 15.0) << label;
             }
@@ -138,5 +142,5 @@ TEST(Study, EachPressureSolversKnobBuysCompressionWithTime) {
     EXPECT_THAT(studySummary(tinyStudy()), HasSubstr("average compression DFSPH costs x"));
     EXPECT_THAT(studySummary(tinyStudy()), HasSubstr("average compression PBF costs x"));
     EXPECT_THAT(studyGnuplot(tinyStudy()), HasSubstr("set output 'study_pressure_solver.png'"));
-    EXPECT_THAT(studyCsv(tinyStudy()), HasSubstr(",method,compression_avg_pct,surge_err_pct\n"));
+    EXPECT_THAT(studyCsv(tinyStudy()), HasSubstr(",method,compression_avg_pct,surge_err_pct,cpu_ms_per_sim_s\n"));
 }

@@ -2,6 +2,7 @@
 // invariants for every method, thread-count independence, DFSPH's warm start and iteration cap, the
 // live switch, and the shared pieces (the CFL step, the Jacobi relaxation).
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -81,6 +82,58 @@ TEST(PressureSolvers, EveryHardCaseKeepsItsInvariantsWithEachMethod) {
             }
         }
     }
+}
+
+// PBF at the smallest support the scene files allow (1.2 spacings: six lattice neighbours) with the
+// clamp walls, for each kernel family: the splash collapses, and once it has (after the first second)
+// nothing in the tank moves faster than a fall through its height, sqrt(2 g H) = 3.7 m/s. Before the
+// projection's shift was bounded by the support's gap (pressure_pbf.cpp), particles passed through
+// neighbours the step's list did not hold: Mueller's set blew up in frame 5 (the soak found it), the
+// spline and the Gaussian became a gas of overlapping pairs at 8-14 m/s.
+TEST(PressureSolvers, PbfAtTheSmallestSupportWithClampWallsSettlesAsAFluid) {
+    for (const char* kernel : {"kernel=muller", "kernel=cubic_spline", "kernel=gaussian"}) {
+        const std::string k = kernel;
+        // h for a support of 1.204 spacings (spacing 0.025 m): Mueller's support is h, the spline's 2h, the Gaussian's 3h
+        const std::string h = k == "kernel=muller" ? "h=0.0301" : k == "kernel=cubic_spline" ? "h=0.01505" : "h=0.010033";
+        Solver s(loadScene(test::scenePath("splash"), {kernel, h, "boundary=clamp"}).setup());
+        ASSERT_EQ(s.params().method, PressureMethod::Pbf);
+        const double fall = std::sqrt(2.0 * 9.81 * (s.domain().max.z - s.domain().min.z));
+        double lateSpeed = 0.0;
+        bool finite = true, inside = true;
+        for (int f = 1; f <= 120 && !s.failed(); ++f) {
+            s.advance(1.0 / 60.0);
+            const ParticleState& st = s.state();
+            for (std::size_t i = 0; i < st.size(); ++i) {
+                const glm::vec3 x = st.position[i], v = st.velocity[i];
+                finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
+                inside = inside && s.domain().contains(x);
+                if (f > 60) lateSpeed = std::max(lateSpeed, static_cast<double>(glm::length(v)));
+            }
+        }
+        std::printf("PBF %s %s clamp: max speed after 1 s %.3g m/s (bound %.3g)\n", kernel, h.c_str(), lateSpeed, fall);
+        EXPECT_FALSE(s.failed()) << kernel << ": " << s.failure();
+        EXPECT_TRUE(finite) << kernel;
+        EXPECT_TRUE(inside) << kernel;
+        EXPECT_LT(lateSpeed, fall) << kernel;
+    }
+}
+
+// The projection turns at most a fall's speed, sqrt(2 g H) + 1 m/s, of its correction into velocity in
+// one step; the rest of the correction removes an error the step started with. From the packed start
+// of hard/compressed (1,000 rho0 by volume) one step of 1 ms: at most g dt + that cap (XSPH only
+// averages). Converted whole, 8 iterations of the shift's bound (a fall's speed each) gave ~8 times it.
+TEST(PressureSolvers, PbfProjectionAddsAtMostAFallsSpeedInOneStep) {
+    Solver s(loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/hard/compressed.toml", {"method=pbf"}).setup());
+    s.advance(1e-3);
+    ASSERT_FALSE(s.failed()) << s.failure();
+    ASSERT_EQ(s.stepCount(), 1u);
+    const double H = s.domain().max.z - s.domain().min.z;
+    const double cap = std::sqrt(2.0 * 9.81 * H) + 1.0 + 9.81 * 1e-3;
+    double vmax = 0.0;
+    for (const glm::vec3& v : s.state().velocity) vmax = std::max(vmax, static_cast<double>(glm::length(v)));
+    std::printf("PBF compressed, one 1 ms step: max speed %.4g m/s (cap %.4g)\n", vmax, cap);
+    EXPECT_GT(vmax, 0.5 * cap) << "the packed start is pushed apart";
+    EXPECT_LE(vmax, cap * (1.0 + 1e-5));
 }
 
 // The warm start (half the previous step's pressure) saves DFSPH iterations on the dam break, and

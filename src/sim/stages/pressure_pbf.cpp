@@ -15,7 +15,8 @@
 //   s_corr,ij = -k (W_ij / W(dq))^n / S0
 // is in the same units as lambda (k = 0.1 pushes a pair at |x_ij| = dq apart like a 10 % compression);
 // with the one-sided constraint the fluid does not clump, so it is off by default and offered as the
-// paper's knob. Then v = v* + (x*_final - x*) / dt, and XSPH smoothing
+// paper's knob. Then v = v* + (x*_final - x*) / dt (the added speed at most a fall's, see solve()),
+// and XSPH smoothing
 //   v_i += c sum_j (m / rho_j) (v_j - v_i) W_ij.
 // Vorticity confinement (the paper's other addition) is left out: it injects energy, and the demo's
 // scenes are viscous enough to need it nowhere.
@@ -84,6 +85,12 @@ Vec3Sum xsphSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b
 /// The longest shift of one projection iteration, spacings (see solve(); also bounded by a speed).
 constexpr float kMaxShift = 0.5f;
 
+/// The fastest a fall through the domain's height can be, plus 1 m/s: the most speed one step's
+/// projection may add to a particle (see solve()).
+float projectionSpeedCap(const Context& c) {
+    return std::sqrt(2.0f * glm::length(c.params.gravity) * (c.domain.max.z - c.domain.min.z)) + 1.0f;
+}
+
 class PbfPressure final : public PressureSolver {
 public:
     [[nodiscard]] std::string_view name() const override { return "pbf"; }
@@ -128,6 +135,7 @@ private:
         const Neighborhood& fluid = c.fluid;
         const Neighborhood* walls = c.walls;
         const bool self = fluid.holdsSelf();
+        const float fall = projectionSpeedCap(c);
         const float w0 = k.density(0.0f);
         const RestLattice& rest = rest_.of(c.params, c.support);
         const float S0 = static_cast<float>(mr * mr * rest.gradientSquareSum);
@@ -240,10 +248,15 @@ private:
             // a solid and a wall (a sinking box landing on the floor) has a density many times rho0
             // and, unbounded, was thrown a metre in one iteration. At rest and in a splash the shifts
             // are a few hundredths of a spacing, so the bound does not act there.
+            // Nor more than half the gap between a lattice neighbour (one spacing) and the support's
+            // edge: the neighbours are those of x*, so a particle that moves further can enter the
+            // support of one it does not see and pass through it. With a support of 2 spacings or
+            // more (every shipped scene) this is kMaxShift again; at the smallest support (1.2
+            // spacings, 6 lattice neighbours) it is 0.1 spacing, and without it a splash there
+            // became a gas of overlapping pairs (speeds of 10 m/s at rest) or blew up.
             // Nor faster than a fall through the domain's height (plus 1 m/s): a shift becomes a velocity
             // shift / dt, and the guard's shorter retries would otherwise make it faster.
-            const float fall = std::sqrt(2.0f * glm::length(c.params.gravity) * (c.domain.max.z - c.domain.min.z)) + 1.0f;
-            const float maxShift = std::min(kMaxShift * c.params.spacing, fall * dt);
+            const float maxShift = std::min({kMaxShift * c.params.spacing, 0.5f * (c.support - c.params.spacing), fall * dt});
             const float maxShift2 = maxShift * maxShift;
 #pragma omp parallel for schedule(static) if (n > kParallelBelow)
             for (std::size_t i = 0; i < n; ++i) {
@@ -271,11 +284,25 @@ private:
         vy_.resize(n);
         vz_.resize(n);
         vol_.resize(n);
+        // The correction becomes velocity, but no more than the fall speed of it in one step: what
+        // is left over removes an error the step started with (an overlap from a clamp or a packed
+        // start), and turning it all into speed made the guard's shorter retries faster still (a
+        // shift over a dt ever smaller). The positions keep the whole correction: Macklin et al.
+        // 2014 ("Unified particle physics", sec. 4.4) treat a pre-existing error the same way.
+        const float cap2 = fall * fall;
 #pragma omp parallel for schedule(static) if (n > kParallelBelow)
         for (std::size_t i = 0; i < n; ++i) {
-            vx_[i] = v[i].x + (px[i] - x0_[i]) * invDt;
-            vy_[i] = v[i].y + (py[i] - y0_[i]) * invDt;
-            vz_[i] = v[i].z + (pz[i] - z0_[i]) * invDt;
+            float ux = (px[i] - x0_[i]) * invDt, uy = (py[i] - y0_[i]) * invDt, uz = (pz[i] - z0_[i]) * invDt;
+            const float u2 = ux * ux + uy * uy + uz * uz;
+            if (u2 > cap2) {
+                const float f = std::sqrt(cap2 / u2);
+                ux *= f;
+                uy *= f;
+                uz *= f;
+            }
+            vx_[i] = v[i].x + ux;
+            vy_[i] = v[i].y + uy;
+            vz_[i] = v[i].z + uz;
             vol_[i] = p.iterations > 0 ? m / rhoOut[i] : m / rho0;
             x[i] = {px[i], py[i], pz[i]};
         }
