@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/cli_failure.hpp"
+
 #include "sim/scene.hpp"
 
 namespace sph::app {
@@ -23,6 +25,7 @@ std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode) {
                  "  sphdemo --check SCENE\n"
                  "SCENE is a file or the name of a shipped scene (assets/scenes/NAME.toml).",
                  "sphdemo"};
+    sayFailuresInOneLine(app, "sphdemo");
     // A later option wins over an earlier one (scripts/run passes defaults the user may override).
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     app.set_version_flag("--version", std::string("sphdemo ") + SPHDEMO_VERSION);

@@ -12,6 +12,8 @@
 #include <thread>
 
 #include <CLI/CLI.hpp>
+
+#include "app/cli_failure.hpp"
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <omp.h>
@@ -128,6 +130,7 @@ std::optional<CompareOptions> parseCompare(int argc, char** argv, bool window, i
                  "  sphdemo --compare SCENE --left ... --right ...   (the same, in the window)\n"
                  "KEY=VALUE are --set keys (README, \"Scene files\"), e.g. kernel=muller, solver.B=3000, method=dfsph.",
                  "sphdemo compare"};
+    sayFailuresInOneLine(app, "sphdemo compare");
     app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     app.add_option("scene", o.scene, "Scene file or shipped scene name (default: the demo's default scene)");
     app.add_option("--left", o.left, "A setting of the left half (repeat for more)")->type_name("KEY=VALUE")

@@ -12,6 +12,8 @@
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
+
+#include "app/cli_failure.hpp"
 #include <omp.h>
 
 #include "app/assets.hpp"
@@ -612,6 +614,7 @@ std::string studyGnuplot(const std::vector<StudyRow>& rows) {
 int runStudyCommand(int argc, char** argv) {
     CLI::App app{"sphdemo study: measured trade-offs between accuracy and time.\n"
                  "  sphdemo study accuracy [--quick|--full] [--out DIR] [--threads T] [--no-plots]", "sphdemo study"};
+    sayFailuresInOneLine(app, "sphdemo study");
     std::string what;
     bool quick = false, full = false, tiny = false, noPlots = false;
     std::string out = "out/study";

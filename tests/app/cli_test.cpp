@@ -225,12 +225,28 @@ TEST(Cli, EachKindOfBadInputExitsTwo) {
         {"--headless lecture --color rainbow", "--color"},
         {"lecture --press Q@3", "is not KEY@FRAME with KEY one of P, S, R, V, space, Tab, Esc, Left, Right, Up, Down, G, X"},
         {"lecture --press P@-1", "is not KEY@FRAME"},
+        {"--headless splash --threads 0", "--threads: Value 0 not in range 1 to 256"},
+        {"--headless splash --bogus", "The following argument was not expected: --bogus"},
+        {"--headless splash --inspect 99999", "allowed: an id from 0 to 5759"},
+        {"--headless splash --script /nonexistent.toml", "/nonexistent.toml: script file not found"},
+        {"compare splash --left kernel=foo --right kernel=muller", "--left: --set kernel=foo: solver.kernel: 'foo' is not known"},
+        {"compare splash --left kernel=muller", "--left: "},
+        {"compare splash --right kernel=muller", "is 1 particle spacings; allowed: 1.2 .. 12 spacings"},
+        {"study accuracy --bogus", "The following argument was not expected: --bogus"},
     };
+    // in an empty working folder: a refusal writes nothing, not even the default out/
+    const fs::path cwd = tempDir("badinput");
+    fs::create_directories(cwd);
     for (const auto& c : cases) {
-        const Result r = run(c.args);
+        const Result r = sph::test::runCommand("cd " + cwd.string() + " && " + SPHDEMO_BIN + " " + c.args);
         EXPECT_EQ(r.code, 2) << c.args;
         EXPECT_THAT(r.output, HasSubstr(c.message)) << c.args;
+        // one line: the message, naming the program (CLI11's own errors gave a second, "Run with --help")
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << c.args << ": " << r.output;
+        EXPECT_THAT(r.output, ::testing::StartsWith("sphdemo")) << c.args;
+        EXPECT_TRUE(fs::is_empty(cwd)) << c.args << " wrote into its working folder";
     }
+    fs::remove_all(cwd);
 }
 
 TEST(Cli, UnwritableOutputFolderExitsOneWithAMessage) {
