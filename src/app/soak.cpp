@@ -52,12 +52,23 @@ int SoakPlan::pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(
 std::vector<SoakAction> SoakPlan::at(int frame) {
     using K = SoakAction::Kind;
     // first a tour: every scene at its finest spacing of the walk, so the buffers that keep their
-    // largest size (the renderer's, the snapshots') have it before memory is first sampled at home
+    // largest size (the renderer's, the snapshots') have it before memory is first sampled at home;
+    // in its last scene every drawing and writing path once (a recording, a screenshot, a pinned
+    // particle, the mouse force): their first use allocates what they keep (the recorder's thread and
+    // encoder, the driver's compiled shader variants), which under load once fell after warm-up
     const int tour = 2 * static_cast<int>(scenes_.size());
     if (frame < tour * kActionEvery) {
         if (frame % kActionEvery != 0) return {};
         const int k = frame / kActionEvery;
-        if (k % 2 == 0) return {act(K::Scene, 0.0, 0, scenes_[static_cast<std::size_t>(k / 2)])};
+        if (k % 2 == 0) {
+            std::vector<SoakAction> v{act(K::Scene, 0.0, 0, scenes_[static_cast<std::size_t>(k / 2)])};
+            if (k == tour - 2) {
+                v.push_back(act(K::Record));
+                v.push_back(act(K::Pin, 0.0, 0));
+            }
+            return v;
+        }
+        if (k == tour - 1) return {act(K::Spacing, 0.8), act(K::Push, 0.2), act(K::Screenshot)};
         return {act(K::Spacing, 0.8)};
     }
     if (frame > 0 && frame % kHomeEvery == 0) return {act(K::Home)};
@@ -92,6 +103,11 @@ std::vector<SoakAction> SoakPlan::at(int frame) {
         default: a = act(K::Pin, 0.0, pick(100000)); break;
     }
     return {a};
+}
+
+std::size_t heapInUseBytes() {
+    const struct mallinfo2 m = mallinfo2();
+    return m.uordblks + m.hblkhd;
 }
 
 std::size_t residentBytes() {

@@ -63,4 +63,8 @@ private:
 /// the system (malloc_trim); 0 if unknown.
 [[nodiscard]] std::size_t residentBytes();
 
+/// Bytes the program holds from the allocator (glibc's mallinfo2: in use plus mmapped blocks): unlike
+/// the resident set, not changed by how the allocator's free pages lie.
+[[nodiscard]] std::size_t heapInUseBytes();
+
 }  // namespace sph::app

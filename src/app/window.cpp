@@ -326,10 +326,18 @@ public:
             d.releasePointer();
             pushUntil_ = -1;
         }
+        // A visit's figure is the least of kSamples samples kSampleEvery frames apart: what is in
+        // flight (a snapshot, the solver's scratch of a step) comes and goes, a leak raises the floor.
         if (sampleAt_ >= 0 && drawn >= sampleAt_) {
-            homeRss_.push_back(residentBytes());
-            std::printf("soak: frame %d home visit %zu: resident %.1f MB\n", drawn, homeRss_.size(), homeRss_.back() / 1048576.0);
-            sampleAt_ = -1;
+            const std::size_t r = residentBytes(), heap = heapInUseBytes();
+            visitRss_ = samples_ == 0 ? r : std::min(visitRss_, r);
+            visitHeap_ = samples_ == 0 ? heap : std::min(visitHeap_, heap);
+            sampleAt_ = ++samples_ < kSamples ? drawn + kSampleEvery : -1;
+            if (sampleAt_ < 0) {
+                homeRss_.push_back(visitRss_);
+                std::printf("soak: frame %d home visit %zu: resident %.1f MB, heap in use %.1f MB (least of %d samples)\n", drawn,
+                            homeRss_.size(), homeRss_.back() / 1048576.0, visitHeap_ / 1048576.0, kSamples);
+            }
         }
         for (const SoakAction& a : plan_.at(drawn)) {
             ++actions_;
@@ -442,7 +450,8 @@ private:
                 d.pin(std::nullopt);
                 baseSpacing_ = home_.params.spacing;
                 d.applyScene(home_);
-                sampleAt_ = drawn + 3 * SoakPlan::kActionEvery;
+                sampleAt_ = drawn + 2 * SoakPlan::kActionEvery;
+                samples_ = 0;
                 break;
         }
     }
@@ -452,6 +461,9 @@ private:
     int frames_;
     float baseSpacing_ = 0.0f;
     int pushUntil_ = -1, sampleAt_ = -1;
+    static constexpr int kSamples = 4, kSampleEvery = 8;  // at home + 30 .. 54 frames: no action before + 60
+    int samples_ = 0;
+    std::size_t visitRss_ = 0, visitHeap_ = 0;
     std::vector<std::size_t> homeRss_;
     int actions_ = 0, checked_ = 0, nonFinite_ = 0, outside_ = 0, stops_ = 0;
     std::uint64_t lastGeneration_ = ~std::uint64_t{0};

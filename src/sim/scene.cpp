@@ -199,11 +199,22 @@ private:
     std::string label_;
 };
 
+/// VALUE as a TOML basic string: quotes and backslashes escaped, and control characters as \uXXXX
+/// (TOML allows none in a string; a carriage return from a CRLF file made the quoted form invalid too).
 std::string quoteTomlString(const std::string& s) {
     std::string q = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') q += '\\';
-        q += c;
+    for (const char ch : s) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c == '"' || c == '\\') {
+            q += '\\';
+            q += ch;
+        } else if (c < 0x20 || c == 0x7f) {
+            char b[8];
+            std::snprintf(b, sizeof b, "\\u%04x", c);
+            q += b;
+        } else {
+            q += ch;
+        }
     }
     return q + "\"";
 }
@@ -224,7 +235,11 @@ void applyOverride(toml::table& root, const std::string& arg) {
     try {
         snippet = toml::parse("v = " + value, label);
     } catch (const toml::parse_error&) {
-        snippet = toml::parse("v = " + quoteTomlString(value), label);
+        try {
+            snippet = toml::parse("v = " + quoteTomlString(value), label);
+        } catch (const toml::parse_error& e) {  // not even text: bytes that are not UTF-8
+            throw SceneError(label + ": the value is neither TOML nor text (" + std::string(e.description()) + ")");
+        }
     }
 
     std::vector<std::string> parts;

@@ -181,6 +181,15 @@ TEST(Scenes, OverrideValuesAreRangeCheckedLikeFileValues) {
     EXPECT_THAT(errorOf(kMinimal, {"solver.max_retries=31"}), HasSubstr("solver.max_retries: 31 is out of range; allowed: 0 .. 30"));
 }
 
+// A value that is neither TOML nor plain text is refused, never thrown past the parser: a carriage
+// return (a CRLF script or scene line) made the quoted fallback invalid TOML too, and its exception
+// ended the program (the fuzzer's finding); bytes that are not UTF-8 are the other case.
+TEST(Scenes, OverrideValuesWithControlCharactersOrBadBytesAreRefusedAsText) {
+    EXPECT_THAT(errorOf(kMinimal, {"dt=&\"]\r"}), HasSubstr("solver.dt: must be a number (got string)"));
+    EXPECT_THAT(errorOf(kMinimal, {"kernel=muller\r"}), HasSubstr("solver.kernel: 'muller\\x0d' is not known"));
+    EXPECT_THAT(errorOf(kMinimal, {"kernel=\xff\xfe"}), HasSubstr(": the value is neither TOML nor text (Encountered invalid utf-8 sequence)"));
+}
+
 TEST(Scenes, SmoothingLengthMustSpanSeveralSpacings) {
     EXPECT_THAT(errorOf(kMinimal, {"h=0.01"}), HasSubstr("particle spacings; allowed: 1.2 .. 12 spacings"));
 }
