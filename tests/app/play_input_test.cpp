@@ -19,6 +19,10 @@ using namespace sph::app;
 
 namespace {
 
+// How long a test waits for the solver thread before it calls it a hang: a guard, not a measurement
+// (the assertions are on what arrives). 20 s was too short under ThreadSanitizer on a loaded machine.
+constexpr int kPatienceS = 300;
+
 Scene obstacleDam() { return loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/obstacle_dam.toml"); }
 
 float distanceToRay(const Ray& r, glm::vec3 p) {
@@ -93,7 +97,7 @@ TEST(PlayInput, SimRunnerAppliesPlayCommandsAndPublishesThem) {
     runner.play([](Solver& s) { s.dragObstacle(0, {0.6f, 0.2f, 0.1f}); });
     runner.requestStep();
     Snapshot s;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kPatienceS);
     bool seen = false;
     while (!seen && std::chrono::steady_clock::now() < deadline) {
         if (runner.take(s) && s.frame == 1) seen = true;

@@ -14,6 +14,10 @@ using namespace sph::app;
 
 namespace {
 
+// How long a test waits for the solver thread before it calls it a hang: a guard, not a measurement
+// (the assertions are on what arrives). 20 s was too short under ThreadSanitizer on a loaded machine.
+constexpr int kPatienceS = 300;
+
 Scene freeFall() { return loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/free_fall.toml"); }
 // The shipped tank at twice the spacing (1/8 of the particles): the same physics, quick to step.
 Scene hydrostatic() {
@@ -23,7 +27,7 @@ Scene hydrostatic() {
 /// Waits (up to 20 s) for a frame satisfying `pred`.
 template <class P>
 bool waitFor(SimRunner& r, Snapshot& s, P pred) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kPatienceS);
     while (std::chrono::steady_clock::now() < deadline) {
         if (r.take(s) && pred(s)) return true;
         std::this_thread::sleep_for(std::chrono::milliseconds(1));

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/boundary_particles.hpp"
 #include "sim/scene.hpp"
 #include "sim/solver.hpp"
 
@@ -28,8 +29,12 @@ void runSceneInput(std::string_view input) {
             SolverSetup su = s.setup();
             // and the walls within a budget too: a 40 m tank at 2 cm has 300,000 wall samples, a
             // legitimate 3 s set-up that the sanitizers make longer than the fuzzer's 10 s hang limit
+            // (counted with their layers: a 5.4 m tank's 6 sheets, 134,000 samples, took 36 s on a
+            // loaded machine when one sheet was counted)
             const glm::vec3 e = (s.domain.max - s.domain.min) / s.params.spacing;
-            const double wallSamples = 2.0 * (static_cast<double>(e.x) * e.y + static_cast<double>(e.y) * e.z + static_cast<double>(e.z) * e.x);
+            const int layers = s.params.boundaryLayers > 0 ? s.params.boundaryLayers : defaultWallLayers(s.params.kernel, s.params.h, s.params.spacing);
+            const double wallSamples = 2.0 * layers *
+                                       (static_cast<double>(e.x) * e.y + static_cast<double>(e.y) * e.z + static_cast<double>(e.z) * e.x);
             if (su.positions.size() <= 2000 && su.solids.empty() && wallSamples <= 50000.0) {
                 Solver solver(std::move(su));
                 solver.advance(1.0 / 600.0);
