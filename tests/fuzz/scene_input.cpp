@@ -1,11 +1,13 @@
 #include "scene_input.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "sim/boundary_particles.hpp"
+#include "sim/kernels.hpp"
 #include "sim/scene.hpp"
 #include "sim/solver.hpp"
 
@@ -23,19 +25,24 @@ void runSceneInput(std::string_view input) {
     try {
         const Scene s = parseScene(input, "fuzz.toml", sets);
         (void)s.describe();
-        // what the run does next, within a budget that keeps each input fast
-        if (s.particleCount() <= 20000) {
+        // what the run does next, within a budget that keeps each input fast: the fluid's particles,
+        // and the wall samples (the set-up weighs each against its neighbours): a 40 m tank at 2 cm
+        // has 300,000, a legitimate 3 s set-up that the sanitizers make longer than the fuzzer's 10 s
+        // hang limit. Counted with their layers: an empty 4 m tank's 7 sheets, 116,000 samples, took
+        // 50 s under ASan on a loaded machine when one sheet was counted and the set-up was not guarded.
+        const glm::vec3 e = (s.domain.max - s.domain.min) / s.params.spacing;
+        const int layers = s.params.boundaryLayers > 0 ? s.params.boundaryLayers : defaultWallLayers(s.params.kernel, s.params.h, s.params.spacing);
+        const double wallSamples = s.params.boundary == BoundaryMethod::Particles
+                                       ? 2.0 * layers * (static_cast<double>(e.x) * e.y + static_cast<double>(e.y) * e.z + static_cast<double>(e.z) * e.x)
+                                       : 0.0;
+        // and the pairs: a support of 10 spacings (allowed) gives each particle and sample ~4,200
+        // neighbours, 10^8 kernel terms for 2,000 particles and their walls (56 s under ASan)
+        const double neighbours = 4.18879 * std::pow(kernelSupport(s.params.kernel, s.params.h) / s.params.spacing, 3.0);
+        const double pairs = (static_cast<double>(s.particleCount()) + wallSamples) * neighbours;
+        if (s.particleCount() <= 20000 && wallSamples <= 50000.0 && pairs <= 2e7) {
             (void)s.setupWarning();
             SolverSetup su = s.setup();
-            // and the walls within a budget too: a 40 m tank at 2 cm has 300,000 wall samples, a
-            // legitimate 3 s set-up that the sanitizers make longer than the fuzzer's 10 s hang limit
-            // (counted with their layers: a 5.4 m tank's 6 sheets, 134,000 samples, took 36 s on a
-            // loaded machine when one sheet was counted)
-            const glm::vec3 e = (s.domain.max - s.domain.min) / s.params.spacing;
-            const int layers = s.params.boundaryLayers > 0 ? s.params.boundaryLayers : defaultWallLayers(s.params.kernel, s.params.h, s.params.spacing);
-            const double wallSamples = 2.0 * layers *
-                                       (static_cast<double>(e.x) * e.y + static_cast<double>(e.y) * e.z + static_cast<double>(e.z) * e.x);
-            if (su.positions.size() <= 2000 && su.solids.empty() && wallSamples <= 50000.0) {
+            if (su.positions.size() <= 2000 && su.solids.empty()) {
                 Solver solver(std::move(su));
                 solver.advance(1.0 / 600.0);
             }
