@@ -19,6 +19,23 @@ using namespace sph;
 
 namespace {
 
+/// What a run's frames showed: every value finite, every particle inside, the fastest particle and the
+/// densest one (each over the frames it was asked to count).
+struct FrameWatch {
+    bool finite = true, inside = true;
+    double maxSpeed = 0.0, maxDensity = 0.0;
+    void look(const Solver& s, bool speed, bool density) {
+        const ParticleState& st = s.state();
+        for (std::size_t i = 0; i < st.size(); ++i) {
+            const glm::vec3 x = st.position[i], v = st.velocity[i];
+            finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
+            inside = inside && s.domain().contains(x);
+            if (speed) maxSpeed = std::max(maxSpeed, static_cast<double>(glm::length(v)));
+            if (density) maxDensity = std::max(maxDensity, static_cast<double>(st.density[i]));
+        }
+    }
+};
+
 Solver runScene(const std::string& path, const std::vector<std::string>& overrides, int frames, int threads) {
     omp_set_num_threads(threads);
     Solver solver(loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/" + path + ".toml", overrides).setup());
@@ -58,21 +75,15 @@ TEST(PressureSolvers, EveryHardCaseKeepsItsInvariantsWithEachMethod) {
             // the viscous case's step is the viscous limit (0.1 ms): a few frames say enough
             const int frames = std::string(name) == "viscous" ? 6 : 45;
             Solver s(loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/hard/" + name + ".toml", {std::string("method=") + method}).setup());
-            bool finite = true, inside = true;
-            double maxSpeed = 0.0, maxDensity = 0.0;
+            FrameWatch w;
             for (int f = 1; f <= frames && !s.failed(); ++f) {
                 s.advance(1.0 / 60.0);
-                const ParticleState& st = s.state();
-                for (std::size_t i = 0; i < st.size(); ++i) {
-                    const glm::vec3 x = st.position[i], v = st.velocity[i];
-                    finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
-                    inside = inside && s.domain().contains(x);
-                    maxSpeed = std::max(maxSpeed, static_cast<double>(glm::length(v)));
-                    // the compressed case starts at 1,000 rho0: DFSPH takes one frame to come apart, PBF
-                    // (whose steps are longer and relaxed where crowded) three
-                    if (f > 3) maxDensity = std::max(maxDensity, static_cast<double>(st.density[i]));
-                }
+                // the compressed case starts at 1,000 rho0: DFSPH takes one frame to come apart, PBF
+                // (whose steps are longer and relaxed where crowded) three
+                w.look(s, true, f > 3);
             }
+            const bool finite = w.finite, inside = w.inside;
+            const double maxSpeed = w.maxSpeed, maxDensity = w.maxDensity;
             EXPECT_FALSE(s.failed()) << label << ": " << s.failure();
             EXPECT_TRUE(finite) << label;
             EXPECT_TRUE(inside) << label;
@@ -98,18 +109,13 @@ TEST(PressureSolvers, PbfAtTheSmallestSupportWithClampWallsSettlesAsAFluid) {
         Solver s(loadScene(test::scenePath("splash"), {kernel, h, "boundary=clamp"}).setup());
         ASSERT_EQ(s.params().method, PressureMethod::Pbf);
         const double fall = std::sqrt(2.0 * 9.81 * (s.domain().max.z - s.domain().min.z));
-        double lateSpeed = 0.0;
-        bool finite = true, inside = true;
+        FrameWatch w;
         for (int f = 1; f <= 120 && !s.failed(); ++f) {
             s.advance(1.0 / 60.0);
-            const ParticleState& st = s.state();
-            for (std::size_t i = 0; i < st.size(); ++i) {
-                const glm::vec3 x = st.position[i], v = st.velocity[i];
-                finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
-                inside = inside && s.domain().contains(x);
-                if (f > 60) lateSpeed = std::max(lateSpeed, static_cast<double>(glm::length(v)));
-            }
+            w.look(s, f > 60, false);
         }
+        const bool finite = w.finite, inside = w.inside;
+        const double lateSpeed = w.maxSpeed;
         std::printf("PBF %s %s clamp: max speed after 1 s %.3g m/s (bound %.3g)\n", kernel, h.c_str(), lateSpeed, fall);
         EXPECT_FALSE(s.failed()) << kernel << ": " << s.failure();
         EXPECT_TRUE(finite) << kernel;

@@ -85,6 +85,17 @@ Vec3Sum xsphSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b
 /// The longest shift of one projection iteration, spacings (see solve(); also bounded by a speed).
 constexpr float kMaxShift = 0.5f;
 
+/// Shortens (x, y, z) to length sqrt(max2) if it is longer; the direction stays.
+inline void limitLength(float& x, float& y, float& z, float max2) {
+    const float l2 = x * x + y * y + z * z;
+    if (l2 > max2) {
+        const float f = std::sqrt(max2 / l2);
+        x *= f;
+        y *= f;
+        z *= f;
+    }
+}
+
 /// The fastest a fall through the domain's height can be, plus 1 m/s: the most speed one step's
 /// projection may add to a particle (see solve()).
 float projectionSpeedCap(const Context& c) {
@@ -263,13 +274,7 @@ private:
                 const glm::vec3 mi(particleMargin(margin, ids[i]));
                 const glm::vec3 lo = c.domain.min + mi, hi = c.domain.max - mi;
                 float ddx = dx_[i], ddy = dy_[i], ddz = dz_[i];
-                const float d2 = ddx * ddx + ddy * ddy + ddz * ddz;
-                if (d2 > maxShift2) {
-                    const float f = std::sqrt(maxShift2 / d2);
-                    ddx *= f;
-                    ddy *= f;
-                    ddz *= f;
-                }
+                limitLength(ddx, ddy, ddz, maxShift2);
                 px[i] = std::clamp(px[i] + ddx, lo.x, hi.x);
                 py[i] = std::clamp(py[i] + ddy, lo.y, hi.y);
                 pz[i] = std::clamp(pz[i] + ddz, lo.z, hi.z);
@@ -293,13 +298,7 @@ private:
 #pragma omp parallel for schedule(static) if (n > kParallelBelow)
         for (std::size_t i = 0; i < n; ++i) {
             float ux = (px[i] - x0_[i]) * invDt, uy = (py[i] - y0_[i]) * invDt, uz = (pz[i] - z0_[i]) * invDt;
-            const float u2 = ux * ux + uy * uy + uz * uz;
-            if (u2 > cap2) {
-                const float f = std::sqrt(cap2 / u2);
-                ux *= f;
-                uy *= f;
-                uz *= f;
-            }
+            limitLength(ux, uy, uz, cap2);
             vx_[i] = v[i].x + ux;
             vy_[i] = v[i].y + uy;
             vz_[i] = v[i].z + uz;
