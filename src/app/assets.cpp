@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace sph::app {
 

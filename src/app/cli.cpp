@@ -11,7 +11,7 @@
 
 #include "app/cli_failure.hpp"
 
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace sph::app {
 

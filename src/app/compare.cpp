@@ -25,7 +25,7 @@
 #include "app/scene_drawing.hpp"
 #include "app/window.hpp"
 #include "render/renderer.hpp"
-#include "sim/atomic_file.hpp"
+#include "sim/io/atomic_file.hpp"
 
 namespace sph::app {
 

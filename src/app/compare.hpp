@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "app/frame_snapshot.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace sph::app {
 

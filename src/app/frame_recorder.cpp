@@ -1,6 +1,6 @@
 #include "app/frame_recorder.hpp"
 
-#include "sim/atomic_file.hpp"
+#include "sim/io/atomic_file.hpp"
 
 #include <cerrno>
 #include <cstdio>

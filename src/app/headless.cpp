@@ -25,9 +25,9 @@
 #include "app/scene_drawing.hpp"
 #include "app/script.hpp"
 #include "render/renderer.hpp"
-#include "sim/atomic_file.hpp"
+#include "sim/io/atomic_file.hpp"
 #include "sim/frame_stats.hpp"
-#include "sim/particle_ply.hpp"
+#include "sim/io/particle_ply.hpp"
 
 namespace sph::app {
 

@@ -2,7 +2,7 @@
 // Headless runs: simulate a scene frame by frame and write stats.csv (and PLY exports) to a folder.
 
 #include "app/cli.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace sph::app {
 

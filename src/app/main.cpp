@@ -12,7 +12,7 @@
 #include "app/headless.hpp"
 #include "app/study.hpp"
 #include "app/window.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 int main(int argc, char** argv) {
     using namespace sph;

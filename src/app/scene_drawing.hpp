@@ -6,7 +6,7 @@
 #include "app/panel.hpp"
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace sph::app {
 

@@ -36,7 +36,7 @@
 
 #include "app/panel.hpp"
 #include "app/scene_drawing.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
 
 namespace sph::app {

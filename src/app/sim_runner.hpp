@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "app/frame_snapshot.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
 
 namespace sph::app {

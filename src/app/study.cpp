@@ -18,10 +18,10 @@
 
 #include "app/assets.hpp"
 #include "app/frame_recorder.hpp"
-#include "sim/atomic_file.hpp"
-#include "sim/dam_break_reference.hpp"
+#include "sim/io/atomic_file.hpp"
+#include "sim/validation/dam_break_reference.hpp"
 #include "sim/frame_stats.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
 #include "surface/color_field.hpp"
 #include "surface/mesh.hpp"

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "app/cli.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace sph::app {
 

@@ -1,33 +1,43 @@
-# The simulation room: pure C++, no OpenGL, no windowing.
+# The simulation room: pure C++, no OpenGL, no windowing. Its folders (docs/architecture.md):
+#   (top)       the solver, its step controller, parameters, kernels, the particle state and measurements
+#   effects/    the effect registry and one file per force effect
+#   pressure/   the pressure-solver seam and its three solvers
+#   stages/     the stages every step runs (density, integration, the solids' coupling) and their context
+#   boundary/   the domain's walls: wall samples, their forces, the clamp
+#   neighbors/  the cell grid and the neighbour lists
+#   scene/      scene files: reading, overrides, elements, building, set-up, describe
+#   play/       obstacles and bodies, sources, the player's input
+#   io/         files: atomic writes, PLY export
+#   validation/ published reference data the study and the tests compare against
 add_library(sphsim STATIC
   kernels.cpp
-  neighbors/spatial_hash.cpp
-  neighbors/neighbor_lists.cpp
-  neighbors/neighborhood.cpp
-  effects.cpp
-  boundary_particles.cpp
   solver.cpp
   solver_params.cpp
   step_control.cpp
-  stages/density.cpp
-  stages/pressure_solver.cpp
-  stages/pressure_wcsph.cpp
-  stages/pressure_dfsph.cpp
-  stages/pressure_pbf.cpp
-  stages/viscosity.cpp
-  stages/gravity.cpp
-  stages/walls.cpp
-  stages/integrate.cpp
-  stages/external.cpp
-  stages/solid_coupling.cpp
-  solids.cpp
-  sources.cpp
-  interaction.cpp
-  scene.cpp
   frame_stats.cpp
-  particle_ply.cpp
-  atomic_file.cpp
-  dam_break_reference.cpp
+  effects.cpp
+  effects/gravity.cpp
+  effects/viscosity.cpp
+  effects/external.cpp
+  pressure/pressure_solver.cpp
+  pressure/wcsph.cpp
+  pressure/dfsph.cpp
+  pressure/pbf.cpp
+  stages/density.cpp
+  stages/integrate.cpp
+  stages/solid_coupling.cpp
+  boundary/wall_samples.cpp
+  boundary/wall_forces.cpp
+  neighbors/spatial_hash.cpp
+  neighbors/neighbor_lists.cpp
+  neighbors/neighborhood.cpp
+  scene/scene.cpp
+  play/solids.cpp
+  play/sources.cpp
+  play/interaction.cpp
+  io/particle_ply.cpp
+  io/atomic_file.cpp
+  validation/dam_break_reference.cpp
 )
 target_include_directories(sphsim PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sphsim PUBLIC glm::glm OpenMP::OpenMP_CXX PRIVATE tomlplusplus::tomlplusplus)

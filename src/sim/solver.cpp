@@ -12,7 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "sim/stages/context.hpp"
-#include "sim/stages/pressure_solver.hpp"
+#include "sim/pressure/pressure_solver.hpp"
 
 namespace sph {
 

@@ -27,13 +27,13 @@
 
 #include <glm/vec3.hpp>
 
-#include "sim/boundary_particles.hpp"
+#include "sim/boundary/wall_samples.hpp"
 #include "sim/effects.hpp"
 #include "sim/inspection.hpp"
-#include "sim/interaction.hpp"
-#include "sim/solids.hpp"
+#include "sim/play/interaction.hpp"
+#include "sim/play/solids.hpp"
 #include "sim/solver_params.hpp"
-#include "sim/sources.hpp"
+#include "sim/play/sources.hpp"
 #include "sim/neighbors/neighborhood.hpp"
 #include "sim/neighbors/spatial_hash.hpp"
 

@@ -18,7 +18,7 @@
 
 #include "sim/solver.hpp"
 #include "sim/stages/context.hpp"
-#include "sim/stages/pressure_solver.hpp"
+#include "sim/pressure/pressure_solver.hpp"
 
 namespace sph {
 

@@ -1,6 +1,6 @@
 #include "surface/mesh.hpp"
 
-#include "sim/atomic_file.hpp"
+#include "sim/io/atomic_file.hpp"
 
 #include <cerrno>
 #include <cstdio>

@@ -11,7 +11,7 @@
 #include <chrono>
 #include <vector>
 
-#include "sim/boundary_particles.hpp"
+#include "sim/boundary/wall_samples.hpp"
 #include "sim/effects.hpp"
 #include "sim/kernels.hpp"
 #include "sim/neighbors/neighborhood.hpp"

@@ -23,8 +23,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/stages/pair_gradients.hpp"
-#include "sim/stages/pressure_solver.hpp"
+#include "sim/pressure/pair_gradients.hpp"
+#include "sim/pressure/pressure_solver.hpp"
 
 namespace sph::stages {
 

@@ -1,6 +1,6 @@
-#include "sim/particle_ply.hpp"
+#include "sim/io/particle_ply.hpp"
 
-#include "sim/atomic_file.hpp"
+#include "sim/io/atomic_file.hpp"
 
 #include <algorithm>
 #include <bit>

@@ -1,4 +1,4 @@
-#include "sim/boundary_particles.hpp"
+#include "sim/boundary/wall_samples.hpp"
 
 #include <algorithm>
 #include <cmath>

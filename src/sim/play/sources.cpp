@@ -1,4 +1,4 @@
-#include "sim/sources.hpp"
+#include "sim/play/sources.hpp"
 
 #include <algorithm>
 #include <cmath>

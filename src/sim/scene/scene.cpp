@@ -1,8 +1,8 @@
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 #include "sim/neighbors/neighborhood.hpp"
 
-#include "sim/boundary_particles.hpp"
+#include "sim/boundary/wall_samples.hpp"
 
 #include <algorithm>
 #include <cmath>

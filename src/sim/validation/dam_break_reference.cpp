@@ -1,4 +1,4 @@
-#include "sim/dam_break_reference.hpp"
+#include "sim/validation/dam_break_reference.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // Reynolds number incompressible flows using SPH"). m_i a_i = mu V_i V_j (v_j - v_i) L is
 // antisymmetric in i, j, so momentum is conserved. The walls are free-slip: no viscous stress from
 // wall particles.
-#include "sim/stages/viscosity.hpp"
+#include "sim/effects/viscosity_terms.hpp"
 
 #include <cmath>
 

@@ -1,12 +1,12 @@
 // What the pressure solvers share: the incompressible solvers' CFL step, the lattice constant their
 // denominators are measured against, and an order-independent sum for their convergence tests.
-#include "sim/stages/pressure_solver.hpp"
+#include "sim/pressure/pressure_solver.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "sim/stages/pair_gradients.hpp"
+#include "sim/pressure/pair_gradients.hpp"
 
 namespace sph::stages {
 

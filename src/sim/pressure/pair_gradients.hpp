@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "sim/stages/context.hpp"
-#include "sim/stages/viscosity.hpp"
+#include "sim/effects/viscosity_terms.hpp"
 
 namespace sph::stages {
 

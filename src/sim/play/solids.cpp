@@ -1,4 +1,4 @@
-#include "sim/solids.hpp"
+#include "sim/play/solids.hpp"
 
 #include <algorithm>
 #include <cmath>

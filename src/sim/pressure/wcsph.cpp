@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/stages/pressure_solver.hpp"
-#include "sim/stages/viscosity.hpp"
+#include "sim/pressure/pressure_solver.hpp"
+#include "sim/effects/viscosity_terms.hpp"
 
 namespace sph::stages {
 

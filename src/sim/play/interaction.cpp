@@ -1,4 +1,4 @@
-#include "sim/interaction.hpp"
+#include "sim/play/interaction.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "sim/atomic_file.hpp"
+#include "sim/io/atomic_file.hpp"
 
 #include <cerrno>
 #include <cstring>
