@@ -11,7 +11,7 @@
 #include "app/frame_snapshot.hpp"
 #include "app/inspector.hpp"
 #include "app/scene_drawing.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 using namespace sph;
 using namespace sph::app;

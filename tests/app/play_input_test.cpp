@@ -12,7 +12,7 @@
 #include "app/scene_drawing.hpp"
 #include "app/script.hpp"
 #include "app/sim_runner.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 using namespace sph;
 using namespace sph::app;

@@ -7,7 +7,7 @@
 
 #include "app/panel.hpp"
 #include "app/sim_runner.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 using namespace sph;
 using namespace sph::app;

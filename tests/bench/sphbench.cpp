@@ -28,7 +28,7 @@
 #include <nanoflann.hpp>
 
 #include "sim/frame_stats.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 #include "surface/color_field.hpp"
 #include "sim/neighbors/neighbor_lists.hpp"
 #include "sim/neighbors/spatial_hash.hpp"

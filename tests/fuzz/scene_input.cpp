@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/boundary_particles.hpp"
+#include "sim/boundary/wall_samples.hpp"
 #include "sim/kernels.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
 
 namespace sph::fuzz {

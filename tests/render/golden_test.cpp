@@ -23,7 +23,7 @@
 #include "../support/command.hpp"
 #include "app/scene_drawing.hpp"
 #include "image_support.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace fs = std::filesystem;
 using sph::test::Image;

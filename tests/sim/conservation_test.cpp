@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/frame_stats.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 using namespace sph;
 

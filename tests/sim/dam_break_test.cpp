@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/dam_break_reference.hpp"
+#include "sim/validation/dam_break_reference.hpp"
 #include "test_support.hpp"
 
 using namespace sph;

@@ -14,7 +14,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "sim/frame_stats.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
 #include "test_support.hpp"
 

@@ -12,7 +12,7 @@
 #include <omp.h>
 
 #include "sim/frame_stats.hpp"
-#include "sim/stages/pressure_solver.hpp"
+#include "sim/pressure/pressure_solver.hpp"
 #include "test_support.hpp"
 
 using namespace sph;

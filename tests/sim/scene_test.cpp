@@ -5,7 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 #include "test_support.hpp"
 
 using namespace sph;

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace sph::test {
 

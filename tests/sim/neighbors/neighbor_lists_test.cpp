@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/neighbors/neighbor_lists.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 using namespace sph;
 
