@@ -1,20 +1,27 @@
 # The app room: command line, frame loop, window and EGL contexts, panel, recording. Wiring only.
+# Its folders (docs/architecture.md):
+#   cli/      the command line: one CLI11 parser, the run and its subcommands compare and study
+#   runtime/  what every front end runs on: the solver thread, snapshots, drawing a snapshot, scripts, EGL
+#   ui/       the Dear ImGui panel (one function per section), its rules, the teaching views
+#   window/   the GLFW window: its frame loop, input, the soak test's driver
+#   batch/    runs without a window: headless, compare, the accuracy study
+#   record/   files a run writes: PNG and video frames, stats.csv, inspect.csv
 add_library(sphapp STATIC
-  assets.cpp
-  cli.cpp
-  compare.cpp
-  egl_context.cpp
-  frame_recorder.cpp
-  frame_snapshot.cpp
-  headless.cpp
-  inspector.cpp
-  panel.cpp
-  script.cpp
-  scene_drawing.cpp
-  sim_runner.cpp
-  soak.cpp
-  study.cpp
-  window.cpp
+  cli/command_line.cpp
+  runtime/assets.cpp
+  runtime/egl_context.cpp
+  runtime/frame_snapshot.cpp
+  runtime/scene_drawing.cpp
+  runtime/script.cpp
+  runtime/sim_runner.cpp
+  ui/panel.cpp
+  ui/inspector.cpp
+  window/window.cpp
+  window/soak.cpp
+  batch/headless.cpp
+  batch/compare.cpp
+  batch/study.cpp
+  record/frame_recorder.cpp
 )
 target_include_directories(sphapp PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sphapp PUBLIC sphsim sphsurface sphrender CLI11::CLI11 glfw PkgConfig::EGL PkgConfig::IMGUI PkgConfig::STB

@@ -6,12 +6,12 @@
 
 #include <omp.h>
 
-#include "app/assets.hpp"
-#include "app/cli.hpp"
-#include "app/compare.hpp"
-#include "app/headless.hpp"
-#include "app/study.hpp"
-#include "app/window.hpp"
+#include "app/runtime/assets.hpp"
+#include "app/cli/options.hpp"
+#include "app/batch/compare.hpp"
+#include "app/batch/headless.hpp"
+#include "app/batch/study.hpp"
+#include "app/window/window.hpp"
 #include "sim/scene/scene.hpp"
 
 int main(int argc, char** argv) {

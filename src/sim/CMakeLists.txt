@@ -15,7 +15,8 @@ add_library(sphsim STATIC
   solver_params.cpp
   step_control.cpp
   frame_stats.cpp
-  effects.cpp
+  step_limits.cpp
+  effects/registry.cpp
   effects/gravity.cpp
   effects/viscosity.cpp
   effects/external.cpp
@@ -31,7 +32,13 @@ add_library(sphsim STATIC
   neighbors/spatial_hash.cpp
   neighbors/neighbor_lists.cpp
   neighbors/neighborhood.cpp
-  scene/scene.cpp
+  scene/reader.cpp
+  scene/overrides.cpp
+  scene/build.cpp
+  scene/effect_params.cpp
+  scene/elements.cpp
+  scene/setup.cpp
+  scene/describe.cpp
   play/solids.cpp
   play/sources.cpp
   play/interaction.cpp

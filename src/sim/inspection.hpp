@@ -9,16 +9,28 @@
 
 #include <glm/vec3.hpp>
 
+#include "sim/effects/effect.hpp"
+
 namespace sph {
 
 /// Accelerations, m/s^2, of one particle in one step.
 struct ForceTerms {
     glm::vec3 pressure{0.0f};   ///< from the fluid neighbours (with DFSPH and PBF: the solves' change of v / dt, walls included)
     glm::vec3 walls{0.0f};      ///< from the wall and solid samples and the wall repulsion (WCSPH; 0 with the clamp)
-    glm::vec3 viscosity{0.0f};
-    glm::vec3 gravity{0.0f};
-    glm::vec3 external{0.0f};   ///< the mouse force and the moving tank's inertial force
-    [[nodiscard]] glm::vec3 sum() const { return pressure + walls + viscosity + gravity + external; }
+    /// Each force effect's term, by registry index (effects/effect.hpp; 0 for an effect that did not run;
+    /// the pressure effect's slot stays 0: its terms are the two above).
+    std::vector<glm::vec3> effects;
+    [[nodiscard]] glm::vec3 effect(Effect e) const {
+        const auto k = static_cast<std::size_t>(e);
+        return k < effects.size() ? effects[k] : glm::vec3(0.0f);
+    }
+    /// pressure + walls + each effect's term, in registry order.
+    [[nodiscard]] glm::vec3 sum() const {
+        glm::vec3 s = pressure + walls;
+        for (std::size_t k = 0; k < effects.size(); ++k)
+            if (static_cast<Effect>(k) != Effect::Pressure) s += effects[k];
+        return s;
+    }
 };
 
 struct Inspection {

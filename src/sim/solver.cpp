@@ -11,8 +11,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "sim/stages/context.hpp"
 #include "sim/pressure/pressure_solver.hpp"
+#include "sim/stages/context.hpp"
 
 namespace sph {
 
@@ -43,6 +43,9 @@ double latticeKernelSum(KernelKind kernel, float h, float spacing) {
 
 Solver::Solver(SolverSetup setup)
     : params_(setup.params), domain_(setup.domain), work_(std::make_unique<stages::Work>()) {
+    stageMs_.assign(stageCount(), 0.0);
+    runs_.assign(stageCount(), false);
+    forces_.resize(effectCount());
     const std::size_t n = setup.positions.size();
     state_.position = std::move(setup.positions);
     state_.velocity = std::move(setup.velocities);
@@ -70,7 +73,7 @@ void Solver::setEffects(std::vector<Effect> effects) {
     effects_ = std::move(effects);
     resolveStages();
     sizeArrays();
-    if (runs(Stage::Pressure)) {
+    if (has(Effect::Pressure)) {
         if (!pressure_ || pressure_->name() != methodName(params_.method)) pressure_ = stages::makePressureSolver(params_.method);
     } else {
         pressure_.reset();
@@ -81,8 +84,19 @@ void Solver::setEffects(std::vector<Effect> effects) {
 void Solver::resolveStages() {
     // the scene elements' stages only while they have work
     stages_ = stagesFor(effects_, PlayStages{motion_.active() || shake_ || pointer_, !solids_.empty(), !emitters_.empty() || !drains_.empty()});
-    runs_.fill(false);
-    for (Stage s : stages_) runs_[static_cast<std::size_t>(s)] = true;
+    runs_.assign(stageCount(), false);
+    for (Stage s : stages_) runs_[stageIndex(s)] = true;
+    // each running force effect has its pass; one that stops gives its arrays back
+    for (std::size_t k = 0; k < forces_.size(); ++k) {
+        const Effect e = effectAt(k);
+        const EffectInfo& info = effectInfo(e);
+        if (info.kind != EffectKind::Force || !has(e)) {
+            forces_[k].reset();
+        } else if (!forces_[k]) {
+            forces_[k] = info.create();
+            forces_[k]->resize(state_.size());
+        }
+    }
 }
 
 void Solver::sizeArrays() {
@@ -96,17 +110,21 @@ void Solver::sizeArrays() {
             v.assign(n, value);
         }
     };
+    const EffectNeeds needs = runningNeeds();
+    const bool pressure = has(Effect::Pressure);
     keep(state_.density, runs(Stage::Density), params_.rho0);
     keep(state_.neighbors, runs(Stage::Density), std::uint16_t{0});
-    keep(state_.pressure, runs(Stage::Pressure), 0.0f);
-    keep(work_->q, runs(Stage::Pressure), 0.0f);
-    keep(work_->vol, runs(Stage::Viscosity), 0.0f);
-    if (!runs(Stage::Viscosity) && !runs(Stage::Pressure)) {
+    keep(state_.pressure, pressure, 0.0f);
+    keep(work_->q, pressure, 0.0f);
+    keep(work_->vol, needs.volumes, 0.0f);
+    if (!needs.velocities) {
         keep(work_->vx, false, 0.0f);
         keep(work_->vy, false, 0.0f);
         keep(work_->vz, false, 0.0f);
     }
-    if (!runs(Stage::Pressure)) {
+    for (const auto& f : forces_)
+        if (f) f->resize(n);
+    if (!pressure) {
         keep(work_->wallP, false, 0.0f);
         keep(work_->wallQ, false, 0.0f);
         wallFluidNb_.clear();
@@ -119,7 +137,12 @@ void Solver::sizeArrays() {
     state_.acceleration.resize(n, glm::vec3(0.0f));
 }
 
-bool Solver::has(Effect e) const { return std::find(effects_.begin(), effects_.end(), e) != effects_.end(); }
+EffectNeeds Solver::runningNeeds() const {
+    std::vector<Effect> running;
+    for (std::size_t k = 0; k < effectCount(); ++k)
+        if (has(effectAt(k))) running.push_back(effectAt(k));
+    return needsOf(running);
+}
 
 void Solver::configureGeometry() {
     derivedFresh_ = false;
@@ -134,12 +157,12 @@ void Solver::configureGeometry() {
         if (params_.boundary == BoundaryMethod::Particles) {
             const int layers = params_.boundaryLayers > 0 ? params_.boundaryLayers
                                                           : defaultWallLayers(params_.kernel, params_.h, params_.spacing);
-            boundary_ = std::make_unique<BoundaryParticles>(
-                makeBoxBoundary(domain_, params_.spacing, layers, params_.kernel, params_.h, params_.rho0));
+            boundary_ = std::make_unique<WallSamples>(
+                makeBoxWallSamples(domain_, params_.spacing, layers, params_.kernel, params_.h, params_.rho0));
             if (!solids_.empty()) {
                 // the solids' samples join the walls' in one set, assembled at every move
                 wallsOnly_ = std::move(boundary_);
-                boundary_ = std::make_unique<BoundaryParticles>();
+                boundary_ = std::make_unique<WallSamples>();
                 boundary_->bounds = wallsOnly_->bounds;
                 boundary_->grid = SpatialHash(wallsOnly_->bounds.min, wallsOnly_->bounds.max, support_);
                 assembleBoundary();
@@ -154,8 +177,8 @@ void Solver::configureGeometry() {
 
 void Solver::assembleBoundary() {
     if (!wallsOnly_ || !boundary_) return;
-    const BoundaryParticles& w = *wallsOnly_;
-    BoundaryParticles& b = *boundary_;
+    const WallSamples& w = *wallsOnly_;
+    WallSamples& b = *boundary_;
     std::vector<glm::vec3> pts(w.position.begin(), w.position.end());
     std::vector<float> psi(w.psi.begin(), w.psi.end());
     std::vector<glm::vec3> vel(pts.size(), glm::vec3(0.0f));
@@ -200,7 +223,7 @@ void Solver::assembleBoundary() {
 
 void Solver::moveSolids(float dt) {
     if (solids_.empty()) return;
-    ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Solids)]);
+    ScopedTimer timer(timerOf(Stage::Solids));
     bool moved = moveObstacles(solids_, stepStart_, dt);
     if (bodies_) {
         const glm::vec3 g = (has(Effect::Gravity) ? params_.gravity : glm::vec3(0.0f)) - tankAcceleration(stepStart_);
@@ -221,7 +244,7 @@ Box Solver::solidRoom() const {
 
 void Solver::collectBodyForces(float dt) {
     if (!bodies_ || !pressure_ || !boundary_) return;
-    ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Solids)]);
+    ScopedTimer timer(timerOf(Stage::Solids));
     stages::Context c = context();
     pressure_->couplingCoefficients(c, dt, couplingCoef_, couplingQ_);
     stages::collectBodyForces(c, couplingCoef_, couplingQ_.empty() ? nullptr : couplingQ_.data(), solids_, sampleForce_);
@@ -268,7 +291,7 @@ void Solver::releaseObstacle(std::size_t index) {
 
 void Solver::runSources(double seconds) {
     if (emitters_.empty() && drains_.empty()) return;
-    ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Sources)]);
+    ScopedTimer timer(timerOf(Stage::Sources));
     const std::size_t before = state_.size();
     if (!drains_.empty()) {
         std::size_t keep = 0;
@@ -328,7 +351,7 @@ void Solver::setParams(const SolverParams& p) {
     if (!(next == params_)) derivedFresh_ = false;  // the EOS (B, gamma, rho0) or the cap may have changed
     const bool method = next.method != params_.method;
     params_ = next;
-    if (method && runs(Stage::Pressure)) {
+    if (method && has(Effect::Pressure)) {
         // switched live: the new solver starts from the current state (no reset; its first step has
         // no warm start and, for DFSPH, the divergence solve's tolerance uses the last step)
         pressure_ = stages::makePressureSolver(params_.method);
@@ -342,7 +365,7 @@ void Solver::setParams(const SolverParams& p) {
 double Solver::stepMs() const { return std::accumulate(stageMs_.begin(), stageMs_.end(), 0.0); }
 
 void Solver::resetTimers() {
-    stageMs_.fill(0.0);
+    stageMs_.assign(stageCount(), 0.0);
     timedSteps_ = 0;
     solve_ = {};
 }
@@ -350,7 +373,7 @@ void Solver::resetTimers() {
 void Solver::refreshDensity() {
     if (derivedFresh_ || !runs(Stage::Density)) return;
     {
-        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Neighbors)]);
+        ScopedTimer timer(timerOf(Stage::Neighbors));
         sortByCell();
     }
     weigh();
@@ -358,7 +381,7 @@ void Solver::refreshDensity() {
 
 void Solver::weigh() {
     {
-        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Density)]);
+        ScopedTimer timer(timerOf(Stage::Density));
         stages::Context c = context();
         const stages::DensityRange r = stages::computeDensity(c);
         maxDensity_ = r.max;
@@ -372,7 +395,7 @@ void Solver::projectNewState(float dt) {
     if (!pressure_ || !pressure_->projects() || !runs(Stage::Density)) return;
     refreshDensity();
     {
-        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Pressure)]);
+        ScopedTimer timer(timerOf(stageOf(Effect::Pressure)));
         stages::Context c = context();
         const glm::vec3 v0 = probing_ ? state_.velocity[indexOfId(probe_.id)] : glm::vec3(0.0f);
         pressure_->project(c, dt);
@@ -381,7 +404,7 @@ void Solver::projectNewState(float dt) {
     }
     collectBodyForces(dt);  // for the bodies' next step
     if (!solids_.empty()) {
-        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Solids)]);
+        ScopedTimer timer(timerOf(Stage::Solids));
         solidContacts_ += collideWithSolids(solids_, state_.position, state_.velocity, kSolidMargin * params_.spacing, dt, solidRoom());
     }
     clampToDomain();
@@ -401,19 +424,13 @@ void Solver::noteSolve() {
 
 stages::Context Solver::context() {
     const bool walls = boundary_ != nullptr;
-    return stages::Context{params_, domain_, state_, grid_, fluidNb_, walls ? &wallNb_ : nullptr,
-                           walls && runs(Stage::Pressure) ? &wallFluidNb_ : nullptr, boundary_.get(), support_, particleMass_, *work_,
-                           runs_};
-}
-
-bool stages::Context::has(Effect e) const {
-    // each effect runs as exactly one stage of its own
-    switch (e) {
-        case Effect::Gravity: return runs(Stage::Gravity);
-        case Effect::Pressure: return runs(Stage::Pressure);
-        case Effect::Viscosity: return runs(Stage::Viscosity);
-    }
-    return false;
+    stages::Context c{params_, domain_, state_, grid_, fluidNb_, walls ? &wallNb_ : nullptr,
+                      walls && has(Effect::Pressure) ? &wallFluidNb_ : nullptr, boundary_.get(), support_, particleMass_, *work_,
+                      runs_};
+    c.volumes = runningNeeds().volumes;
+    c.pointer = pointer_ ? &*pointer_ : nullptr;
+    c.frameAcceleration = -tankAcceleration(stepStart_);
+    return c;
 }
 
 void Solver::step(float dt) {
@@ -427,28 +444,27 @@ void Solver::computeForces() {
     std::fill(state_.acceleration.begin(), state_.acceleration.end(), glm::vec3(0.0f));
     stages::Context c = context();
     probeStart();
-    if (pressure_ && runs(Stage::Pressure)) {
+    if (pressure_ && has(Effect::Pressure)) {
         // DFSPH's divergence-free solve: it corrects the velocities before the other forces act
-        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Pressure)]);
+        ScopedTimer timer(timerOf(stageOf(Effect::Pressure)));
         const glm::vec3 v0 = probing_ ? state_.velocity[indexOfId(probe_.id)] : glm::vec3(0.0f);
         pressure_->beforeForces(c, lastDt_);
         if (probing_) probeSolveDv_ += state_.velocity[indexOfId(probe_.id)] - v0;
     }
-    // WCSPH takes the viscous term into its loop over the pairs: one read of each neighbour per step.
-    const bool fused = pressure_ && runs(Stage::Viscosity) && pressure_->fusesViscosity();
+    // A pair term the pressure solver takes into its own loop over the pairs (WCSPH: the viscosity):
+    // one read of each neighbour per step; that effect's own pass then does not run.
+    PairTerm fused = PairTerm::None;
+    if (pressure_ && has(Effect::Pressure))
+        for (const auto& f : forces_)
+            if (f && f->pairTerm() != PairTerm::None && pressure_->fuses(f->pairTerm())) fused = f->pairTerm();
     for (Stage s : stages_) {
-        if (s == Stage::Integrate || s == Stage::Boundary || s == Stage::Neighbors || s == Stage::Density) continue;
-        ScopedTimer timer(stageMs_[static_cast<std::size_t>(s)]);
-        switch (s) {
-            case Stage::Pressure: pressure_->addForces(c, fused); break;
-            case Stage::Viscosity:
-                if (!fused) stages::addViscosity(c);
-                break;
-            case Stage::Gravity: stages::addGravity(c); break;
-            case Stage::External:
-                stages::addExternal(c, pointer_ ? &*pointer_ : nullptr, -tankAcceleration(stepStart_));
-                break;
-            default: break;
+        const std::optional<Effect> e = effectOfStage(s);
+        if (!e) continue;
+        ScopedTimer timer(timerOf(s));
+        if (*e == Effect::Pressure) {
+            pressure_->addForces(c, fused);
+        } else if (ForceEffect* f = forces_[static_cast<std::size_t>(*e)].get()) {
+            if (fused == PairTerm::None || f->pairTerm() != fused) f->addForces(c);
         }
     }
     probeForces();
@@ -493,7 +509,7 @@ void Solver::probeStart() {
     p.velocityAfter = p.velocity;
     if (!state_.density.empty() && derivedFresh_) p.density = state_.density[i];
     if (!state_.pressure.empty() && derivedFresh_ && params_.method == PressureMethod::Wcsph) p.pressure = state_.pressure[i];
-    p.pressureFromSolve = pressure_ && runs(Stage::Pressure) && params_.method != PressureMethod::Wcsph;
+    p.pressureFromSolve = pressure_ && has(Effect::Pressure) && params_.method != PressureMethod::Wcsph;
     if (!runs(Stage::Neighbors) || !derivedFresh_) return;
     // the neighbours as the passes see them: the sorted coordinates, within the support
     const float* x = grid_.sortedX().data();
@@ -533,17 +549,14 @@ void Solver::probeForces() {
     const std::size_t i = indexOfId(probe_.id);
     stages::Context c = context();
     ForceTerms& t = probe_.terms;
+    t.effects.assign(effectCount(), glm::vec3(0.0f));
     glm::vec3 fluid(0.0f), walls(0.0f);
-    if (pressure_ && runs(Stage::Pressure) && pressure_->pressureTerms(c, i, fluid, walls)) {
+    if (pressure_ && has(Effect::Pressure) && pressure_->pressureTerms(c, i, fluid, walls)) {
         t.pressure = fluid;
         t.walls = walls;
     }
-    if (runs(Stage::Viscosity)) t.viscosity = stages::viscosityOf(c, i);
-    if (runs(Stage::Gravity)) t.gravity = params_.gravity;
-    if (runs(Stage::External)) {
-        t.external = -tankAcceleration(stepStart_);
-        if (pointer_) t.external += pointerAcceleration(*pointer_, state_.position[i], state_.velocity[i]);
-    }
+    for (std::size_t k = 0; k < forces_.size(); ++k)
+        if (forces_[k]) t.effects[k] = forces_[k]->termOf(c, i);
     probe_.acceleration = state_.acceleration[i];
 }
 
@@ -568,11 +581,11 @@ void Solver::integrate(float dt) {
     if (pressure_ && pressure_->correctsVelocities()) {
         // DFSPH: v* = v + a dt, the constant-density solve corrects v*, then x += v* dt
         {
-            ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Integrate)]);
+            ScopedTimer timer(timerOf(Stage::Integrate));
             stages::predictVelocities(state_, dt);
         }
         {
-            ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Pressure)]);
+            ScopedTimer timer(timerOf(stageOf(Effect::Pressure)));
             stages::Context c = context();
             const glm::vec3 v0 = probing_ ? state_.velocity[indexOfId(probe_.id)] : glm::vec3(0.0f);
             pressure_->correctVelocities(c, dt);
@@ -581,7 +594,7 @@ void Solver::integrate(float dt) {
         }
         collectBodyForces(dt);
         {
-            ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Integrate)]);
+            ScopedTimer timer(timerOf(Stage::Integrate));
             stages::advectPositions(state_, dt);
             if (boundary_) stages::keepOffWalls(state_, domain_, 0.5f * params_.spacing);
         }
@@ -589,14 +602,14 @@ void Solver::integrate(float dt) {
         return;
     }
     {
-        ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Integrate)]);
+        ScopedTimer timer(timerOf(Stage::Integrate));
         stages::integrate(state_, dt);
     }
     moveSolids(dt);
 }
 
 void Solver::clampToDomain() {
-    ScopedTimer timer(stageMs_[static_cast<std::size_t>(Stage::Boundary)]);
+    ScopedTimer timer(timerOf(Stage::Boundary));
     clamps_ += stages::clampToDomain(state_, params_, domain_);
 }
 
@@ -637,7 +650,7 @@ void Solver::sortByCell() {
         const bool voidBox = solids_.empty();
         wallNb_.build(form_, boundary_->grid, x, y, z, state_.size(), support_, false, voidBox ? &domain_.min : nullptr,
                       voidBox ? &domain_.max : nullptr);
-        if (runs(Stage::Pressure)) {
+        if (has(Effect::Pressure)) {
             const std::size_t nb = boundary_->position.size();
             if (form_ == NeighborForm::Lists) wallFluidNb_.buildTranspose(wallNb_, nb);
             else

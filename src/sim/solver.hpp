@@ -1,15 +1,16 @@
 #pragma once
-// The weakly compressible SPH solver (WCSPH: Monaghan 1994, "Simulating free surface flows with SPH";
-// Becker & Teschner 2007, "Weakly compressible SPH for free surface flows").
+// The SPH solver: a particle set, the scene's effects and elements, and the step that advances them.
 //
 // Design. A step runs the scene's resolved stage list and nothing else, in this order:
 //   neighbors  rebuild the cell grid (counting sort) and reorder the particle arrays by cell,
-//   density    rho_i = sum_j m_j W_ij (+ wall particles' Psi_b W_ib), then the EOS,
-//   pressure   a_i -= sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W_ij  (symmetric: momentum-conserving),
-//   viscosity  a_i += mu/rho_i sum_j V_j (v_j - v_i) L(r_ij)            (symmetric in i, j),
-//   gravity    a_i += g,
-//   integrate  symplectic Euler: v += a dt, then x += v dt,
-//   boundary   clamp into the domain box (the lecture's), the last line of defence with wall particles.
+//   density    rho_i = sum_j m_j W_ij (+ wall particles' Psi_b W_ib), then the pressure solver's state,
+//   effects    each running effect's stage in registry order (effects/registry.cpp): pressure (the
+//              PressureSolver seam: WCSPH's EOS force, DFSPH's and PBF's solves), viscosity, gravity,
+//              the external force, and any effect registered after them,
+//   integrate  symplectic Euler: v += a dt, then x += v dt (DFSPH corrects v in between),
+//   solids     obstacles and bodies move, the fluid is kept out of them,
+//   boundary   clamp into the domain box (the lecture's), the last line of defence with wall particles,
+//   sources    emitters and drains, once a frame.
 // Inside advance() the neighbour sort and density of a step's new state are computed right after its
 // clamp, checked by the blow-up guard, and reused as the next step's first two stages (each is done
 // once per state; setParams, setEffects and a roll-back make them stale).
@@ -28,7 +29,8 @@
 #include <glm/vec3.hpp>
 
 #include "sim/boundary/wall_samples.hpp"
-#include "sim/effects.hpp"
+#include "sim/effects/effect.hpp"
+#include "sim/particle_state.hpp"
 #include "sim/inspection.hpp"
 #include "sim/play/interaction.hpp"
 #include "sim/play/solids.hpp"
@@ -38,20 +40,6 @@
 #include "sim/neighbors/spatial_hash.hpp"
 
 namespace sph {
-
-/// Fluid particle state, structure of arrays. The arrays are reordered by cell every step; `id` is
-/// each particle's index in the initial order (exports use it to keep a stable order).
-struct ParticleState {
-    std::vector<std::uint32_t> id;
-    std::vector<float> mass;              ///< kg
-    std::vector<glm::vec3> position;      ///< m
-    std::vector<glm::vec3> velocity;      ///< m/s
-    std::vector<glm::vec3> acceleration;  ///< m/s^2, of the last step
-    std::vector<float> density;           ///< kg/m^3; empty unless the density stage runs
-    std::vector<float> pressure;          ///< Pa; empty unless the pressure stage runs
-    std::vector<std::uint16_t> neighbors; ///< neighbours within the support, self excluded; with density
-    [[nodiscard]] std::size_t size() const { return position.size(); }
-};
 
 /// What the solver is built from. `positions` and `velocities` are the fluid particles' initial state.
 struct SolverSetup {
@@ -68,15 +56,14 @@ struct SolverSetup {
     std::size_t maxParticles = std::size_t{1} << 40;  ///< the emitters stop here
 };
 
-/// Which limit set the time step (the stats.csv column dt_limit).
-enum class DtLimit { User, Cfl, Viscous, Force };
-[[nodiscard]] std::string_view dtLimitName(DtLimit l);  ///< "user", "cfl", "viscous", "force"
 
 /// What the steps of the last advance() did.
 struct StepReport {
     int steps = 0;
     float dtMin = 0.0f, dtMax = 0.0f;  ///< s
-    DtLimit limit = DtLimit::User;     ///< of the last step
+    /// Which limit set the last step (stats.csv's dt_limit): "user" (solver.dt or the method's max_dt),
+    /// "cfl", "force", or a running effect's own (StepLimitSpec::name: "viscous").
+    std::string_view limit = "user";
     float soundSpeed = 0.0f;           ///< c, m/s
     float cflNumber = 0.0f;            ///< dt (c + v_max) / h of the last step
     int retries = 0;                   ///< steps rolled back and retried with half the dt
@@ -136,10 +123,11 @@ public:
     [[nodiscard]] const Box& domain() const { return domain_; }
     [[nodiscard]] const std::vector<Stage>& stages() const { return stages_; }
     [[nodiscard]] const std::vector<Effect>& effects() const { return effects_; }
-    [[nodiscard]] bool runs(Stage s) const { return runs_[static_cast<std::size_t>(s)]; }
-    [[nodiscard]] bool has(Effect e) const;
+    [[nodiscard]] bool runs(Stage s) const { return runs_[stageIndex(s)]; }
+    /// Whether effect e runs now (listed by the scene, or, for the external force, given work).
+    [[nodiscard]] bool has(Effect e) const { return runs(stageOf(e)); }
     /// Wall particles, or nullptr with the clamp boundary.
-    [[nodiscard]] const BoundaryParticles* boundary() const { return boundary_.get(); }
+    [[nodiscard]] const WallSamples* boundary() const { return boundary_.get(); }
     [[nodiscard]] float support() const { return support_; }
     /// How the neighbours are held this step (chooseNeighborForm: exact lists, or candidate ranges
     /// for very large neighbourhoods) and the bytes they take.
@@ -156,7 +144,7 @@ public:
     [[nodiscard]] std::uint64_t clampCount() const { return clamps_; }
 
     /// Wall-clock time per stage, ms, summed since the last resetTimers(), and the steps in that window.
-    [[nodiscard]] double stageMs(Stage s) const { return stageMs_[static_cast<std::size_t>(s)]; }
+    [[nodiscard]] double stageMs(Stage s) const { return stageMs_[stageIndex(s)]; }
     [[nodiscard]] double stepMs() const;
     [[nodiscard]] int timedSteps() const { return timedSteps_; }
     /// What the iterative pressure solvers did in the same window (zero for WCSPH).
@@ -243,7 +231,7 @@ private:
     void integrate(float dt);
     void clampToDomain();
     /// dt of the next step from the limits, with the binding one; the forces of the step are known.
-    [[nodiscard]] float adaptiveDt(DtLimit& limit) const;
+    [[nodiscard]] float adaptiveDt(std::string_view& limit) const;
     /// Checks the state after a step; "" if healthy, else why not. Sets vmax2 to the largest |v|^2.
     [[nodiscard]] std::string checkHealth(float& vmax2) const;
     /// Sorts by cell, finds the neighbours and computes density (and the pressure solver's state) of
@@ -259,12 +247,18 @@ private:
     void configureGeometry();
     void sortByCell();
     [[nodiscard]] stages::Context context();
+    /// What the running effects need, together.
+    [[nodiscard]] EffectNeeds runningNeeds() const;
+    double& timerOf(Stage s) { return stageMs_[stageIndex(s)]; }
 
     SolverParams params_;
     Box domain_;
     std::vector<Effect> effects_;
     std::vector<Stage> stages_;
-    std::array<bool, kStageCount> runs_{};
+    std::vector<bool> runs_;  // per stage (stageIndex)
+    /// Per registered effect, its pass while it runs (force effects; null otherwise: a disabled effect
+    /// keeps no arrays).
+    std::vector<std::unique_ptr<ForceEffect>> forces_;
     ParticleState state_;
     SpatialHash grid_;
     NeighborForm form_ = NeighborForm::Lists;
@@ -273,8 +267,8 @@ private:
     Neighborhood wallFluidNb_;  // each wall sample's fluid neighbours (Adami's wall pressure)
     std::unique_ptr<stages::Work> work_;
     std::unique_ptr<stages::PressureSolver> pressure_;  // with the pressure stage
-    std::unique_ptr<BoundaryParticles> boundary_;    // what the passes see: the walls and the solids
-    std::unique_ptr<BoundaryParticles> wallsOnly_;   // the domain's walls, with solids (boundary_ is then assembled)
+    std::unique_ptr<WallSamples> boundary_;    // what the passes see: the walls and the solids
+    std::unique_ptr<WallSamples> wallsOnly_;   // the domain's walls, with solids (boundary_ is then assembled)
     std::vector<Solid> solids_;
     bool bodies_ = false;
     std::vector<EmitterSpec> emitters_;
@@ -294,7 +288,6 @@ private:
         glm::quat orientation;
     };
     std::vector<SolidMotion> savedSolids_;
-    std::vector<Effect> sceneEffects_;
     std::optional<std::uint32_t> inspectId_;
     std::optional<Inspection> inspection_;
     Inspection probe_;                // being recorded in the current step
@@ -316,7 +309,7 @@ private:
     // the state before the current step, for the blow-up guard's roll-back
     std::vector<glm::vec3> savedPosition_, savedVelocity_;
     std::vector<std::uint32_t> savedId_;
-    std::array<double, kStageCount> stageMs_{};
+    std::vector<double> stageMs_;  // per stage (stageIndex)
     int timedSteps_ = 0;
     SolveTotals solve_;
     float lastDt_ = 0.0f;  // the last good step's length (DFSPH's divergence tolerance)

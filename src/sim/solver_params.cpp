@@ -1,12 +1,37 @@
 // The equation of state and the time-step limits that follow from the parameters.
 #include "sim/solver_params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include <glm/geometric.hpp>
 
 namespace sph {
+
+void EffectValues::set(int slot, float v) {
+    if (slot < 0) return;
+    const auto k = static_cast<std::size_t>(slot);
+    if (k >= values_.size()) {
+        values_.resize(k + 1, 0.0f);
+        set_.resize(k + 1, false);
+    }
+    values_[k] = v;
+    set_[k] = true;
+}
+
+void EffectValues::reset(int slot) {
+    if (slot >= 0 && static_cast<std::size_t>(slot) < set_.size()) set_[static_cast<std::size_t>(slot)] = false;
+}
+
+bool EffectValues::operator==(const EffectValues& o) const {
+    const std::size_t n = std::max(set_.size(), o.set_.size());
+    for (std::size_t k = 0; k < n; ++k) {
+        const bool a = k < set_.size() && set_[k], b = k < o.set_.size() && o.set_[k];
+        if (a != b || (a && values_[k] != o.values_[k])) return false;
+    }
+    return true;
+}
 
 std::string_view neighborChoiceName(NeighborChoice c) {
     switch (c) {
@@ -67,11 +92,4 @@ double eosCapEnergy(const SolverParams& p, float heightM) {
     return eosInternalEnergy(p, cap, cap) + eosPressure(p, static_cast<float>(cap)) / (p.rho0 * cap);
 }
 
-DtLimits dtLimits(const SolverParams& p, float lambda) {
-    DtLimits l;
-    const float c = soundSpeed(p);
-    l.cfl = c > 0.0f ? lambda * p.h / c : std::numeric_limits<float>::infinity();
-    l.viscous = p.mu > 0.0f ? 0.125f * p.h * p.h * p.rho0 / p.mu : std::numeric_limits<float>::infinity();
-    return l;
-}
 }  // namespace sph

@@ -2,6 +2,7 @@
 // The physical and numerical parameters of a simulation, in SI units, with the lecture's defaults.
 
 #include <string_view>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -74,6 +75,25 @@ struct Box {
     }
 };
 
+/// Parameters of registered effects that have no named field in SolverParams, by slot
+/// (effects/effect.hpp, ParamSpec::slot). A slot never set holds its parameter's default: two sets that
+/// differ only in slots left at their defaults compare equal.
+class EffectValues {
+public:
+    /// The value in `slot`, or `def` if it was never set.
+    [[nodiscard]] float get(int slot, float def) const {
+        return slot >= 0 && static_cast<std::size_t>(slot) < set_.size() && set_[static_cast<std::size_t>(slot)] ? values_[static_cast<std::size_t>(slot)] : def;
+    }
+    void set(int slot, float v);
+    /// Forgets a value (back to its parameter's default).
+    void reset(int slot);
+    bool operator==(const EffectValues& o) const;
+
+private:
+    std::vector<float> values_;
+    std::vector<bool> set_;
+};
+
 struct SolverParams {
     float h = 0.055f;        ///< smoothing length, m
     float B = 3.0f;          ///< EOS stiffness, Pa
@@ -96,6 +116,7 @@ struct SolverParams {
     PressureMethod method = PressureMethod::Wcsph;
     DfsphParams dfsph;
     PbfParams pbf;
+    EffectValues effectValues;  ///< the registered effects' parameters without a field here
     /// WCSPH's step is dt (fixed, or the cap of the adaptive limits); DFSPH and PBF always take their
     /// own CFL step, at most their maxDt.
     [[nodiscard]] bool incompressible() const { return method != PressureMethod::Wcsph; }
@@ -109,15 +130,6 @@ struct SolverParams {
 
 namespace sph {
 
-/// The time-step limits a parameter set implies (Monaghan 1992; Morris et al. 1997, "Modeling low
-/// Reynolds number incompressible flows using SPH"), s: acoustic CFL dt <= lambda h / c and viscous
-/// dt <= 0.125 h^2 / nu with nu = mu / rho0. The panel's slider ranges come from these.
-struct DtLimits {
-    float cfl = 0.0f;
-    float viscous = 0.0f;
-    [[nodiscard]] float tightest() const { return cfl < viscous ? cfl : viscous; }
-};
-inline constexpr float kCflNumber = 0.4f;  ///< lambda of the panel's stability limit (fixed dt)
 /// The EOS stops stiffening at a compression cap: p(rho) = p(cap rho0) above it. The cap is 1.5 rho0,
 /// or, for a fluid so soft that its own weight compresses it more (the lecture's B = 3 Pa: about 3 rho0
 /// at the bottom of its column), the density whose pressure is twice the deepest hydrostatic pressure
@@ -134,6 +146,5 @@ inline constexpr float kMaxEosCompression = 1.5f;
 [[nodiscard]] float eosCapRatio(const SolverParams& p, float heightM);
 /// int_rho0^inf p_capped(rho) / rho^2 drho, J/kg: the most energy per unit mass compression can store.
 [[nodiscard]] double eosCapEnergy(const SolverParams& p, float heightM);
-[[nodiscard]] DtLimits dtLimits(const SolverParams& p, float lambda = kCflNumber);
 
 }  // namespace sph

@@ -22,16 +22,6 @@
 
 namespace sph {
 
-std::string_view dtLimitName(DtLimit l) {
-    switch (l) {
-        case DtLimit::User: return "user";
-        case DtLimit::Cfl: return "cfl";
-        case DtLimit::Viscous: return "viscous";
-        case DtLimit::Force: return "force";
-    }
-    return "?";
-}
-
 float Solver::speedBound() const {
     const float H = domain_.max.z - domain_.min.z;
     // Falling the domain's height, twice over, plus the start, a pressure wave's push (~ c) and the
@@ -54,7 +44,7 @@ float Solver::speedBound() const {
            soundSpeed(p) + 1.0f;
 }
 
-float Solver::adaptiveDt(DtLimit& limit) const {
+float Solver::adaptiveDt(std::string_view& limit) const {
     float vmax2 = 0.0f, amax2 = 0.0f;
     const std::size_t n = state_.size();
 #pragma omp parallel for schedule(static) reduction(max : vmax2, amax2)
@@ -63,27 +53,34 @@ float Solver::adaptiveDt(DtLimit& limit) const {
         amax2 = std::max(amax2, glm::dot(state_.acceleration[i], state_.acceleration[i]));
     }
     const float h = params_.h, c = soundSpeed(params_);
-    const bool incompressible = params_.incompressible() && runs(Stage::Pressure);
+    const bool incompressible = params_.incompressible() && has(Effect::Pressure);
     float dt = !incompressible ? params_.dt : params_.method == PressureMethod::Dfsph ? params_.dfsph.maxDt : params_.pbf.maxDt;
-    limit = DtLimit::User;
-    const auto tighten = [&](float candidate, DtLimit l) {
+    limit = "user";
+    const auto tighten = [&](float candidate, std::string_view l) {
         if (candidate < dt) {
             dt = candidate;
             limit = l;
         }
     };
     if (!std::isfinite(vmax2) || !std::isfinite(amax2)) return 0.0f;  // the caller treats it as a failed step
+    // each running effect's own limit (the explicit viscosity's), registry order
+    const auto effectLimits = [&] {
+        for (std::size_t k = 0; k < effectCount(); ++k) {
+            const EffectInfo& info = effectInfo(effectAt(k));
+            if (info.stepLimit && has(effectAt(k))) tighten(info.stepLimit->dt(params_), info.stepLimit->name);
+        }
+    };
     if (incompressible) {
         // DFSPH and PBF: no sound speed; no particle may move more than lambda spacings in a step
         // (the non-pressure acceleration included, so the step is bounded from rest too).
         const float lambda = params_.method == PressureMethod::Dfsph ? params_.dfsph.cfl : params_.pbf.cfl;
-        tighten(stages::displacementStep(lambda, params_.spacing, std::sqrt(vmax2), std::sqrt(amax2)), DtLimit::Cfl);
-        if (runs(Stage::Viscosity) && params_.mu > 0.0f) tighten(0.125f * h * h * params_.rho0 / params_.mu, DtLimit::Viscous);
+        tighten(stages::displacementStep(lambda, params_.spacing, std::sqrt(vmax2), std::sqrt(amax2)), "cfl");
+        effectLimits();
         return dt;
     }
-    if (runs(Stage::Pressure)) tighten(params_.cfl * h / (c + std::sqrt(vmax2)), DtLimit::Cfl);
-    if (runs(Stage::Viscosity) && params_.mu > 0.0f) tighten(0.125f * h * h * params_.rho0 / params_.mu, DtLimit::Viscous);
-    if (amax2 > 0.0f) tighten(0.25f * std::sqrt(h / std::sqrt(amax2)), DtLimit::Force);
+    if (has(Effect::Pressure)) tighten(params_.cfl * h / (c + std::sqrt(vmax2)), "cfl");
+    effectLimits();
+    if (amax2 > 0.0f) tighten(0.25f * std::sqrt(h / std::sqrt(amax2)), "force");
     return dt;
 }
 
@@ -184,14 +181,14 @@ int Solver::advance(double seconds) {
     int inARow = 0;
     int& goodInARow = goodInARow_;
     // DFSPH and PBF always take their own CFL step (solver_params.hpp): never a fixed plan
-    const bool adaptive = params_.adaptiveDt || (params_.incompressible() && runs(Stage::Pressure));
+    const bool adaptive = params_.adaptiveDt || (params_.incompressible() && has(Effect::Pressure));
     bool onPlan = !adaptive && scale == 1.0f;
     // On the plan: exactly `planned` steps (float dt rounding must not add one). Off it: until the frame is done.
     while (onPlan ? report_.steps < planned : remaining > 1e-9 * seconds) {
         stepStart_ = time_ + (seconds - remaining);
         saveState();
         computeForces();
-        DtLimit limit = DtLimit::User;
+        std::string_view limit = "user";
         float dt = onPlan ? plannedDt : (adaptive ? adaptiveDt(limit) : params_.dt) * scale;
         bool last = false;
         if (!(dt > kMinDt)) {

@@ -7,10 +7,10 @@
 
 #include <glm/geometric.hpp>
 
-#include "app/compare.hpp"
-#include "app/frame_snapshot.hpp"
-#include "app/inspector.hpp"
-#include "app/scene_drawing.hpp"
+#include "app/batch/compare.hpp"
+#include "app/runtime/frame_snapshot.hpp"
+#include "app/ui/inspector.hpp"
+#include "app/runtime/scene_drawing.hpp"
 #include "sim/scene/scene.hpp"
 
 using namespace sph;
@@ -138,15 +138,16 @@ TEST(Inspector, TermsAndTheStageWalkFollowTheScenesStages) {
     Inspection in;
     in.terms.pressure = {1, 0, 0};
     in.terms.walls = {0, 2, 0};
-    in.terms.viscosity = {0, 0, 3};
-    in.terms.gravity = {0, 0, -9.81f};
+    in.terms.effects.assign(effectCount(), glm::vec3(0.0f));
+    in.terms.effects[static_cast<std::size_t>(Effect::Viscosity)] = {0, 0, 3};
+    in.terms.effects[static_cast<std::size_t>(Effect::Gravity)] = {0, 0, -9.81f};
     const std::vector<Stage> all = stagesFor({Effect::Gravity, Effect::Pressure, Effect::Viscosity});
     std::vector<std::string> names;
     for (const TermView& t : termViews(in, all)) names.emplace_back(t.name);
     EXPECT_EQ(names, (std::vector<std::string>{"pressure", "walls", "viscosity", "gravity", "sum"}));
     EXPECT_EQ(termViews(in, all).back().value, in.terms.sum());
     const std::vector<Stage> walk = walkStages(all);
-    EXPECT_EQ(walk, (std::vector<Stage>{Stage::Neighbors, Stage::Density, Stage::Pressure, Stage::Viscosity, Stage::Gravity,
+    EXPECT_EQ(walk, (std::vector<Stage>{Stage::Neighbors, Stage::Density, stageOf(Effect::Pressure), stageOf(Effect::Viscosity), stageOf(Effect::Gravity),
                                         Stage::Integrate}));
     EXPECT_FALSE(termRevealed("pressure", walk, 2));  // neighbours and density shown
     EXPECT_TRUE(termRevealed("pressure", walk, 3));
@@ -161,13 +162,13 @@ TEST(Inspector, TermsAndTheStageWalkFollowTheScenesStages) {
     names.clear();
     for (const TermView& t : termViews(in, fall)) names.emplace_back(t.name);
     EXPECT_EQ(names, (std::vector<std::string>{"gravity", "sum"}));
-    EXPECT_EQ(walkStages(fall), (std::vector<Stage>{Stage::Gravity, Stage::Integrate}));
+    EXPECT_EQ(walkStages(fall), (std::vector<Stage>{stageOf(Effect::Gravity), Stage::Integrate}));
     // DFSPH / PBF: the walls are inside the solve's pressure term
     in.pressureFromSolve = true;
     names.clear();
     for (const TermView& t : termViews(in, all)) names.emplace_back(t.name);
     EXPECT_EQ(names, (std::vector<std::string>{"pressure", "viscosity", "gravity", "sum"}));
-    EXPECT_NE(walkLine(Stage::Pressure, in).find("walls included"), std::string::npos);
+    EXPECT_NE(walkLine(stageOf(Effect::Pressure), in).find("walls included"), std::string::npos);
 }
 
 // An arrow's length follows the acceleration (4 spacings per g) up to its cap, along the vector.

@@ -8,10 +8,10 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "app/frame_snapshot.hpp"
-#include "app/scene_drawing.hpp"
-#include "app/script.hpp"
-#include "app/sim_runner.hpp"
+#include "app/runtime/frame_snapshot.hpp"
+#include "app/runtime/scene_drawing.hpp"
+#include "app/runtime/script.hpp"
+#include "app/runtime/sim_runner.hpp"
 #include "sim/scene/scene.hpp"
 
 using namespace sph;

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "app/panel.hpp"
-#include "app/sim_runner.hpp"
+#include "app/ui/panel.hpp"
+#include "app/runtime/sim_runner.hpp"
 #include "sim/scene/scene.hpp"
 
 using namespace sph;
@@ -115,12 +115,13 @@ TEST(SimRunner, EffectTogglesApplyLiveAndFreeTheStage) {
     ASSERT_TRUE(waitFor(r, s, [](const Snapshot&) { return true; }));
     r.setEffects({Effect::Gravity});
     ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return x.effects.size() == 1; }));
-    EXPECT_EQ(s.stages, (std::vector<Stage>{Stage::Gravity, Stage::Integrate, Stage::Boundary}));
+    EXPECT_EQ(s.stages, (std::vector<Stage>{stageOf(Effect::Gravity), Stage::Integrate, Stage::Boundary}));
     EXPECT_FALSE(s.stats.densityErrAvgPct) << "no density stage, no density figures";
 }
 
 // The panel's stability rule: dt never exceeds the CFL and viscous limits of the other parameters.
 TEST(Panel, KeepDtStableLowersDtToTheTightestLimitAndSaysWhy) {
+    const std::vector<Effect> kAll{Effect::Gravity, Effect::Pressure, Effect::Viscosity};
     SolverParams p;
     p.h = 0.03f;
     p.B = 1e6f;
@@ -128,15 +129,15 @@ TEST(Panel, KeepDtStableLowersDtToTheTightestLimitAndSaysWhy) {
     p.rho0 = 1000.0f;
     p.mu = 0.0f;
     p.dt = 0.001f;
-    const std::string why = keepDtStable(p);
+    const std::string why = keepDtStable(p, kAll);
     const float c = std::sqrt(7.0f * 1e6f / 1000.0f);
     EXPECT_NEAR(p.dt, 0.4f * 0.03f / c, 1e-9f);
     EXPECT_NE(why.find("c dt / h <= 0.4"), std::string::npos) << why;
-    EXPECT_EQ(keepDtStable(p), "") << "already stable: unchanged";
+    EXPECT_EQ(keepDtStable(p, kAll), "") << "already stable: unchanged";
     p.B = 1.0f;
     p.mu = 1000.0f;
     p.dt = 0.001f;
-    EXPECT_NE(keepDtStable(p).find("viscosity"), std::string::npos);
+    EXPECT_NE(keepDtStable(p, kAll).find("viscosity"), std::string::npos);
     EXPECT_NEAR(p.dt, 0.125f * 0.03f * 0.03f * 1000.0f / 1000.0f, 1e-9f);
 }
 

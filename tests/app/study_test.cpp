@@ -11,7 +11,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "app/study.hpp"
+#include "app/batch/study.hpp"
 
 using namespace sph::app;
 using ::testing::HasSubstr;

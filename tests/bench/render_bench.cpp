@@ -12,8 +12,8 @@
 #include <benchmark/benchmark.h>
 #include <glad/gl.h>
 
-#include "app/egl_context.hpp"
-#include "app/frame_recorder.hpp"
+#include "app/runtime/egl_context.hpp"
+#include "app/record/frame_recorder.hpp"
 #include "render/camera.hpp"
 #include "render/half_float.hpp"
 #include "render/renderer.hpp"

@@ -21,7 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/command.hpp"
-#include "app/scene_drawing.hpp"
+#include "app/runtime/scene_drawing.hpp"
 #include "image_support.hpp"
 #include "sim/scene/scene.hpp"
 

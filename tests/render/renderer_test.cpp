@@ -10,7 +10,7 @@
 #include <glm/gtc/packing.hpp>
 #include <gtest/gtest.h>
 
-#include "app/egl_context.hpp"
+#include "app/runtime/egl_context.hpp"
 #include "image_support.hpp"
 #include "render/camera.hpp"
 #include "render/colormap.hpp"

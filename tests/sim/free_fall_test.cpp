@@ -25,10 +25,10 @@ TEST(FreeFall, MeanHeightFollowsZ0MinusHalfGTSquared) {
 TEST(FreeFall, GravityOnlySceneRunsNoNeighbourSearchDensityOrPressure) {
     Solver s(test::shippedScene("free_fall").setup());
     s.advance(0.1);
-    EXPECT_EQ(s.stages(), (std::vector<Stage>{Stage::Gravity, Stage::Integrate, Stage::Boundary}));
+    EXPECT_EQ(s.stages(), (std::vector<Stage>{stageOf(Effect::Gravity), Stage::Integrate, Stage::Boundary}));
     EXPECT_FALSE(s.runs(Stage::Neighbors));
     EXPECT_FALSE(s.runs(Stage::Density));
-    EXPECT_FALSE(s.runs(Stage::Pressure));
+    EXPECT_FALSE(s.runs(stageOf(Effect::Pressure)));
     // ...and the arrays those stages would fill were never allocated, nor was their time spent.
     EXPECT_TRUE(s.state().density.empty());
     EXPECT_TRUE(s.state().pressure.empty());
@@ -53,12 +53,12 @@ TEST(FreeFall, EffectsToggledLiveFreeAndReallocateTheirStages) {
     s.resetTimers();
     s.advance(0.01);
     EXPECT_EQ(s.stageMs(Stage::Neighbors), 0.0);
-    EXPECT_EQ(s.stageMs(Stage::Pressure), 0.0);
+    EXPECT_EQ(s.stageMs(stageOf(Effect::Pressure)), 0.0);
     EXPECT_LT(s.state().position[0].z, p0.z + 1e-6f) << "the particles kept their state and fall";
     s.setEffects({Effect::Gravity, Effect::Pressure, Effect::Viscosity});
     EXPECT_EQ(s.state().pressure.size(), s.state().size());
     EXPECT_NE(s.boundary(), nullptr);
     s.advance(0.01);
-    EXPECT_GT(s.stageMs(Stage::Pressure), 0.0);
+    EXPECT_GT(s.stageMs(stageOf(Effect::Pressure)), 0.0);
     EXPECT_TRUE(measure(s).densityErrAvgPct.has_value());
 }

@@ -56,7 +56,7 @@ TEST(HardCases, StiffLectureWithHugeRequestedDtRunsAtTheCflLimit) {
     EXPECT_TRUE(o.finite);
     EXPECT_TRUE(o.inside);
     EXPECT_LT(o.maxSpeed, 1.5 * fallSpeed(s));
-    EXPECT_EQ(s.report().limit, DtLimit::Cfl);
+    EXPECT_EQ(s.report().limit, "cfl");
     EXPECT_LT(s.report().cflNumber, 0.3f);
     std::printf("lecture_stiff: max speed %.3g m/s, densest %.3g rho0\n", o.maxSpeed, o.maxDensityRatio);
     EXPECT_LT(o.maxDensityRatio, 1.1) << "B = 1e5 Pa: weakly compressible";
@@ -97,7 +97,7 @@ TEST(HardCases, TarLikeViscosityIsLimitedByTheViscousStep) {
     const Outcome o = run(s, 20);
     EXPECT_FALSE(s.failed()) << s.failure();
     EXPECT_TRUE(o.finite && o.inside);
-    EXPECT_EQ(s.report().limit, DtLimit::Viscous);
+    EXPECT_EQ(s.report().limit, "viscous");
     EXPECT_LT(o.maxSpeed, 0.5);
     EXPECT_LT(o.maxDensityRatio, 1.2);
     EXPECT_EQ(s.retryCount(), 0u);

@@ -35,8 +35,9 @@ std::uint32_t nearestTo(const Solver& s, glm::vec3 p) {
 }
 
 float scale(const ForceTerms& t) {
-    return glm::length(t.pressure) + glm::length(t.walls) + glm::length(t.viscosity) + glm::length(t.gravity) +
-           glm::length(t.external);
+    float sum = glm::length(t.pressure) + glm::length(t.walls);
+    for (const glm::vec3& e : t.effects) sum += glm::length(e);
+    return sum;
 }
 
 }  // namespace
@@ -105,10 +106,10 @@ TEST(Inspector, WcsphTermsMatchBruteForceSumsAndAddUpToTheAcceleration) {
         EXPECT_NEAR(in.terms.pressure.x, ap.x, tol);
         EXPECT_NEAR(in.terms.pressure.y, ap.y, tol);
         EXPECT_NEAR(in.terms.pressure.z, ap.z, tol);
-        EXPECT_NEAR(glm::distance(glm::dvec3(in.terms.viscosity), av), 0.0, tol);
-        EXPECT_GT(glm::length(in.terms.viscosity), 0.0f);
-        EXPECT_EQ(in.terms.gravity, s.params().gravity);
-        EXPECT_EQ(in.terms.external, glm::vec3(0.0f));
+        EXPECT_NEAR(glm::distance(glm::dvec3(in.terms.effect(Effect::Viscosity)), av), 0.0, tol);
+        EXPECT_GT(glm::length(in.terms.effect(Effect::Viscosity)), 0.0f);
+        EXPECT_EQ(in.terms.effect(Effect::Gravity), s.params().gravity);
+        EXPECT_EQ(in.terms.effect(Effect::External), glm::vec3(0.0f));
         // the terms add up to what the solver applied
         EXPECT_NEAR(glm::distance(in.terms.sum(), in.acceleration), 0.0f, 1e-5f * scale(in.terms) + 1e-6f);
         EXPECT_NEAR(glm::distance(in.velocityAfter, in.velocity + in.acceleration * in.dt), 0.0f, 1e-5f);

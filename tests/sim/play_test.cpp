@@ -201,7 +201,7 @@ TEST(MouseForce, PushMovesParticlesAwayFromTheRayAndPullTowardIt) {
         p.radius_m = 0.12f;
         p.strength = strength;
         s.setPointer(p);
-        EXPECT_TRUE(std::find(s.stages().begin(), s.stages().end(), Stage::External) != s.stages().end());
+        EXPECT_TRUE(std::find(s.stages().begin(), s.stages().end(), stageOf(Effect::External)) != s.stages().end());
         for (int f = 0; f < 12; ++f) s.advance(1.0 / 60.0);
         const double after = meanRadius(s, ids);
         ASSERT_FALSE(s.failed()) << s.failure();
@@ -220,7 +220,7 @@ TEST(MouseForce, ReleasedGestureLeavesNoForce) {
     p.strength = 100.0f;
     a.setPointer(p);
     a.setPointer(std::nullopt);
-    EXPECT_TRUE(std::find(a.stages().begin(), a.stages().end(), Stage::External) == a.stages().end());
+    EXPECT_TRUE(std::find(a.stages().begin(), a.stages().end(), stageOf(Effect::External)) == a.stages().end());
     for (int f = 0; f < 10; ++f) {
         a.advance(1.0 / 60.0);
         b.advance(1.0 / 60.0);

@@ -204,8 +204,8 @@ TEST(Scenes, MissingFileIsNamed) {
 }
 
 TEST(Scenes, EffectsResolveToOnlyTheStagesThatAreNeeded) {
-    EXPECT_EQ(stagesFor({Effect::Gravity}), (std::vector<Stage>{Stage::Gravity, Stage::Integrate, Stage::Boundary}));
+    EXPECT_EQ(stagesFor({Effect::Gravity}), (std::vector<Stage>{stageOf(Effect::Gravity), Stage::Integrate, Stage::Boundary}));
     EXPECT_EQ(stagesFor({Effect::Viscosity}),
-              (std::vector<Stage>{Stage::Neighbors, Stage::Density, Stage::Viscosity, Stage::Integrate, Stage::Boundary}));
+              (std::vector<Stage>{Stage::Neighbors, Stage::Density, stageOf(Effect::Viscosity), Stage::Integrate, Stage::Boundary}));
     EXPECT_EQ(stagesFor({Effect::Gravity, Effect::Pressure, Effect::Viscosity}).size(), 7u);
 }

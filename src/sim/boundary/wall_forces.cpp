@@ -51,7 +51,7 @@ void wallPressurePass(Context& c, const K& k) {
     // the hydrostatic head between them, p_b = (sum_f p_f W_bf + g . sum_f rho_f (x_b - x_f) W_bf) /
     // sum_f W_bf, and the density the EOS gives for it. A wall so pushes exactly as hard as the fluid
     // column above it needs, which keeps a tank at rest from sloshing against its own walls.
-    const BoundaryParticles& wall = *c.boundary;
+    const WallSamples& wall = *c.boundary;
     const std::size_t nb = wall.position.size();
     const float s2 = c.support2();
     const auto pxSet_ = c.fluidXYZ();

@@ -29,7 +29,7 @@ std::vector<float> axisSamples(float lo, float hi, float spacing, int layers, in
 /// half empty at the wall's faces and gave +5 % (two sheets) to +15 % (one sheet) of density in the
 /// fluid layer on the floor of the hydrostatic tank, enough to throw the fluid off the floor.
 template <class K>
-void computePsi(BoundaryParticles& b, const std::vector<glm::vec3>& lattice, const Box& latticeBox, const K& kernel, float rho0) {
+void computePsi(WallSamples& b, const std::vector<glm::vec3>& lattice, const Box& latticeBox, const K& kernel, float rho0) {
     SpatialHash grid(latticeBox.min, latticeBox.max, kernel.support());
     grid.build(lattice);
     std::vector<glm::vec3> sorted(lattice.size());
@@ -53,8 +53,8 @@ int defaultWallLayers(KernelKind kernel, float h, float spacing) {
     return std::clamp(static_cast<int>(std::ceil(support / spacing - 1.0f - 1e-4f)), 1, 8);
 }
 
-BoundaryParticles makeBoxBoundary(const Box& domain, float spacing, int layers, KernelKind kernel, float h, float rho0) {
-    BoundaryParticles b;
+WallSamples makeBoxWallSamples(const Box& domain, float spacing, int layers, KernelKind kernel, float h, float rho0) {
+    WallSamples b;
     const float support = kernelSupport(kernel, h);
     // The lattice for Psi reaches one support beyond the outermost sheet, so that sheet is not
     // over-weighted either (see computePsi).

@@ -16,7 +16,7 @@
 
 namespace sph {
 
-struct BoundaryParticles {
+struct WallSamples {
     std::vector<glm::vec3> position;  ///< sorted by cell of `grid`
     std::vector<float> psi;           ///< rho0 * V_b, kg
     /// Each sample's velocity, m/s (empty when nothing moves), and the solid it belongs to (-1: the
@@ -32,7 +32,6 @@ struct BoundaryParticles {
 /// Sheets needed so that a fluid particle half a spacing from a wall has its whole support filled.
 [[nodiscard]] int defaultWallLayers(KernelKind kernel, float h, float spacing);
 
-[[nodiscard]] BoundaryParticles makeBoxBoundary(const Box& domain, float spacing, int layers, KernelKind kernel,
-                                                float h, float rho0);
+[[nodiscard]] WallSamples makeBoxWallSamples(const Box& domain, float spacing, int layers, KernelKind kernel, float h, float rho0);
 
 }  // namespace sph

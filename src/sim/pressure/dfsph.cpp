@@ -84,8 +84,7 @@ public:
         dtDivergence_ = dt;
     }
 
-    void addForces(Context&, bool) override {}  // pressure acts through the two velocity solves
-    [[nodiscard]] bool fusesViscosity() const override { return false; }
+    void addForces(Context&, PairTerm) override {}  // pressure acts through the two velocity solves
     [[nodiscard]] bool correctsVelocities() const override { return true; }
 
     void correctVelocities(Context& c, float dt) override {

@@ -114,8 +114,7 @@ public:
         float* pr = c.state.pressure.data();
         for (std::size_t i = 0; i < n; ++i) pr[i] = std::max(eosPressure(p, rho[i] / p.rho0), 0.0f);
     }
-    void addForces(Context&, bool) override {}
-    [[nodiscard]] bool fusesViscosity() const override { return false; }
+    void addForces(Context&, PairTerm) override {}
     [[nodiscard]] bool projects() const override { return true; }
 
     void couplingCoefficients(const Context& c, float dt, std::vector<float>& coef, std::vector<float>& sampleQ) const override {
@@ -334,14 +333,5 @@ private:
 }  // namespace
 
 std::unique_ptr<PressureSolver> makePbfPressure() { return std::make_unique<PbfPressure>(); }
-
-std::unique_ptr<PressureSolver> makePressureSolver(PressureMethod m) {
-    switch (m) {
-        case PressureMethod::Dfsph: return makeDfsphPressure();
-        case PressureMethod::Pbf: return makePbfPressure();
-        case PressureMethod::Wcsph: break;
-    }
-    return makeWcsphPressure();
-}
 
 }  // namespace sph::stages

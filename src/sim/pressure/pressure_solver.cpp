@@ -1,5 +1,6 @@
-// What the pressure solvers share: the incompressible solvers' CFL step, the lattice constant their
-// denominators are measured against, and an order-independent sum for their convergence tests.
+// The pressure effect's registry entry, the factory of the pressure solvers, and what the solvers share:
+// the incompressible solvers' CFL step, the lattice constant their denominators are measured against,
+// and an order-independent sum for their convergence tests.
 #include "sim/pressure/pressure_solver.hpp"
 
 #include <algorithm>
@@ -9,6 +10,15 @@
 #include "sim/pressure/pair_gradients.hpp"
 
 namespace sph::stages {
+
+std::unique_ptr<PressureSolver> makePressureSolver(PressureMethod m) {
+    switch (m) {
+        case PressureMethod::Dfsph: return makeDfsphPressure();
+        case PressureMethod::Pbf: return makePbfPressure();
+        case PressureMethod::Wcsph: break;
+    }
+    return makeWcsphPressure();
+}
 
 float displacementStep(float lambda, float spacing, float vmax, float amax) {
     // The positive root of amax dt^2 + vmax dt - lambda d = 0 (written so it has no cancellation).
@@ -96,3 +106,17 @@ double orderedSum(const std::vector<float>& a, std::size_t n) {
 }
 
 }  // namespace sph::stages
+
+namespace sph::effects {
+
+EffectInfo pressureEffect() {
+    EffectInfo e;
+    e.name = "pressure";
+    e.summary = "incompressibility, bought by the pressure solver (solver.method: wcsph, dfsph or pbf)";
+    e.kind = EffectKind::Pressure;
+    e.needs = {.neighbors = true, .density = true};
+    e.colour = {0.30f, 0.65f, 1.00f};
+    return e;
+}
+
+}  // namespace sph::effects

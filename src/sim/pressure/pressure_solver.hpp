@@ -42,11 +42,12 @@ public:
     virtual void afterDensity(Context& c) = 0;
     /// Before the non-pressure forces; dtLast is the previous step's length.
     virtual void beforeForces(Context& /*c*/, float /*dtLast*/) {}
-    /// Adds the pressure acceleration of the current state to state.acceleration. With `withViscosity`
-    /// it also adds the viscous one in the same loop over the pairs (one read of each neighbour's data).
-    virtual void addForces(Context& c, bool withViscosity) = 0;
-    /// Whether addForces can take the viscous term into its loop.
-    [[nodiscard]] virtual bool fusesViscosity() const = 0;
+    /// Adds the pressure acceleration of the current state to state.acceleration. With a `fused` term
+    /// (one that fuses() accepts) it also adds that effect's acceleration in the same loop over the
+    /// pairs (one read of each neighbour's data); the effect's own pass then does not run.
+    virtual void addForces(Context& c, PairTerm fused) = 0;
+    /// Whether addForces can take this pair term into its loop (WCSPH: the explicit viscosity).
+    [[nodiscard]] virtual bool fuses(PairTerm /*t*/) const { return false; }
     /// Whether correctVelocities does anything (else the controller integrates in one pass).
     [[nodiscard]] virtual bool correctsVelocities() const { return false; }
     /// Between v += a dt and x += v dt.

@@ -92,7 +92,7 @@ struct PassInputs {
     float s2, eps2, m;
     const float *px, *py, *pz, *q, *vx, *vy, *vz, *vol, *rho;
     const std::uint32_t* id;
-    const BoundaryParticles* wall;
+    const WallSamples* wall;
     const float *wx, *wy, *wz, *psi, *wallQ;
     const Neighborhood& fluid;
     const Neighborhood* walls;
@@ -215,14 +215,14 @@ public:
         }
     }
 
-    void addForces(Context& c, bool withViscosity) override {
+    void addForces(Context& c, PairTerm fused) override {
         withKernel(c.params.kernel, c.params.h, [&](const auto& k) {
-            if (withViscosity) pressurePass<true>(c, k);
+            if (fused == PairTerm::MorrisViscosity) pressurePass<true>(c, k);
             else pressurePass<false>(c, k);
         });
     }
 
-    [[nodiscard]] bool fusesViscosity() const override { return true; }
+    [[nodiscard]] bool fuses(PairTerm t) const override { return t == PairTerm::MorrisViscosity; }
 
     void couplingCoefficients(const Context& c, float, std::vector<float>& coef, std::vector<float>& sampleQ) const override {
         // the wall push of pressurePass: -Psi_b (max(q_i, 0) + q_b) grad W_ib

@@ -10,7 +10,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "sim/effects.hpp"
+#include "sim/effects/effect.hpp"
 #include "sim/solver.hpp"
 #include "sim/solver_params.hpp"
 

@@ -1,21 +1,24 @@
 #pragma once
-// What a solver stage sees: the solver's state in sorted order, its neighbourhoods and the work
-// arrays the passes share. Internal to src/sim: the app and the tests use Solver.
+// What a solver stage sees: the solver's state in sorted order, its neighbourhoods, the play inputs of
+// the step and the work arrays the passes share. Internal to src/sim: the app and the tests use Solver.
 //
-// A stage is a free function (or, for pressure, a PressureSolver) over a Context, in its own file
-// under src/sim/stages/ with its paper in a comment. Adding one is a new file and one line where
-// Solver::computeForces sequences the stages. Stages write accelerations into state.acceleration
-// (sorted order, like every array here).
+// The stages that every step runs (density, integration, the clamp, the solids' coupling) are free
+// functions over a Context, declared here, one file each; the effects' passes are ForceEffects
+// (effects/effect.hpp, one file each, listed in effects/registry.cpp) and pressure is a PressureSolver
+// (pressure/pressure_solver.hpp). Stages write accelerations into state.acceleration (sorted order,
+// like every array here).
 
-#include <array>
 #include <chrono>
 #include <vector>
 
 #include "sim/boundary/wall_samples.hpp"
-#include "sim/effects.hpp"
+#include "sim/effects/effect.hpp"
 #include "sim/kernels.hpp"
 #include "sim/neighbors/neighborhood.hpp"
-#include "sim/solver.hpp"
+#include "sim/neighbors/spatial_hash.hpp"
+#include "sim/particle_state.hpp"
+#include "sim/play/interaction.hpp"
+#include "sim/play/solids.hpp"
 #include "sim/solver_params.hpp"
 
 namespace sph::stages {
@@ -37,15 +40,20 @@ struct Context {
     const Neighborhood& fluid;       ///< each fluid particle's fluid neighbours
     const Neighborhood* walls;       ///< each fluid particle's wall samples (wall particles only)
     const Neighborhood* wallFluid;   ///< each wall sample's fluid neighbours (wall particles + pressure)
-    const BoundaryParticles* boundary;
+    const WallSamples* boundary;
     float support;                   ///< kernel support, m
     /// Every fluid particle's mass, kg: all are equal (Solver::particleMass), so the pair loops take it
     /// out of their sums instead of reading state.mass[j] for each neighbour.
     float particleMass;
     Work& work;
-    const std::array<bool, kStageCount>& running;
-    [[nodiscard]] bool runs(Stage s) const { return running[static_cast<std::size_t>(s)]; }
-    [[nodiscard]] bool has(Effect e) const;
+    const std::vector<bool>& running;  ///< per stage (stageIndex)
+    bool volumes = false;              ///< the density stage also writes work.vol (an effect needs V_i)
+    // the play inputs of the step (the external effect)
+    const PointerForce* pointer = nullptr;  ///< the mouse force, while the player drags
+    glm::vec3 frameAcceleration{0.0f};      ///< the tank frame's inertial acceleration, -d''(t), m/s^2
+    [[nodiscard]] bool runs(Stage s) const { return running[stageIndex(s)]; }
+    /// Whether effect e runs in this step.
+    [[nodiscard]] bool has(Effect e) const { return runs(stageOf(e)); }
     [[nodiscard]] std::size_t size() const { return state.size(); }
 
     // What every pair loop starts from.
@@ -121,18 +129,11 @@ struct DensityRange {
 };
 DensityRange computeDensity(Context& c);
 
-/// viscosity.cpp. a_i += mu / rho_i sum_j V_j L(r_ij) (v_j - v_i), on its own (when no pressure pass
-/// takes it into its loop over the pairs).
-void addViscosity(Context& c);
-/// Particle i's viscous acceleration as the pass computes it (for the inspector; velocities gathered).
-[[nodiscard]] glm::vec3 viscosityOf(const Context& c, std::size_t i);
-/// Copies the sorted velocities into work.vx, vy, vz (the viscous term's SoA input).
+/// effects/viscosity.cpp. Copies the sorted velocities into work.vx, vy, vz (the viscous term's SoA
+/// input; WCSPH's fused pass gathers them too).
 void gatherVelocities(Context& c);
 
-/// gravity.cpp. a_i += g.
-void addGravity(Context& c);
-
-/// walls.cpp. Adami's wall pressure, Monaghan's wall repulsion and the domain clamp.
+/// boundary/wall_forces.cpp. Adami's wall pressure, Monaghan's wall repulsion and the domain clamp.
 void computeWallPressure(Context& c);
 /// D = 5 |g| H (Monaghan's choice, H the domain's height) plus c^2 / 100 for scenes without gravity.
 [[nodiscard]] float wallRepulsionStrength(const SolverParams& p, const Box& domain);
@@ -160,9 +161,6 @@ inline constexpr float kMarginSpread = 0.02f;
     const float f = static_cast<float>(static_cast<double>(id) * 0.6180339887498949 - static_cast<double>(static_cast<std::uint64_t>(static_cast<double>(id) * 0.6180339887498949)));
     return margin * (1.0f + kMarginSpread * f);
 }
-
-/// external.cpp. a_i += the mouse force (if any) + `frame`, the tank's inertial acceleration.
-void addExternal(Context& c, const PointerForce* pointer, glm::vec3 frame);
 
 /// solid_coupling.cpp. The force of the fluid on each wall sample that belongs to a body,
 ///   F_b = sum_i m (coef_i + q_b) Psi_b grad W_ib   (q_b = sampleQ[b], or 0 when sampleQ is null),

@@ -67,7 +67,7 @@ DensityRange densityPass(Context& c, const K& k) {
     const float w0 = k.density(0.0f);
     float* rhoOut = c.state.density.data();
     std::uint16_t* nbOut = c.state.neighbors.data();
-    float* vol = c.runs(Stage::Viscosity) ? c.work.vol.data() : nullptr;
+    float* vol = c.volumes ? c.work.vol.data() : nullptr;
     float rmax = 0.0f, rmin = std::numeric_limits<float>::infinity();
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : rmax) reduction(min : rmin)
     for (std::size_t i = 0; i < n; ++i) {

@@ -22,7 +22,7 @@ namespace {
 template <class K>
 void sampleForces(Context& c, const K& k, const std::vector<float>& coef, const float* sampleQ, const std::vector<Solid>& solids,
                   std::vector<glm::vec3>& force) {
-    const BoundaryParticles& wall = *c.boundary;
+    const WallSamples& wall = *c.boundary;
     const std::size_t nb = wall.position.size();
     force.assign(nb, glm::vec3(0.0f));
     const float s2 = c.support2(), eps2 = c.coincident2(), rp = k.gradientPeak(), m = c.particleMass;
@@ -64,7 +64,7 @@ void collectBodyForces(Context& c, const std::vector<float>& coef, const float* 
     }
     if (!c.boundary || !c.wallFluid || c.boundary->owner.empty()) return;
     withKernel(c.params.kernel, c.params.h, [&](const auto& k) { sampleForces(c, k, coef, sampleQ, solids, scratch); });
-    const BoundaryParticles& wall = *c.boundary;
+    const WallSamples& wall = *c.boundary;
     for (std::size_t b = 0; b < scratch.size(); ++b) {
         const std::int32_t o = wall.owner[b];
         if (o < 0) continue;

@@ -1,0 +1,266 @@
+#include "app/runtime/sim_runner.hpp"
+
+#include <chrono>
+#include <algorithm>
+#include <exception>
+#include <utility>
+
+namespace sph::app {
+
+SimRunner::SimRunner(Scene scene, double frameSeconds, ColorQuantity quantity, bool startPaused, SurfaceSettings surface)
+    : frameSeconds_(frameSeconds), quantity_(quantity), surface_(surface), ready_(std::make_unique<Snapshot>()), paused_(startPaused),
+      work_(std::make_unique<Snapshot>()) {
+    restart(std::move(scene));
+    publish(0);
+    thread_ = std::thread([this] { run(); });
+}
+
+SimRunner::~SimRunner() {
+    {
+        std::lock_guard lock(mutex_);
+        quit_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+}
+
+void SimRunner::restart(Scene scene) {
+    {
+        std::lock_guard lock(mutex_);
+        error_.clear();
+    }
+    auto solver = std::make_unique<Solver>(scene.setup());
+    {
+        std::lock_guard lock(mutex_);  // scene() reads it from the drawing side
+        scene_ = std::move(scene);
+    }
+    solver_ = std::move(solver);
+    solver_->prime();
+    ++generation_;
+    frame_ = 0;
+}
+
+void SimRunner::publish(int steps) {
+    ColorQuantity q;
+    SurfaceSettings surface;
+    {
+        std::lock_guard lock(mutex_);
+        q = quantity_;
+        surface = surface_;
+    }
+    fillSnapshot(*solver_, q, frame_, steps, generation_, *work_);
+    computeSurface(*solver_, surface, surfaceGrid_, *work_);
+    std::unique_lock lock(mutex_);
+    // In lockstep the previous frame must have been taken first: no frame is ever overwritten unseen.
+    cv_.wait(lock, [&] { return !lockstep_ || !readyNew_ || quit_; });
+    std::swap(work_, ready_);
+    readyNew_ = true;
+}
+
+void SimRunner::run() {
+    using Clock = std::chrono::steady_clock;
+    auto windowStart = Clock::now();
+    auto nextDue = windowStart;  // when the next frame is due at real-time speed
+    double windowSim = 0.0;
+    for (;;) {
+        bool doFrame = false, republish = false;
+        std::optional<Scene> scene;
+        std::optional<SolverParams> params;
+        std::optional<std::vector<Effect>> effects;
+        std::vector<std::function<void(Solver&)>> play;
+        bool reset = false;
+        {
+            std::unique_lock lock(mutex_);
+            cv_.wait(lock, [&] {
+                return quit_ || !paused_ || stepRequests_ > 0 || pendingScene_ || pendingReset_ || pendingParams_ ||
+                       pendingEffects_ || republish_ || !pendingPlay_.empty();
+            });
+            if (quit_) return;
+            scene.swap(pendingScene_);
+            params.swap(pendingParams_);
+            effects.swap(pendingEffects_);
+            reset = std::exchange(pendingReset_, false);
+            play.swap(pendingPlay_);
+            republish = std::exchange(republish_, false);
+            if (!paused_) {
+                doFrame = true;
+            } else if (stepRequests_ > 0) {
+                --stepRequests_;
+                doFrame = true;
+            }
+        }
+        try {
+            if (scene) {
+                restart(std::move(*scene));
+                republish = true;
+            } else if (reset) {
+                // The scene's particles again, with the parameters and effects as the user has set them.
+                Scene s = scene_;
+                s.params = solver_->params();
+                s.effects = solver_->effects();
+                restart(std::move(s));
+                republish = true;
+            }
+            for (auto& command : play) command(*solver_);
+            if (!play.empty() && !doFrame) republish = true;  // a drag or a marker shows while paused
+            if (params) solver_->setParams(*params);
+            if (effects) solver_->setEffects(*effects);
+            if (params || effects) {
+                solver_->prime();
+                republish = true;
+            }
+            if (doFrame) {
+                solver_->resetTimers();
+                const int steps = solver_->advance(frameSeconds_);
+                if (solver_->failed()) {
+                    // The guard gave up: keep the last good state on screen, paused, and say why.
+                    std::lock_guard lock(mutex_);
+                    error_ = "the simulation blew up at t = " + std::to_string(solver_->time()) + " s: " + solver_->failure() +
+                             ". Lower dt or B, or tick adaptive dt, then Reset.";
+                    paused_ = true;
+                }
+                ++frame_;
+                windowSim += frameSeconds_;
+                publish(steps);
+                // Never faster than real time: a cheap scene plays at its true speed, not in fast-forward.
+                // (Slower than real time when a frame costs more; the drawing side stays smooth either way.)
+                const auto now = Clock::now();
+                const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(frameSeconds_));
+                nextDue = std::max(nextDue + period, now - period);
+                if (nextDue > now) {
+                    std::unique_lock lock(mutex_);
+                    cv_.wait_until(lock, nextDue, [&] {
+                        return quit_ || paused_ || pendingScene_ || pendingReset_ || pendingParams_ || pendingEffects_ ||
+                               republish_;
+                    });
+                }
+                const double wall = std::chrono::duration<double>(Clock::now() - windowStart).count();
+                if (wall >= 0.5) {
+                    ratio_ = windowSim / wall;
+                    windowSim = 0.0;
+                    windowStart = Clock::now();
+                }
+            } else {
+                if (republish) publish(0);
+                ratio_ = 0.0;
+                windowSim = 0.0;
+                windowStart = Clock::now();
+                nextDue = windowStart;
+            }
+        } catch (const std::exception& e) {
+            std::lock_guard lock(mutex_);
+            error_ = e.what();
+            paused_ = true;
+        }
+    }
+}
+
+void SimRunner::setPaused(bool paused) {
+    {
+        std::lock_guard lock(mutex_);
+        paused_ = paused;
+    }
+    cv_.notify_all();
+}
+
+void SimRunner::requestStep() {
+    {
+        std::lock_guard lock(mutex_);
+        ++stepRequests_;
+    }
+    cv_.notify_all();
+}
+
+void SimRunner::reset() {
+    {
+        std::lock_guard lock(mutex_);
+        pendingReset_ = true;
+    }
+    cv_.notify_all();
+}
+
+void SimRunner::loadScene(Scene scene) {
+    {
+        std::lock_guard lock(mutex_);
+        pendingScene_ = std::move(scene);
+    }
+    cv_.notify_all();
+}
+
+void SimRunner::setParams(const SolverParams& p) {
+    {
+        std::lock_guard lock(mutex_);
+        pendingParams_ = p;
+    }
+    cv_.notify_all();
+}
+
+void SimRunner::setEffects(std::vector<Effect> effects) {
+    {
+        std::lock_guard lock(mutex_);
+        pendingEffects_ = std::move(effects);
+    }
+    cv_.notify_all();
+}
+
+void SimRunner::setQuantity(ColorQuantity q) {
+    {
+        std::lock_guard lock(mutex_);
+        quantity_ = q;
+        republish_ = true;
+    }
+    cv_.notify_all();
+}
+
+void SimRunner::setSurface(const SurfaceSettings& s) {
+    {
+        std::lock_guard lock(mutex_);
+        surface_ = s;
+        republish_ = true;
+    }
+    cv_.notify_all();
+}
+
+void SimRunner::play(std::function<void(Solver&)> command) {
+    {
+        std::lock_guard lock(mutex_);
+        pendingPlay_.push_back(std::move(command));
+    }
+    cv_.notify_all();
+}
+
+void SimRunner::setLockstep(bool on) {
+    {
+        std::lock_guard lock(mutex_);
+        lockstep_ = on;
+    }
+    cv_.notify_all();
+}
+
+bool SimRunner::take(Snapshot& into) {
+    {
+        std::lock_guard lock(mutex_);
+        if (!readyNew_) return false;
+        std::swap(into, *ready_);
+        readyNew_ = false;
+    }
+    cv_.notify_all();
+    return true;
+}
+
+bool SimRunner::hasNew() const {
+    std::lock_guard lock(mutex_);
+    return readyNew_;
+}
+
+Scene SimRunner::scene() const {
+    std::lock_guard lock(mutex_);
+    return scene_;
+}
+
+std::string SimRunner::error() const {
+    std::lock_guard lock(mutex_);
+    return error_;
+}
+
+}  // namespace sph::app

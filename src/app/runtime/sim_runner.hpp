@@ -1,0 +1,93 @@
+#pragma once
+// The solver on its own thread. It advances a fixed amount of simulated time per frame (1/fps s, never
+// the measured frame time) and publishes each frame as a Snapshot; the render thread takes the newest
+// one when it draws. Three snapshots rotate (being filled, ready, being drawn), so neither thread ever
+// waits for the other -- except in lockstep (recording), where the solver waits until the drawing side
+// has taken each frame, so a recording gets every simulated frame exactly once.
+
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "app/runtime/frame_snapshot.hpp"
+#include "sim/scene/scene.hpp"
+#include "sim/solver.hpp"
+
+namespace sph::app {
+
+class SimRunner {
+public:
+    SimRunner(Scene scene, double frameSeconds, ColorQuantity quantity, bool startPaused, SurfaceSettings surface = {});
+    ~SimRunner();
+    SimRunner(const SimRunner&) = delete;
+    SimRunner& operator=(const SimRunner&) = delete;
+
+    // Commands: thread-safe, applied between steps.
+    void setPaused(bool paused);
+    [[nodiscard]] bool paused() const { return paused_.load(); }
+    void requestStep();                        ///< one frame, while paused
+    void reset();                              ///< back to the scene's initial particles (keeps live parameter edits)
+    void loadScene(Scene scene);               ///< a new particle set: the new scene, from its start
+    void setParams(const SolverParams& p);     ///< at the next step, no reset (spacing excluded)
+    void setEffects(std::vector<Effect> effects);
+    void setQuantity(ColorQuantity q);
+    /// Whether (and how) each published frame carries the fluid surface; only computed when enabled.
+    void setSurface(const SurfaceSettings& s);
+    void setLockstep(bool on);
+    /// A play command (mouse force, shake, obstacle drag): run on the solver between frames, in order.
+    void play(std::function<void(Solver&)> command);
+
+    /// Swaps the newest unseen frame into `into`. Returns false (and leaves `into` alone) if none is new.
+    bool take(Snapshot& into);
+    /// Whether a frame is waiting to be taken.
+    [[nodiscard]] bool hasNew() const;
+    /// The scene being simulated (with the spacing and parameters it was started from).
+    [[nodiscard]] Scene scene() const;
+    /// Simulated seconds per wall second over the last second of running (0 while paused).
+    [[nodiscard]] double realTimeRatio() const { return ratio_.load(); }
+    /// The last solver failure (an exception from a step), or "".
+    [[nodiscard]] std::string error() const;
+
+private:
+    void run();
+    void publish(int steps);
+    void restart(Scene scene);
+
+    const double frameSeconds_;
+    mutable std::mutex mutex_;
+    std::condition_variable cv_;
+    // commands, under mutex_
+    std::optional<Scene> pendingScene_;
+    bool pendingReset_ = false;
+    std::optional<SolverParams> pendingParams_;
+    std::optional<std::vector<Effect>> pendingEffects_;
+    bool republish_ = false;
+    std::vector<std::function<void(Solver&)>> pendingPlay_;
+    int stepRequests_ = 0;
+    bool lockstep_ = false;
+    bool quit_ = false;
+    ColorQuantity quantity_;
+    SurfaceSettings surface_;
+    std::string error_;
+    // published frames, under mutex_
+    std::unique_ptr<Snapshot> ready_;
+    bool readyNew_ = false;
+
+    std::atomic<bool> paused_;
+    std::atomic<double> ratio_{0.0};
+    // owned by the solver thread
+    Scene scene_;
+    std::unique_ptr<Solver> solver_;
+    std::unique_ptr<Snapshot> work_;
+    surface::ScalarGrid surfaceGrid_;
+    std::uint64_t generation_ = 0;
+    int frame_ = 0;
+    std::thread thread_;
+};
+
+}  // namespace sph::app
