@@ -9,19 +9,32 @@
 add_library(sphapp STATIC
   cli/command_line.cpp
   runtime/assets.cpp
+  runtime/keys.cpp
+  runtime/offscreen.cpp
   runtime/egl_context.cpp
   runtime/frame_snapshot.cpp
   runtime/scene_drawing.cpp
   runtime/script.cpp
   runtime/sim_runner.cpp
   ui/panel.cpp
+  ui/panel_rules.cpp
+  ui/panel_plots.cpp
+  ui/teach_panel.cpp
+  ui/style.cpp
   ui/inspector.cpp
   window/window.cpp
+  window/demo.cpp
+  window/input.cpp
   window/soak.cpp
+  window/soak_run.cpp
   batch/headless.cpp
   batch/compare.cpp
   batch/study.cpp
+  batch/study_runs.cpp
+  batch/study_report.cpp
   record/frame_recorder.cpp
+  record/stats_csv.cpp
+  record/inspect_csv.cpp
 )
 target_include_directories(sphapp PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sphapp PUBLIC sphsim sphsurface sphrender CLI11::CLI11 glfw PkgConfig::EGL PkgConfig::IMGUI PkgConfig::STB

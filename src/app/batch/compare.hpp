@@ -10,26 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/options.hpp"
 #include "app/runtime/frame_snapshot.hpp"
 #include "sim/scene/scene.hpp"
 
 namespace sph::app {
 
-struct CompareOptions {
-    std::string scene;
-    std::vector<std::string> sets;         ///< --set: both sides
-    std::vector<std::string> left, right;  ///< --left, --right: one side each (after --set)
-    int frames = 300;
-    double fps = 60.0;
-    int width = 1280, height = 720;        ///< the whole frame; each half is width/2 x height
-    std::string video, out, color = "speed", render = "points";
-    int threads = 0;
-    bool window = false;
-    int quitAfter = 0;                     ///< window: quit after this many drawn frames
-    bool paused = false;
-    std::vector<std::string> press;        ///< window: KEY@N (space, S, R, P, V, Esc)
-    bool sameScale = false;                ///< one colour scale for both halves (else each its own, as a single run)
-};
 
 /// Both snapshots' colour ranges widened to the union of the two (--same-scale).
 void shareColorRange(Snapshot& a, Snapshot& b);
@@ -65,8 +51,8 @@ struct CompareScenes {
 };
 [[nodiscard]] CompareScenes loadCompareScenes(const CompareOptions& o);
 
-/// Runs `sphdemo compare` (argv[0] is "compare"). Returns the exit code: 0, 1 (a run or I/O failure),
-/// 2 (bad arguments or scene keys, before anything is written), 3 (a side blew up).
-int runCompareCommand(int argc, char** argv, bool window);
+/// Runs `sphdemo compare`. Returns the exit code: 0, 1 (a run or I/O failure), 2 (bad scene keys,
+/// before anything is written), 3 (a side blew up).
+int runCompare(const CompareOptions& o);
 
 }  // namespace sph::app

@@ -1,186 +1,53 @@
+// A headless run: the scene simulated frame by frame, each frame's row in stats.csv, and what the
+// options ask for beside it: PNG frames or a video (drawn through EGL), PLY exports, surface meshes,
+// inspect.csv. Every output file is written as NAME.part and renamed when the run ends, so a failed or
+// killed run never leaves a truncated file under its final name.
 #include "app/batch/headless.hpp"
 
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <memory>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include <unistd.h>
 
 #include <glm/geometric.hpp>
 
-#include <imgui.h>
-#include <backends/imgui_impl_opengl3.h>
-
-#include "app/runtime/assets.hpp"
-#include "app/runtime/egl_context.hpp"
 #include "app/record/frame_recorder.hpp"
+#include "app/record/inspect_csv.hpp"
+#include "app/record/stats_csv.hpp"
+#include "app/runtime/assets.hpp"
 #include "app/runtime/frame_snapshot.hpp"
-#include "app/ui/panel.hpp"
+#include "app/runtime/offscreen.hpp"
 #include "app/runtime/scene_drawing.hpp"
 #include "app/runtime/script.hpp"
+#include "app/ui/panel.hpp"
 #include "render/renderer.hpp"
 #include "sim/io/atomic_file.hpp"
-#include "sim/frame_stats.hpp"
 #include "sim/io/particle_ply.hpp"
 
 namespace sph::app {
 
 namespace {
 
-std::string optional(const std::optional<double>& v) {
-    if (!v) return "";  // not computed by this scene's stages
-    char b[32];
-    std::snprintf(b, sizeof b, "%.6g", *v);
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string numbered(const char* stem, int frame) {
+    char b[48];
+    std::snprintf(b, sizeof b, "%s_%05d.ply", stem, frame);
     return b;
 }
 
-std::string plyName(int frame) {
-    char b[32];
-    std::snprintf(b, sizeof b, "particles_%05d.ply", frame);
-    return b;
-}
-
-class StatsCsv {
-public:
-    /// `color`: frames are drawn, so each row also names the colour quantity and the legend's range.
-    StatsCsv(std::FILE* f, const Solver& solver, bool color, bool surface)
-        : f_(f), color_(color), surface_(surface), stages_(solver.stages()), bodies_(0) {
-        std::fprintf(f_, "frame,time_s,steps,dt_s,particles,neighbors_avg,density_err_avg_pct,density_err_max_pct,"
-                         "kinetic_energy_J,max_speed_mps,mean_height_m,clamps,ms_step");
-        for (Stage s : solver.stages()) std::fprintf(f_, ",ms_%s", std::string(stageName(s)).c_str());
-        std::fprintf(f_, ",dt_limit,dt_min_s,sound_speed_mps,cfl_number,retries");
-        if (color_) std::fprintf(f_, ",color,color_min,color_max");
-        if (surface_) std::fprintf(f_, ",triangles,ms_surface_field,ms_surface_mesh");
-        // appended with the pressure solvers (the columns above keep their places)
-        std::fprintf(f_, ",compression_avg_pct,compression_max_pct,method,solver_iterations,divergence_iterations,"
-                         "divergence_err_pct,solver_capped_steps");
-        // appended with play (the columns above keep their places): totals since the start, the mouse
-        // force of the frame, and each body's centre
-        std::fprintf(f_, ",emitted,drained,solid_contacts,pointer");
-        for (const Solid& b : solver.solids())
-            if (b.body) std::fprintf(f_, ",body%zu_x_m,body%zu_y_m,body%zu_z_m", bodies_, bodies_, bodies_), ++bodies_;
-        std::fprintf(f_, "\n");
-    }
-    void setSurface(const Snapshot& s) {
-        char b[96];
-        std::snprintf(b, sizeof b, ",%zu,%.4f,%.4f", s.mesh.triangleCount(), s.surfaceTimings.fieldMs, s.surfaceTimings.meshMs);
-        surfaceCells_ = b;
-    }
-    void setColor(const Snapshot& s) {
-        char b[96];
-        std::snprintf(b, sizeof b, ",%s,%.6g,%.6g", std::string(colorQuantityName(s.quantity)).c_str(), s.rangeMin,
-                      s.rangeMax);
-        colorCells_ = b;
-    }
-    /// Returns false when the write failed (e.g. a full disk).
-    /// `known`: the frame's measurements if they were taken already (for the drawn frame).
-    bool row(int frame, double time, int steps, const Solver& solver, const FrameStats* known = nullptr) {
-        const FrameStats st = known ? *known : measure(solver);
-        const int n = std::max(1, solver.timedSteps());
-        const double dt = steps > 0 ? (time - lastTime_) / steps : 0.0;
-        std::fprintf(f_, "%d,%.6f,%d,%.6g,%zu,%s,%s,%s,%.6g,%.6g,%.6g,%llu,%.4f", frame, time, steps, dt, st.particles,
-                     optional(st.neighborsAvg).c_str(), optional(st.densityErrAvgPct).c_str(),
-                     optional(st.densityErrMaxPct).c_str(), st.kineticEnergyJ, st.maxSpeedMps, st.meanHeightM,
-                     static_cast<unsigned long long>(solver.clampCount()), steps > 0 ? solver.stepMs() / n : 0.0);
-        // the header's stages (the mouse force's external stage comes and goes; its time is in ms_step)
-        for (Stage s : stages_) std::fprintf(f_, ",%.4f", steps > 0 ? solver.stageMs(s) / n : 0.0);
-        const StepReport& r = solver.report();
-        std::fprintf(f_, ",%s,%.6g,%.6g,%.4f,%llu", steps > 0 ? std::string(r.limit).c_str() : "",
-                     steps > 0 ? r.dtMin : 0.0, soundSpeed(solver.params()), steps > 0 ? r.cflNumber : 0.0,
-                     static_cast<unsigned long long>(solver.retryCount()));
-        if (color_) std::fputs(colorCells_.c_str(), f_);
-        if (surface_) std::fputs(surfaceCells_.c_str(), f_);
-        const Solver::SolveTotals& t = solver.solveTotals();
-        const bool dfsph = solver.params().method == PressureMethod::Dfsph && solver.has(Effect::Pressure);
-        std::fprintf(f_, ",%s,%s,%s,%.4g,%.4g,%s,%d", optional(st.compressionAvgPct).c_str(), optional(st.compressionMaxPct).c_str(),
-                     std::string(methodName(solver.params().method)).c_str(), steps > 0 ? static_cast<double>(t.iterations) / n : 0.0,
-                     steps > 0 ? static_cast<double>(t.divergenceIterations) / n : 0.0,
-                     dfsph && steps > 0 ? optional(static_cast<double>(t.divergenceErrPct)).c_str() : "", t.cappedSteps);
-        const auto& ptr = solver.pointer();
-        std::fprintf(f_, ",%llu,%llu,%llu,%s", static_cast<unsigned long long>(solver.emittedCount()),
-                     static_cast<unsigned long long>(solver.drainedCount()), static_cast<unsigned long long>(solver.solidContacts()),
-                     !ptr ? "" : ptr->strength >= 0.0f ? "push" : "pull");
-        std::size_t k = 0;
-        for (const Solid& b : solver.solids())
-            if (b.body && k++ < bodies_) std::fprintf(f_, ",%.5f,%.5f,%.5f", b.position.x, b.position.y, b.position.z);
-        std::fprintf(f_, "\n");
-        lastTime_ = time;
-        return std::fflush(f_) == 0 && !std::ferror(f_);
-    }
-
-private:
-    std::FILE* f_;
-    bool color_, surface_;
-    std::string colorCells_, surfaceCells_;
-    double lastTime_ = 0.0;
-    std::vector<Stage> stages_;
-    std::size_t bodies_;
-};
-
-/// The force effects in registry order: inspect.csv's effect columns.
-std::vector<Effect> forceEffects() {
-    std::vector<Effect> v;
-    for (std::size_t k = 0; k < effectCount(); ++k)
-        if (effectInfo(effectAt(k)).kind == EffectKind::Force) v.push_back(effectAt(k));
-    return v;
-}
-/// The force effects inspect.csv began with (viscosity, gravity, external) stand before a_sum; effects
-/// registered after them are appended after pressure_from_solve, so every earlier column keeps its place.
-constexpr std::size_t kEffectsBeforeSum = 3;
-
-/// DIR/inspect.csv (--inspect): one row per frame with the inspected particle of the frame's last step.
-void writeInspectHeader(std::FILE* f) {
-    std::fprintf(f, "frame,time_s,id,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,density,pressure_pa,neighbors,wall_neighbors");
-    const auto term = [f](std::string_view t) {
-        const std::string n(t);
-        std::fprintf(f, ",a_%s_x,a_%s_y,a_%s_z", n.c_str(), n.c_str(), n.c_str());
-    };
-    const std::vector<Effect> effects = forceEffects();
-    term("pressure");
-    term("walls");
-    for (std::size_t k = 0; k < effects.size() && k < kEffectsBeforeSum; ++k) term(effectName(effects[k]));
-    term("sum");
-    term("solver");
-    std::fprintf(f, ",pressure_from_solve");
-    for (std::size_t k = kEffectsBeforeSum; k < effects.size(); ++k) term(effectName(effects[k]));
-    std::fprintf(f, "\n");
-}
-
-bool writeInspectRow(std::FILE* f, int frame, const Solver& solver) {
-    const std::optional<Inspection>& in = solver.inspection();
-    const std::vector<Effect> effects = forceEffects();
-    if (!in) {
-        // gone (drained): the frame, its time and empty cells
-        const std::size_t columns = 13 + 3 * (effects.size() + 4) + 1;
-        std::fprintf(f, "%d,%.6f%s\n", frame, solver.time(), std::string(columns - 2, ',').c_str());
-        return std::fflush(f) == 0 && !std::ferror(f);
-    }
-    std::fprintf(f, "%d,%.6f,%u,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.7g,%.7g,%zu,%zu", frame, in->time_s, in->id, in->position.x, in->position.y,
-                 in->position.z, in->velocity.x, in->velocity.y, in->velocity.z, in->density, in->pressure, in->neighbors.size(),
-                 in->wallNeighbors);
-    const auto term = [f](glm::vec3 a) { std::fprintf(f, ",%.6g,%.6g,%.6g", a.x, a.y, a.z); };
-    const ForceTerms& t = in->terms;
-    term(t.pressure);
-    term(t.walls);
-    for (std::size_t k = 0; k < effects.size() && k < kEffectsBeforeSum; ++k) term(t.effect(effects[k]));
-    term(t.sum());
-    term(in->acceleration);
-    std::fprintf(f, ",%d", in->pressureFromSolve ? 1 : 0);
-    for (std::size_t k = kEffectsBeforeSum; k < effects.size(); ++k) term(t.effect(effects[k]));
-    std::fprintf(f, "\n");
-    return std::fflush(f) == 0 && !std::ferror(f);
-}
-
-/// Everything headless drawing needs: the EGL context, the renderer, an offscreen framebuffer and, with
-/// --ui, the panel. Built before any file is written, so a machine without EGL leaves nothing behind.
+/// Everything headless drawing needs: the offscreen session, the renderer, a framebuffer and, with
+/// --ui, the panel (or, with --inspect, the inspector's numbers).
 struct HeadlessGraphics {
-    std::unique_ptr<EglContext> egl;
+    OffscreenSession session;
     std::unique_ptr<render::Renderer> renderer;
     std::unique_ptr<render::OffscreenTarget> target;
     render::OrbitCamera camera;
@@ -192,21 +59,9 @@ struct HeadlessGraphics {
     PanelHistory history;
     PlaySettings play;  // shown in the panel (the script edits the solver's copy)
     std::vector<std::uint8_t> rgb;
-    bool imgui = false;  // the panel (--ui) or the inspector's numbers (--inspect)
-
-    ~HeadlessGraphics() {
-        if (imgui) {
-            ImGui_ImplOpenGL3_Shutdown();
-            ImGui::DestroyContext();
-        }
-        target.reset();
-        renderer.reset();
-    }
 
     std::string init(const Options& o, const Scene& scene) {
-        std::string err;
-        egl = EglContext::create(err);
-        if (!egl) return err;
+        if (std::string err = session.start(o.ui || o.inspect, std::max(1.0f, o.height / 720.0f)); !err.empty()) return err;
         try {
             renderer = std::make_unique<render::Renderer>(scene.domain.min, scene.domain.max, scene.particleCount());
             target = std::make_unique<render::OffscreenTarget>(o.width, o.height);
@@ -217,325 +72,304 @@ struct HeadlessGraphics {
         view.quantity = colorQuantityFromName(o.color).value_or(ColorQuantity::Speed);
         view.positions = o.halfPositions ? render::PositionFormat::Half16 : render::PositionFormat::Float32;
         view.mode = renderModeFromName(o.render).value_or(RenderMode::Points);
-        if (o.ui || o.inspect) {
-            IMGUI_CHECKVERSION();
-            ImGui::CreateContext();
-            setupImGuiStyle(std::max(1.0f, o.height / 720.0f));
-            imgui = true;
-            if (!ImGui_ImplOpenGL3_Init("#version 330")) return "the ImGui OpenGL3 backend did not start";
-            scenes = shippedScenes();
-            ui = o.ui;
-        }
+        ui = o.ui;
+        if (ui) scenes = shippedScenes();
         return "";
     }
 
-    /// One ImGui frame of what `draw` draws, over the frame in the framebuffer.
-    template <class F>
-    static void imguiFrame(const Options& o, const Snapshot& s, F draw) {
-        ImGuiIO& io = ImGui::GetIO();
-        io.DisplaySize = ImVec2(static_cast<float>(o.width), static_cast<float>(o.height));
-        io.DeltaTime = static_cast<float>(1.0 / o.fps);
-        // Twice on the first frame: ImGui sizes a new window's contents in the frame before it draws it.
-        for (int pass = s.frame == 0 ? 0 : 1; pass < 2; ++pass) {
-            ImGui_ImplOpenGL3_NewFrame();
-            ImGui::NewFrame();
-            draw();
-            ImGui::Render();
-        }
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    /// Where the 3D view starts: right of the panel when it is drawn.
+    [[nodiscard]] int sceneLeft(const Options& o) const {
+        return ui ? static_cast<int>(panelRight > 0.0f ? panelRight : panelRightEstimate(std::max(1.0f, o.height / 720.0f))) : 0;
+    }
+
+    void drawPanel(const Options& o, const Scene& scene, const Snapshot& s, double wallFps) {
+        history.push(s, scene.name, 1.0 / o.fps);
+        PanelInput in;
+        in.snapshot = &s;
+        in.history = &history;
+        in.sceneName = scene.name;
+        in.sceneSpacing_m = scene.params.spacing;
+        in.maxParticles = scene.maxParticles;
+        in.scenes = scenes;
+        in.fps = wallFps;
+        in.frameSeconds = 1.0 / o.fps;
+        in.realTimeRatio = wallFps / o.fps;
+        in.surfaceUploadMs = uploadMs;
+        in.play = &play;
+        in.description = scene.description;
+        in.notes = scene.notes;
+        SolverParams params = s.params;
+        std::vector<Effect> effects = s.effects;
+        ViewSettings edited = view;
+        PanelActions actions;
+        session.imguiFrame(o.width, o.height, 1.0 / o.fps, s.frame == 0, [&] { app::drawPanel(in, params, effects, edited, actions); });
+        panelRight = actions.panelRight_px;
     }
 
     /// Draws `s` and reads it back into rgb (upright).
     void frame(const Options& o, const Scene& scene, const Snapshot& s, double wallFps) {
         target->bind();
         uploadMs = uploadSnapshot(*renderer, s, view);
-        const float fontScale = std::max(1.0f, o.height / 720.0f);
-        // With the panel, the scene centres in the part of the frame the panel leaves free.
-        // With the panel, the 3D view takes the part of the frame right of it.
-        const float left = ui ? (panelRight > 0.0f ? panelRight : panelRightEstimate(fontScale)) : 0.0f;
-        drawSnapshot(*renderer, camera, s, view, scene.params.spacing, o.width, o.height, static_cast<int>(left));
-        if (ui) {
-            history.push(s, scene.name, 1.0 / o.fps);
-            PanelInput in;
-            in.snapshot = &s;
-            in.history = &history;
-            in.sceneName = scene.name;
-            in.sceneSpacing_m = scene.params.spacing;
-            in.maxParticles = scene.maxParticles;
-            in.scenes = scenes;
-            in.fps = wallFps;
-            in.frameSeconds = 1.0 / o.fps;
-            in.realTimeRatio = wallFps / o.fps;
-            in.surfaceUploadMs = uploadMs;
-            in.play = &play;
-            in.description = scene.description;
-            in.notes = scene.notes;
-            SolverParams params = s.params;
-            std::vector<Effect> effects = s.effects;
-            ViewSettings view2 = view;
-            PanelActions actions;
-            imguiFrame(o, s, [&] { drawPanel(in, params, effects, view2, actions); });
-            panelRight = actions.panelRight_px;
-        } else if (imgui) {
-            // --inspect without the panel: the inspector's numbers in a corner of the frame
-            imguiFrame(o, s, [&] { drawInspectorWindow(s, 8.0f, 8.0f); });
-        }
+        drawSnapshot(*renderer, camera, s, view, scene.params.spacing, o.width, o.height, sceneLeft(o));
+        if (ui) drawPanel(o, scene, s, wallFps);
+        // --inspect without the panel: the inspector's numbers in a corner of the frame
+        else if (session.hasImGui()) session.imguiFrame(o.width, o.height, 1.0 / o.fps, s.frame == 0, [&] { drawInspectorWindow(s, 8.0f, 8.0f); });
         render::readPixelsUpright(o.width, o.height, rgb);
     }
 };
 
-}  // namespace
-
-int runHeadless(const Options& o, const Scene& scene) {
-    namespace fs = std::filesystem;
-    const bool drawing = o.render != "none";
-    const RenderMode mode = renderModeFromName(o.render).value_or(RenderMode::Points);
-    // The surface is computed only when it is drawn or exported.
-    SurfaceSettings surfaceSettings{(drawing && showsSurface(mode)) || o.exportMeshEvery > 0, o.surfaceStep, o.iso,
-                                    o.surfaceSmoothing};
-    std::vector<ScriptEvent> script;
-    if (!o.script.empty()) {
-        try {
-            script = loadScript(o.script, scene, o.sets);
-        } catch (const SceneError& e) {
-            std::cerr << "sphdemo: " << e.what() << "\n";
-            return 2;
-        }
-    }
-    HeadlessGraphics gfx;
-    if (drawing) {
-        const std::string err = gfx.init(o, scene);
-        if (!err.empty()) {
-            std::cerr << "sphdemo: cannot render headless: " << err
-                      << " (no usable EGL/OpenGL 3.3; --render none still simulates)\n";
-            return 1;
-        }
-    }
-    if (!o.video.empty() && !ffmpegAvailable()) {
-        std::cerr << "sphdemo: " << ffmpegMissingMessage() << "\n";
-        return 1;
-    }
-    const fs::path dir = o.out.empty() ? fs::path("out") / scene.folderName() : fs::path(o.out);
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir)) {
-        std::cerr << "sphdemo: cannot create the output folder " << dir.string() << ": "
-                  << (ec ? ec.message() : "a file of that name exists") << "\n";
-        return 1;
-    }
-    // stats.csv (and inspect.csv) are written as NAME.part and renamed when the run ends (a run that
-    // fails to write, or is killed, never leaves a truncated NAME)
-    const fs::path csvPath = dir / "stats.csv";
-    PartFile csvFile;
-    if (const std::string e = csvFile.open(csvPath); !e.empty()) {
-        std::cerr << "sphdemo: " << e << "\n";
-        return 1;
-    }
-    std::FILE* csv = csvFile.get();
-    // PNG frames unless only a video was asked for.
-    std::unique_ptr<FrameRecorder> pngs, video;
-    std::string recErr;
-    if (drawing && (o.renderGiven || o.video.empty())) {
-        pngs = FrameRecorder::pngSequence(dir, 0, recErr);
-    }
-    if (recErr.empty() && !o.video.empty()) video = FrameRecorder::video(o.video, o.width, o.height, o.fps, recErr);
-    if (!recErr.empty()) {
-        std::cerr << "sphdemo: " << recErr << "\n";
-        return 1;
+/// One headless run: its output files, the solver, the script and the frame loop.
+class HeadlessRun final : public ScriptTarget {
+public:
+    HeadlessRun(const Options& o, const Scene& scene)
+        : o_(o), scene_(scene), drawing_(o.render != "none"),
+          dir_(o.out.empty() ? fs::path("out") / scene.folderName() : fs::path(o.out)) {
+        const RenderMode mode = renderModeFromName(o.render).value_or(RenderMode::Points);
+        // the surface is computed only when it is drawn or exported
+        surface_ = {(drawing_ && showsSurface(mode)) || o.exportMeshEvery > 0, o.surfaceStep, o.iso, o.surfaceSmoothing};
+        play_.gravity = glm::length(scene.params.gravity);
     }
 
-    Solver solver(scene.setup());
-    solver.prime();
-    PartFile inspectFile;
-    std::FILE* inspectCsv = nullptr;
-    const fs::path inspectPath = dir / "inspect.csv";
-    std::optional<std::uint32_t> following = o.inspect;  // --inspect, then the script's inspect events
-    const bool scriptInspects =
-        std::any_of(script.begin(), script.end(), [](const ScriptEvent& e) { return e.kind == ScriptEvent::Kind::Inspect; });
-    if (o.inspect || scriptInspects) {
-        if (o.inspect) solver.inspect(*o.inspect);
-        if (const std::string e = inspectFile.open(inspectPath); !e.empty()) {
-            std::cerr << "sphdemo: " << e << "\n";
-            return 1;
+    /// The run; returns the exit code.
+    int run() {
+        if (const int rc = prepare(); rc != 0) return rc;
+        solver_ = std::make_unique<Solver>(scene_.setup());
+        solver_->prime();
+        if (const int rc = openInspect(); rc != 0) return rc;
+        stats_ = std::make_unique<StatsCsv>(csvFile_.get(), *solver_, drawing_, surface_.enabled);
+        start_ = Clock::now();
+        if (!writeFrame(0, 0)) return fail(error_);
+        const auto loopStart = Clock::now();  // the real-time factor leaves out the start-up
+        for (int frame = 1; frame <= o_.frames; ++frame) {
+            next_ = runDueEvents(script_, next_, solver_->time(), *this);
+            solver_->resetTimers();
+            const int steps = solver_->advance(1.0 / o_.fps);
+            if (solver_->failed()) return blewUp(frame, steps);
+            if (!writeFrame(frame, steps)) return fail(error_);
+            progress(frame, steps);
         }
-        inspectCsv = inspectFile.get();
-        writeInspectHeader(inspectCsv);
+        return finish(std::chrono::duration<double>(Clock::now() - loopStart).count());
     }
-    PlaySettings play;
-    play.gravity = glm::length(scene.params.gravity);
-    std::size_t nextEvent = 0;
-    const render::OrbitCamera scriptCamera = sceneCamera(scene);
-    // The script's events due by the start of this frame, applied as the window applies the player's.
-    const auto runScript = [&] {
-        for (; nextEvent < script.size() && script[nextEvent].time_s <= solver.time() + 1e-9; ++nextEvent) {
-            const ScriptEvent& e = script[nextEvent];
-            switch (e.kind) {
-                case ScriptEvent::Kind::Pointer:
-                case ScriptEvent::Kind::Drag: {
-                    Ray ray = e.ray.value_or(Ray{});
-                    if (e.screen) {
-                        Snapshot at;
-                        at.tankOffset = solver.tankOffset();
-                        // fractions of the 3D view: right of the panel when it is drawn (--ui)
-                        const int left = drawing && gfx.ui ? static_cast<int>(gfx.panelRight > 0.0f ? gfx.panelRight : panelRightEstimate(std::max(1.0f, o.height / 720.0f))) : 0;
-                        ray = pickRay(drawing ? gfx.camera : scriptCamera, at, o.width, o.height, left,
-                                      left + e.screen->x * (o.width - left), e.screen->y * o.height);
-                    }
-                    playCommand(e, ray, play)(solver);
-                    break;
-                }
-                case ScriptEvent::Kind::Key: {
-                    SolverParams p = solver.params();
-                    PlayKeyResult r;
-                    if (playKey(e.key, play, p, r)) {
-                        if (r.tilted) solver.setParams(p);
-                        if (r.shake) solver.shake(Shake{});
-                    } else if (e.key == "R") {
-                        Scene again = scene;
-                        again.params = solver.params();
-                        again.effects = solver.effects();
-                        solver = Solver(again.setup());
-                        solver.prime();
-                        if (following) solver.inspect(following);  // the same id in the new run
-                    }  // the window's other keys (pause, step, panel, record, screenshot, quit): every frame is written here
-                    break;
-                }
-                case ScriptEvent::Kind::Set:
-                    solver.setParams(paramsForSet(e, play));
-                    if (e.effects != solver.effects()) solver.setEffects(e.effects);
-                    break;
-                case ScriptEvent::Kind::Inspect:
-                    following = e.particle;
-                    solver.inspect(following);
-                    break;
+
+    // ScriptTarget: the events act on the solver directly, as the window's act on its solver thread
+    Ray screenRay(glm::vec2 screen) override {
+        Snapshot at;
+        at.tankOffset = solver_->tankOffset();
+        // fractions of the 3D view: right of the panel when it is drawn (--ui)
+        const int left = drawing_ ? gfx_.sceneLeft(o_) : 0;
+        return pickRay(drawing_ ? gfx_.camera : sceneCamera(scene_), at, o_.width, o_.height, left, left + screen.x * (o_.width - left),
+                       screen.y * o_.height);
+    }
+    void runCommand(std::function<void(Solver&)> command) override { command(*solver_); }
+    void key(const std::string& name) override {
+        SolverParams p = solver_->params();
+        PlayKeyResult r;
+        if (playKey(name, play_, p, r)) {
+            if (r.tilted) solver_->setParams(p);
+            if (r.shake) solver_->shake(Shake{});
+        } else if (name == "R") {
+            Scene again = scene_;
+            again.params = solver_->params();
+            again.effects = solver_->effects();
+            *solver_ = Solver(again.setup());
+            solver_->prime();
+            if (following_) solver_->inspect(following_);  // the same id in the new run
+        }  // the window's other keys (pause, step, panel, record, screenshot, quit): every frame is written here
+    }
+    void set(const SolverParams& params, const std::vector<Effect>& effects) override {
+        solver_->setParams(params);
+        if (effects != solver_->effects()) solver_->setEffects(effects);
+    }
+    void inspect(std::optional<std::uint32_t> particle) override {
+        following_ = particle;
+        solver_->inspect(following_);
+    }
+    PlaySettings& playSettings() override { return play_; }
+
+private:
+    /// The script, the drawing, the folder, stats.csv and the recorders, in that order; 0 or an exit code.
+    int prepare() {
+        if (!o_.script.empty()) {
+            try {
+                script_ = loadScript(o_.script, scene_, o_.sets);
+            } catch (const SceneError& e) {
+                std::cerr << "sphdemo: " << e.what() << "\n";
+                return 2;
             }
         }
-    };
-    StatsCsv stats(csv, solver, drawing, surfaceSettings.enabled);
-    surface::ScalarGrid surfaceGrid;
-    const bool tty = isatty(STDOUT_FILENO) != 0;
-    int exportCount = 0;
-    const auto exportFrame = [&](int frame) {
-        if (o.exportEvery <= 0 || frame % o.exportEvery != 0) return true;
-        const std::string err = writeParticlesPly(dir / plyName(frame), solver);
-        if (!err.empty()) {
-            std::cerr << "\nsphdemo: " << err << "\n";
+        if (drawing_) {
+            if (const std::string err = gfx_.init(o_, scene_); !err.empty()) {
+                std::cerr << "sphdemo: cannot render headless: " << err << " (no usable EGL/OpenGL 3.3; --render none still simulates)\n";
+                return 1;
+            }
+        }
+        if (!o_.video.empty() && !ffmpegAvailable()) return say(ffmpegMissingMessage());
+        std::error_code ec;
+        fs::create_directories(dir_, ec);
+        if (ec || !fs::is_directory(dir_))
+            return say("cannot create the output folder " + dir_.string() + ": " + (ec ? ec.message() : "a file of that name exists"));
+        if (const std::string e = csvFile_.open(dir_ / "stats.csv"); !e.empty()) return say(e);
+        std::string err;
+        if (drawing_ && (o_.renderGiven || o_.video.empty())) pngs_ = FrameRecorder::pngSequence(dir_, 0, err);  // PNG frames unless only a video
+        if (err.empty() && !o_.video.empty()) video_ = FrameRecorder::video(o_.video, o_.width, o_.height, o_.fps, err);
+        return err.empty() ? 0 : say(err);
+    }
+
+    /// inspect.csv with --inspect or a script's inspect events.
+    int openInspect() {
+        following_ = o_.inspect;
+        const bool scripted = std::any_of(script_.begin(), script_.end(), [](const ScriptEvent& e) { return e.kind == ScriptEvent::Kind::Inspect; });
+        if (!o_.inspect && !scripted) return 0;
+        if (o_.inspect) solver_->inspect(*o_.inspect);
+        if (const std::string e = inspectFile_.open(dir_ / "inspect.csv"); !e.empty()) return say(e);
+        writeInspectHeader(inspectFile_.get());
+        return 0;
+    }
+
+    int say(const std::string& what) const {
+        std::cerr << "sphdemo: " << what << "\n";
+        return 1;
+    }
+
+    /// Draws frame `frame` and writes its rows and exports; false (error_ set) once a write failed.
+    bool writeFrame(int frame, int steps) {
+        if (!drawFrame(frame, steps)) return false;
+        const fs::path csvPath = dir_ / "stats.csv";
+        if (!stats_->row(frame, frame == 0 ? 0.0 : frame / o_.fps, steps, *solver_, drawing_ ? &snap_.stats : nullptr)) {
+            error_ = "cannot write " + csvPath.string() + ": " + std::strerror(errno);
             return false;
         }
-        ++exportCount;
+        if (o_.exportEvery > 0 && frame % o_.exportEvery == 0) {
+            if (const std::string err = writeParticlesPly(dir_ / numbered("particles", frame), *solver_); !err.empty()) {
+                error_ = err;
+                return false;
+            }
+            ++exports_;
+        }
+        if (inspectFile_.get() && !writeInspectRow(inspectFile_.get(), frame, *solver_)) {
+            error_ = "cannot write " + (dir_ / "inspect.csv").string() + ": " + std::strerror(errno);
+            return false;
+        }
         return true;
-    };
-    const auto fail = [&](const std::string& what) {
-        csvFile.discard();
-        inspectFile.discard();
-        if (pngs) pngs->finish();
-        if (video) video->finish();
-        if (!what.empty()) std::cerr << "\nsphdemo: " << what << "\n";
-        return 1;
-    };
-    Snapshot snap;
-    std::string meshError;
-    int meshCount = 0;
-    const auto start = std::chrono::steady_clock::now();
-    // Draws frame `frame` and queues it (and exports its surface); false once a write has failed.
-    const auto drawFrame = [&](int frame, int steps) {
-        if (surfaceSettings.enabled) {
-            computeSurface(solver, surfaceSettings, surfaceGrid, snap);
-            stats.setSurface(snap);
-            if (o.exportMeshEvery > 0 && frame % o.exportMeshEvery == 0) {
-                char name[32];
-                std::snprintf(name, sizeof name, "surface_%05d.ply", frame);
-                const std::string err = surface::writeMeshPly(dir / name, snap.mesh, solver.time());
-                if (!err.empty()) {
-                    meshError = err;
+    }
+
+    /// The surface (and its mesh export) and the picture of frame `frame`, queued to the recorders.
+    bool drawFrame(int frame, int steps) {
+        if (surface_.enabled) {
+            computeSurface(*solver_, surface_, surfaceGrid_, snap_);
+            stats_->setSurface(snap_);
+            if (o_.exportMeshEvery > 0 && frame % o_.exportMeshEvery == 0) {
+                if (const std::string err = surface::writeMeshPly(dir_ / numbered("surface", frame), snap_.mesh, solver_->time()); !err.empty()) {
+                    error_ = err;
                     return false;
                 }
-                ++meshCount;
+                ++meshes_;
             }
         }
-        if (!drawing) return true;
-        fillSnapshot(solver, gfx.view.quantity, frame, steps, 1, snap);
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        gfx.frame(o, scene, snap, frame > 0 && wall > 0 ? frame / wall : 0.0);
-        stats.setColor(snap);
-        if (pngs) {
-            if (pngs->failed()) return false;
-            pngs->push(video ? gfx.rgb : std::move(gfx.rgb), o.width, o.height);
-        }
-        if (video) {
-            if (video->failed()) return false;
-            video->push(std::move(gfx.rgb), o.width, o.height);
+        if (!drawing_) return true;
+        fillSnapshot(*solver_, gfx_.view.quantity, frame, steps, 1, snap_);
+        const double wall = std::chrono::duration<double>(Clock::now() - start_).count();
+        gfx_.frame(o_, scene_, snap_, frame > 0 && wall > 0 ? frame / wall : 0.0);
+        stats_->setColor(snap_);
+        for (FrameRecorder* r : {pngs_.get(), video_.get()}) {
+            if (!r) continue;
+            if (r->failed()) {
+                error_ = r->error();
+                return false;
+            }
+            // the last recorder takes the frame, the first a copy
+            r->push(r == video_.get() || !video_ ? std::move(gfx_.rgb) : gfx_.rgb, o_.width, o_.height);
         }
         return true;
-    };
-    const auto recorderError = [&] {
-        if (!meshError.empty()) return meshError;
-        if (pngs && pngs->failed()) return pngs->error();
-        if (video && video->failed()) return video->error();
-        return std::string();
-    };
+    }
 
-    if (!drawFrame(0, 0)) return fail(recorderError());
-    if (!stats.row(0, 0.0, 0, solver, drawing ? &snap.stats : nullptr)) return fail("cannot write " + csvPath.string() + ": " + std::strerror(errno));
-    if (!exportFrame(0)) return fail("");
-    if (inspectCsv && !writeInspectRow(inspectCsv, 0, solver)) return fail("cannot write " + inspectPath.string() + ": " + std::strerror(errno));
-    const double frameSeconds = 1.0 / o.fps;
-    // The real-time factor leaves out the start-up (scene, wall particles, GL context, frame 0).
-    const auto loopStart = std::chrono::steady_clock::now();
-    for (int frame = 1; frame <= o.frames; ++frame) {
-        runScript();
-        solver.resetTimers();
-        const int steps = solver.advance(frameSeconds);
-        if (solver.failed()) {
-            // The blow-up guard gave up: the last good state is kept; say why and leave with code 3.
-            // the record up to the failure is complete: it keeps its name
-            const bool written = stats.row(frame, solver.time(), steps, solver);
-            std::string e = written ? csvFile.commit() : "cannot write " + csvPath.string();
-            if (inspectCsv) {
-                const std::string ie = writeInspectRow(inspectCsv, frame, solver) ? inspectFile.commit() : "cannot write " + inspectPath.string();
-                if (e.empty()) e = ie;
-            }
-            if (pngs) pngs->finish();
-            if (video) video->finish();
-            if (!e.empty()) std::cerr << "\nsphdemo: " << e << "\n";
-            std::fprintf(stderr, "%ssphdemo: the simulation blew up in frame %d (t = %.4f s): %s. Try a smaller solver.dt, a lower B or "
-                         "solver.adaptive_dt = true.\n", tty ? "\n" : "", frame, solver.time(), solver.failure().c_str());
-            return 3;
+    void progress(int frame, int steps) const {
+        if (!tty_) return;
+        std::printf("\rframe %d/%d  t = %.3f s  %d steps/frame  %.2f ms/step   ", frame, o_.frames, frame / o_.fps, steps,
+                    solver_->stepMs() / std::max(1, solver_->timedSteps()));
+        std::fflush(stdout);
+    }
+
+    /// Drops the part files, closes the recorders, says why; exit 1.
+    int fail(const std::string& what) {
+        csvFile_.discard();
+        inspectFile_.discard();
+        if (pngs_) pngs_->finish();
+        if (video_) video_->finish();
+        if (!what.empty()) std::cerr << "\nsphdemo: " << what << "\n";
+        return 1;
+    }
+
+    /// The blow-up guard gave up: the last good state is kept, the record up to it is complete (it keeps
+    /// its name); says why and leaves with code 3.
+    int blewUp(int frame, int steps) {
+        const fs::path csvPath = dir_ / "stats.csv";
+        std::string e = stats_->row(frame, solver_->time(), steps, *solver_) ? csvFile_.commit() : "cannot write " + csvPath.string();
+        if (inspectFile_.get()) {
+            const std::string ie = writeInspectRow(inspectFile_.get(), frame, *solver_) ? inspectFile_.commit()
+                                                                                         : "cannot write " + (dir_ / "inspect.csv").string();
+            if (e.empty()) e = ie;
         }
-        const double t = frame / o.fps;
-        if (!drawFrame(frame, steps)) return fail(recorderError());
-        if (!stats.row(frame, t, steps, solver, drawing ? &snap.stats : nullptr)) return fail("cannot write " + csvPath.string() + ": " + std::strerror(errno));
-        if (!exportFrame(frame)) return fail("");
-        if (inspectCsv && !writeInspectRow(inspectCsv, frame, solver)) return fail("cannot write " + inspectPath.string() + ": " + std::strerror(errno));
-        if (tty) {
-            std::printf("\rframe %d/%d  t = %.3f s  %d steps/frame  %.2f ms/step   ", frame, o.frames, t, steps,
-                        solver.stepMs() / std::max(1, solver.timedSteps()));
-            std::fflush(stdout);
+        if (pngs_) pngs_->finish();
+        if (video_) video_->finish();
+        if (!e.empty()) std::cerr << "\nsphdemo: " << e << "\n";
+        std::fprintf(stderr,
+                     "%ssphdemo: the simulation blew up in frame %d (t = %.4f s): %s. Try a smaller solver.dt, a lower B or "
+                     "solver.adaptive_dt = true.\n",
+                     tty_ ? "\n" : "", frame, solver_->time(), solver_->failure().c_str());
+        return 3;
+    }
+
+    /// Closes the recorders, commits the files and prints the summary; 0 or 1.
+    int finish(double loopSeconds) {
+        std::string err;
+        if (pngs_) err = pngs_->finish();
+        if (video_) {
+            const std::string verr = video_->finish();
+            if (err.empty()) err = verr;
         }
+        if (!err.empty()) return fail(err);
+        if (inspectFile_.get()) {
+            if (const std::string e = inspectFile_.commit(); !e.empty()) return fail(e);
+        }
+        const fs::path csvPath = dir_ / "stats.csv";
+        if (const std::string e = csvFile_.commit(); !e.empty()) return fail(e);
+        if (tty_) std::printf("\n");
+        std::printf("sphdemo: %s: %d frames (%.3f s simulated, %zu particles) -> %s", scene_.name.c_str(), o_.frames, o_.frames / o_.fps,
+                    solver_->state().size(), csvPath.string().c_str());
+        if (exports_) std::printf(" and %d PLY file(s)", exports_);
+        if (meshes_) std::printf(", %d surface mesh(es)", meshes_);
+        if (pngs_) std::printf(", %d PNG frame(s) %dx%d", pngs_->framesWritten(), o_.width, o_.height);
+        if (video_) std::printf(", video %s", o_.video.c_str());
+        const double simulated = o_.frames / o_.fps;
+        std::printf("; %.2f s simulated in %.2f s: %.3gx real time\n", simulated, loopSeconds, loopSeconds > 0.0 ? simulated / loopSeconds : 0.0);
+        return 0;
     }
-    std::string err;
-    if (pngs) err = pngs->finish();
-    if (video) {
-        const std::string verr = video->finish();
-        if (err.empty()) err = verr;
-    }
-    if (!err.empty()) return fail(err);
-    const double loopSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
-    if (inspectCsv) {
-        if (const std::string e = inspectFile.commit(); !e.empty()) return fail(e);
-    }
-    if (const std::string e = csvFile.commit(); !e.empty()) return fail(e);
-    if (tty) std::printf("\n");
-    std::printf("sphdemo: %s: %d frames (%.3f s simulated, %zu particles) -> %s", scene.name.c_str(), o.frames,
-                o.frames / o.fps, solver.state().size(), csvPath.string().c_str());
-    if (exportCount) std::printf(" and %d PLY file(s)", exportCount);
-    if (meshCount) std::printf(", %d surface mesh(es)", meshCount);
-    if (pngs) std::printf(", %d PNG frame(s) %dx%d", pngs->framesWritten(), o.width, o.height);
-    if (video) std::printf(", video %s", o.video.c_str());
-    const double simulated = o.frames / o.fps;
-    std::printf("; %.2f s simulated in %.2f s: %.3gx real time\n", simulated, loopSeconds,
-                loopSeconds > 0.0 ? simulated / loopSeconds : 0.0);
-    return 0;
-}
+
+    const Options& o_;
+    const Scene& scene_;
+    const bool drawing_;
+    const fs::path dir_;
+    const bool tty_ = isatty(STDOUT_FILENO) != 0;
+    SurfaceSettings surface_;
+    std::vector<ScriptEvent> script_;
+    std::size_t next_ = 0;
+    HeadlessGraphics gfx_;
+    PartFile csvFile_, inspectFile_;
+    std::unique_ptr<FrameRecorder> pngs_, video_;
+    std::unique_ptr<Solver> solver_;
+    std::unique_ptr<StatsCsv> stats_;
+    std::optional<std::uint32_t> following_;  // --inspect, then the script's inspect events
+    PlaySettings play_;
+    Snapshot snap_;
+    surface::ScalarGrid surfaceGrid_;
+    Clock::time_point start_;
+    std::string error_;
+    int exports_ = 0, meshes_ = 0;
+};
+
+}  // namespace
+
+int runHeadless(const Options& options, const Scene& scene) { return HeadlessRun(options, scene).run(); }
 
 }  // namespace sph::app

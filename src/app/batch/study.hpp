@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/options.hpp"
+
 namespace sph::app {
 
 /// One run of a sweep: a row of study.csv.
@@ -64,6 +66,9 @@ struct StudyPlan {
 [[nodiscard]] std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const std::filesystem::path& assets,
                                                      const std::function<void(const StudyRow&)>& progress = {});
 
+/// A value as study.csv and the summary write it ("%g").
+[[nodiscard]] std::string studyNumber(double v);
+
 /// study.csv's text: a header and one line per row.
 [[nodiscard]] std::string studyCsv(const std::vector<StudyRow>& rows);
 /// Sentences a student can follow ("halving the density error costs x2.1 in time"), one per sweep; for
@@ -73,7 +78,8 @@ struct StudyPlan {
 /// A gnuplot script that draws DIR/study_<study>.png for every sweep from DIR/study.csv.
 [[nodiscard]] std::string studyGnuplot(const std::vector<StudyRow>& rows);
 
-/// `sphdemo study accuracy [--quick|--full] [--out DIR] [--threads T] [--no-plots]`; argv[0] is "study".
-int runStudyCommand(int argc, char** argv);
+/// `sphdemo study accuracy [--quick|--full|--tiny] [--out DIR] [--no-plots]`: returns the exit code (0, or
+/// 1 when gnuplot is missing, the folder cannot be written or a run failed).
+int runStudy(const StudyOptions& o);
 
 }  // namespace sph::app

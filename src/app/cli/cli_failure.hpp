@@ -1,16 +1,12 @@
 #pragma once
-// A bad command line is refused in one line, "PROGRAM: what is wrong (PROGRAM --help lists the
-// options)", like every other refusal, instead of CLI11's message and a second line.
+// A refusal is one line, "PROGRAM: what is wrong (PROGRAM --help lists the options)", like every other
+// refusal of the program, instead of CLI11's message and a second line.
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 namespace sph::app {
 
-inline void sayFailuresInOneLine(CLI::App& app, const std::string& program) {
-    app.failure_message([program](const CLI::App*, const CLI::Error& e) {
-        return program + ": " + e.what() + " (" + program + " --help lists the options)\n";
-    });
+[[nodiscard]] inline std::string failureLine(const std::string& program, const std::string& what) {
+    return program + ": " + what + " (" + program + " --help lists the options)\n";
 }
 
 }  // namespace sph::app

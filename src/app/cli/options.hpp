@@ -1,5 +1,6 @@
 #pragma once
-// The command line (the contract in README.md, "Command line").
+// What the command line asks for (the contract in docs/command-line.md): a run of a scene (the window
+// or headless), `sphdemo compare` and `sphdemo study`. Parsed by cli/command_line.cpp.
 
 #include <cstdint>
 #include <optional>
@@ -41,8 +42,30 @@ struct Options {
     std::optional<std::uint32_t> inspect;  ///< --inspect ID: follow this particle (inspector overlay, inspect.csv)
 };
 
-/// Parses argv. Returns the options, or the exit code to leave with (0 after --help/--version, 2 for a
-/// bad command line, after printing the message).
-[[nodiscard]] std::optional<Options> parseCommandLine(int argc, char** argv, int& exitCode);
+/// `sphdemo compare` (and `sphdemo --compare`, its window form).
+struct CompareOptions {
+    std::string scene;
+    std::vector<std::string> sets;         ///< --set: both sides
+    std::vector<std::string> left, right;  ///< --left, --right: one side each (after --set)
+    int frames = 300;
+    double fps = 60.0;
+    int width = 1280, height = 720;        ///< the whole frame; each half is width/2 x height
+    std::string video, out, color = "speed", render = "points";
+    int threads = 0;
+    bool window = false;
+    int quitAfter = 0;                     ///< window: quit after this many drawn frames
+    bool paused = false;
+    std::vector<std::string> press;        ///< window: KEY@N (space, S, R, P, V, Esc)
+    bool sameScale = false;                ///< one colour scale for both halves (else each its own, as a single run)
+};
+
+/// `sphdemo study STUDY`.
+struct StudyOptions {
+    std::string study = "accuracy";
+    std::string size = "full";  ///< tiny, quick or full
+    std::string out = "out/study";
+    int threads = 0;
+    bool noPlots = false;
+};
 
 }  // namespace sph::app

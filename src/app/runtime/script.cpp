@@ -1,5 +1,7 @@
 #include "app/runtime/script.hpp"
 
+#include "app/runtime/keys.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -18,11 +20,31 @@ std::string join(const std::vector<std::string>& v) {
     return s;
 }
 
+/// The keys a script may press: the play keys first (what scripts mostly use), then the window's others.
+std::string scriptKeyNames() {
+    std::vector<Key> play, other;
+    for (const KeyName& k : keyTable()) (k.play ? play : other).push_back(k.key);
+    return keyNameList(play) + ", " + keyNameList(other);
+}
+
 }  // namespace
 
-const std::vector<std::string>& knownKeys() {
-    static const std::vector<std::string> keys = {"Left", "Right", "Up", "Down", "G", "X", "R", "P", "space", "S", "V", "Tab", "Esc", "N"};
-    return keys;
+std::size_t runDueEvents(const std::vector<ScriptEvent>& events, std::size_t next, double time_s, ScriptTarget& target) {
+    for (; next < events.size() && events[next].time_s <= time_s + 1e-9; ++next) {
+        const ScriptEvent& e = events[next];
+        switch (e.kind) {
+            case ScriptEvent::Kind::Pointer:
+            case ScriptEvent::Kind::Drag: {
+                const Ray ray = e.screen ? target.screenRay(*e.screen) : e.ray.value_or(Ray{});
+                target.runCommand(playCommand(e, ray, target.playSettings()));
+                break;
+            }
+            case ScriptEvent::Kind::Key: target.key(e.key); break;
+            case ScriptEvent::Kind::Set: target.set(paramsForSet(e, target.playSettings()), e.effects); break;
+            case ScriptEvent::Kind::Inspect: target.inspect(e.particle); break;
+        }
+    }
+    return next;
 }
 
 bool playKey(const std::string& key, PlaySettings& play, SolverParams& params, PlayKeyResult& result) {
@@ -198,8 +220,7 @@ std::vector<ScriptEvent> loadScript(const std::filesystem::path& file, const Sce
         } else if (const toml::node* n = t.get("key")) {
             e.kind = ScriptEvent::Kind::Key;
             e.key = n->value<std::string>().value_or("");
-            const auto& keys = knownKeys();
-            if (std::find(keys.begin(), keys.end(), e.key) == keys.end()) fail(n, "key", "'" + e.key + "' is not known; allowed: " + join(keys));
+            if (!keyFromName(e.key)) fail(n, "key", "'" + e.key + "' is not known; allowed: " + scriptKeyNames());
         } else if (const toml::node* n = t.get("set")) {
             e.kind = ScriptEvent::Kind::Set;
             e.set = n->value<std::string>().value_or("");

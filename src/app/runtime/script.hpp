@@ -70,8 +70,28 @@ struct ScriptEvent {
 [[nodiscard]] std::vector<ScriptEvent> loadScript(const std::filesystem::path& file, const Scene& scene,
                                                   const std::vector<std::string>& sets);
 
-/// The keys the window knows, as scripts and --press name them.
-[[nodiscard]] const std::vector<std::string>& knownKeys();
+
+/// What a script event acts on: the window and a headless run each implement it, so that every event
+/// means the same in both (runDueEvents dispatches them).
+class ScriptTarget {
+public:
+    virtual ~ScriptTarget() = default;
+    /// The ray through the event's screen position in this front end's view (events with `screen`).
+    [[nodiscard]] virtual Ray screenRay(glm::vec2 screen) = 0;
+    /// A play command (the mouse force, an obstacle drag) for the solver.
+    virtual void runCommand(std::function<void(Solver&)> command) = 0;
+    /// A key, as the window has it (runtime/keys.hpp).
+    virtual void key(const std::string& name) = 0;
+    /// A live change: the parameters and effects with every set so far (the player's tilt kept).
+    virtual void set(const SolverParams& params, const std::vector<Effect>& effects) = 0;
+    /// Follows a particle (nullopt: stops).
+    virtual void inspect(std::optional<std::uint32_t> particle) = 0;
+    /// The player's settings the events update (the mouse force's reach and strength, the tilt).
+    virtual PlaySettings& playSettings() = 0;
+};
+/// Runs the events from index `next` on whose time has come by `time_s` (to 1e-9 s); returns the index
+/// of the first event not run yet.
+std::size_t runDueEvents(const std::vector<ScriptEvent>& events, std::size_t next, double time_s, ScriptTarget& target);
 
 /// What a play key does to the player's settings: arrows tilt by 5 degrees (up to kMaxTiltDeg), G
 /// levels the tank, X asks for a shake. Returns true if the key is a play key.

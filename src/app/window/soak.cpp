@@ -9,12 +9,30 @@
 
 namespace sph::app {
 
+std::vector<EffectParam> soakParams() {
+    std::vector<EffectParam> v;
+    for (const EffectParam& p : effectParams())
+        if (p.spec->panel.shown) v.push_back(p);
+    return v;
+}
+
+namespace {
+
+/// " Pa s": the unit of a Param action's parameter, after a space ("" for a dimensionless one).
+std::string unitOf(const SoakAction& a) {
+    const std::vector<EffectParam> ps = soakParams();
+    const auto k = static_cast<std::size_t>(a.index);
+    return k < ps.size() && !ps[k].spec->unit.empty() ? " " + std::string(ps[k].spec->unit) : "";
+}
+
+}  // namespace
+
 std::string describe(const SoakAction& a) {
     char b[160];
     switch (a.kind) {
         case SoakAction::Kind::H: std::snprintf(b, sizeof b, "h -> %.3g spacings", a.value); break;
         case SoakAction::Kind::B: std::snprintf(b, sizeof b, "B -> %.3g Pa", a.value); break;
-        case SoakAction::Kind::Mu: std::snprintf(b, sizeof b, "mu -> %.3g Pa s", a.value); break;
+        case SoakAction::Kind::Param: std::snprintf(b, sizeof b, "%s -> %.3g%s", a.name.c_str(), a.value, unitOf(a).c_str()); break;
         case SoakAction::Kind::Dt: std::snprintf(b, sizeof b, "dt -> %.3g ms", 1e3 * a.value); break;
         case SoakAction::Kind::Kernel: std::snprintf(b, sizeof b, "kernel %d", a.index); break;
         case SoakAction::Kind::Method: std::snprintf(b, sizeof b, "method %d", a.index); break;
@@ -45,6 +63,27 @@ SoakAction act(SoakAction::Kind k, double value = 0.0, int index = 0, std::strin
 }  // namespace
 
 SoakPlan::SoakPlan(std::uint64_t seed, std::vector<std::string> scenes) : rng_(seed), scenes_(std::move(scenes)) {}
+
+template <class Slider>
+SoakAction SoakPlan::paramAction(const Slider& slider) {
+    // one of the panel's effect sliders, drawn in its range: a logarithmic one from 0 reaches its small
+    // values half the time (a thousandth of the draw), as the slider's own scale does
+    const std::vector<EffectParam> ps = soakParams();
+    if (ps.empty()) return act(SoakAction::Kind::Reset);
+    const int k = pick(static_cast<int>(ps.size()));
+    const ParamSpec& s = *ps[static_cast<std::size_t>(k)].spec;
+    const double lo = s.panel.min, hi = s.panel.max;
+    double v = 0.0;
+    switch (s.kind) {
+        case ParamKind::Number:
+            v = s.panel.logarithmic && lo <= 0.0 ? slider(lo, hi, false) * (pick(2) ? 1.0 : 1e-3) : slider(lo, hi, s.panel.logarithmic);
+            break;
+        case ParamKind::Integer: v = std::round(slider(lo, hi, s.panel.logarithmic)); break;
+        case ParamKind::Boolean: v = pick(2); break;
+        case ParamKind::Choice: v = pick(static_cast<int>(s.choices.size())); break;
+    }
+    return act(SoakAction::Kind::Param, v, k, std::string(s.label()));
+}
 
 double SoakPlan::uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
 int SoakPlan::pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
@@ -87,12 +126,12 @@ std::vector<SoakAction> SoakPlan::at(int frame) {
     switch (kind(rng_)) {
         case 0: a = act(K::H, slider(1.0, 2.5, false)); break;
         case 1: a = act(K::B, slider(1.0, 1e7, true)); break;
-        case 2: a = act(K::Mu, slider(0.0, 1000.0, false) * (pick(2) ? 1.0 : 1e-3)); break;
+        case 2: a = paramAction(slider); break;
         case 3: a = act(K::Dt, slider(1e-5, 5e-3, true)); break;
         case 4: a = act(K::Kernel, 0.0, pick(3)); break;
         case 5: a = act(K::Method, 0.0, pick(3)); break;
         case 6: a = act(K::Walls, 0.0, pick(2)); break;
-        case 7: a = act(K::Effect, 0.0, pick(3)); break;
+        case 7: a = act(K::Effect, 0.0, pick(static_cast<int>(listableEffects().size()))); break;
         case 8: a = act(K::Reset); break;
         case 9: a = act(K::Spacing, std::vector<double>{0.8, 1.0, 1.25}[static_cast<std::size_t>(pick(3))]); break;
         case 10: a = act(K::Scene, 0.0, 0, scenes_[static_cast<std::size_t>(pick(static_cast<int>(scenes_.size())))]); break;

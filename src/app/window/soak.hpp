@@ -1,7 +1,8 @@
 #pragma once
 // The soak test's driver (`sphdemo --soak FRAMES [--soak-seed S]`, scripts/soak): a seeded random walk
 // of what a player does in the window, one action every few drawn frames: sliders to their ends and
-// back (h, B, mu, dt), kernel, method and wall switches, effects off and on, resets, spacing changes,
+// back (h, B, dt and every registered effect's parameter the panel shows), kernel, method and wall
+// switches, effects off and on (every listable one), resets, spacing changes,
 // scene switches, recording on and off, screenshots, the mouse force, pinning a particle. It starts
 // with a tour of every scene at the walk's finest spacing (so buffers that keep their largest size
 // have it before the first sample); every
@@ -14,18 +15,20 @@
 #include <string>
 #include <vector>
 
+#include "sim/effects/effect.hpp"
+
 namespace sph::app {
 
 struct SoakAction {
     enum class Kind {
         H,          ///< h to `value` spacings
         B,          ///< WCSPH stiffness, Pa
-        Mu,         ///< viscosity, Pa s
+        Param,      ///< a registered effect parameter (`index` into soakParams()) to `value`
         Dt,         ///< fixed dt, s (kept stable by the panel's rule)
         Kernel,     ///< `index`: cubic spline, Mueller, Gaussian
         Method,     ///< `index`: WCSPH, DFSPH, PBF
         Walls,      ///< `index`: clamp, wall particles
-        Effect,     ///< toggle effect `index` (gravity, pressure, viscosity)
+        Effect,     ///< toggle listable effect `index` (listableEffects(): gravity, pressure, viscosity, ...)
         Reset,
         Spacing,    ///< the particle set at `value` times the scene's spacing (resets)
         Scene,      ///< switch to scene `name`
@@ -44,6 +47,9 @@ struct SoakAction {
 
 [[nodiscard]] std::string describe(const SoakAction& a);
 
+/// The registered effects' parameters the panel shows a slider for: the soak's Param actions' targets.
+[[nodiscard]] std::vector<EffectParam> soakParams();
+
 class SoakPlan {
 public:
     static constexpr int kActionEvery = 15;  ///< drawn frames between actions
@@ -57,6 +63,9 @@ private:
     std::vector<std::string> scenes_;
     double uniform(double lo, double hi);
     int pick(int n);
+    /// A Param action: one of soakParams() to a value in its slider's range.
+    template <class Slider>
+    SoakAction paramAction(const Slider& slider);
 };
 
 /// Resident set size of this process, bytes (/proc/self/statm), after returning freed heap pages to

@@ -1,0 +1,181 @@
+// The soak test's window side (soak_run.hpp); the plan itself is soak.cpp's.
+#include "app/window/soak_run.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <glm/vector_relational.hpp>
+
+#include "app/runtime/assets.hpp"
+#include "app/window/demo.hpp"
+#include "app/window/soak.hpp"
+
+namespace sph::app {
+
+/// The soak test in the window (--soak FRAMES): applies SoakPlan's actions through the same paths the
+/// panel, the keys and the mouse use, checks every new frame (finite, inside the domain, the solver
+/// running) and samples the resident memory after each return home.
+struct SoakRun::State {
+    State(const Options& o, const Scene& home) : plan_(o.soakSeed, soakScenes()), home_(home), frames_(o.soak) {
+        baseSpacing_ = home.params.spacing;
+    }
+
+    void frame(Demo& d, int drawn) {
+        check(d);
+        if (pushUntil_ >= 0 && drawn >= pushUntil_) {
+            d.releasePointer();
+            pushUntil_ = -1;
+        }
+        // A visit's figure is the least of kSamples samples kSampleEvery frames apart: what is in
+        // flight (a snapshot, the solver's scratch of a step) comes and goes, a leak raises the floor.
+        if (sampleAt_ >= 0 && drawn >= sampleAt_) {
+            const std::size_t r = residentBytes(), heap = heapInUseBytes();
+            visitRss_ = samples_ == 0 ? r : std::min(visitRss_, r);
+            visitHeap_ = samples_ == 0 ? heap : std::min(visitHeap_, heap);
+            sampleAt_ = ++samples_ < kSamples ? drawn + kSampleEvery : -1;
+            if (sampleAt_ < 0) {
+                homeRss_.push_back(visitRss_);
+                std::printf("soak: frame %d home visit %zu: resident %.1f MB, heap in use %.1f MB (least of %d samples)\n", drawn,
+                            homeRss_.size(), homeRss_.back() / 1048576.0, visitHeap_ / 1048576.0, kSamples);
+            }
+        }
+        for (const SoakAction& a : plan_.at(drawn)) {
+            ++actions_;
+            apply(d, a, drawn);
+        }
+        if (drawn + 1 >= frames_) glfwSetWindowShouldClose(d.window, GLFW_TRUE);
+    }
+
+    /// Prints the summary; returns the exit code (0, or 1 if an invariant broke).
+    int finish(Demo& d) {
+        check(d);
+        double growth = 0.0;
+        // after warm-up: the second visit home is the reference (the first still fills allocator pools)
+        if (homeRss_.size() >= 3)
+            for (std::size_t k = 2; k < homeRss_.size(); ++k) growth = std::max(growth, static_cast<double>(homeRss_[k]) / homeRss_[1] - 1.0);
+        std::printf("soak: %d frames checked, %d actions, %zu home visits, resident at home %.1f -> %.1f MB (max growth after warm-up "
+                    "%+.1f %%), %d non-finite, %d outside the domain, %d solver stops\n",
+                    checked_, actions_, homeRss_.size(), homeRss_.empty() ? 0.0 : homeRss_.front() / 1048576.0,
+                    homeRss_.empty() ? 0.0 : homeRss_.back() / 1048576.0, 100.0 * growth, nonFinite_, outside_, stops_);
+        const bool ok = nonFinite_ == 0 && outside_ == 0 && stops_ == 0 && growth <= 0.05;
+        if (!ok) std::printf("soak: FAILED\n");
+        return ok ? 0 : 1;
+    }
+
+    static std::vector<std::string> soakScenes() {
+        // the shipped scenes that play near real time (the lecture's 64,000 particles would slow the walk)
+        return {"splash", "dam_break", "hydrostatic", "free_fall", "droplet", "fountain", "ball_drop", "obstacle_dam", "slosh"};
+    }
+
+    void check(Demo& d) {
+        if (d.snap.generation == lastGeneration_ && d.snap.frame == lastFrame_) return;
+        lastGeneration_ = d.snap.generation;
+        lastFrame_ = d.snap.frame;
+        ++checked_;
+        const Box& box = d.snap.domain;  // the solver's that made the frame (a new scene may be on its way)
+        const float slack = 1e-4f;
+        int bad = 0, out = 0;
+        for (const glm::vec3& x : d.snap.positions) {
+            if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) ++bad;
+            else if (glm::any(glm::lessThan(x, box.min - slack)) || glm::any(glm::greaterThan(x, box.max + slack))) ++out;
+        }
+        if (!std::isfinite(d.snap.stats.kineticEnergyJ) || !std::isfinite(d.snap.stats.maxSpeedMps)) ++bad;
+        if (bad || out) std::printf("soak: frame %d (generation %llu): %d non-finite, %d outside\n", d.snap.frame,
+                                    static_cast<unsigned long long>(d.snap.generation), bad, out);
+        nonFinite_ += bad;
+        outside_ += out;
+        const std::string err = d.runner->error();
+        if (!err.empty() && err != lastError_) {
+            ++stops_;
+            std::printf("soak: the solver stopped: %s\n", err.c_str());
+        }
+        lastError_ = err;
+    }
+
+    /// A live change as the panel makes it: its rules for h's support and a fixed dt apply.
+    void live(Demo& d) {
+        if (const std::string n = keepSupportValid(d.params, d.scene.params.spacing); !n.empty()) d.say(n);
+        if (d.params.method == PressureMethod::Wcsph && !d.params.adaptiveDt) {
+            if (const std::string n = keepDtStable(d.params, d.effects); !n.empty()) d.say(n);
+        }
+        d.runner->setParams(d.params);
+    }
+
+    void apply(Demo& d, const SoakAction& a, int drawn) {
+        using K = SoakAction::Kind;
+        std::printf("soak: frame %d: %s\n", drawn, describe(a).c_str());
+        switch (a.kind) {
+            case K::H: d.params.h = static_cast<float>(a.value) * d.scene.params.spacing; live(d); break;
+            case K::B: d.params.B = static_cast<float>(a.value); live(d); break;
+            case K::Param: setParamValue(d.params, *soakParams().at(static_cast<std::size_t>(a.index)).spec, static_cast<float>(a.value)); live(d); break;
+            case K::Dt: d.params.dt = static_cast<float>(a.value); live(d); break;
+            case K::Kernel: d.params.kernel = static_cast<KernelKind>(a.index); live(d); break;
+            case K::Method: d.params.method = static_cast<PressureMethod>(a.index); live(d); break;
+            case K::Walls: d.params.boundary = static_cast<BoundaryMethod>(a.index); live(d); break;
+            case K::Effect: {
+                const Effect e = listableEffects()[static_cast<std::size_t>(a.index)];
+                const auto it = std::find(d.effects.begin(), d.effects.end(), e);
+                if (it != d.effects.end()) d.effects.erase(it);
+                else d.effects.push_back(e);
+                d.runner->setEffects(d.effects);
+                break;
+            }
+            case K::Reset: d.handle(Key::Reset); break;
+            case K::Spacing: d.changeSpacing(static_cast<float>(a.value) * baseSpacing_); break;
+            case K::Scene: {
+                Scene s = loadScene(resolveScene(a.name));
+                baseSpacing_ = s.params.spacing;
+                d.applyScene(std::move(s));
+                break;
+            }
+            case K::Record: d.handle(Key::Record); break;
+            case K::Screenshot: d.handle(Key::Screenshot); break;
+            case K::Pause: d.handle(Key::Pause); break;
+            case K::Push: {
+                int ww = 0, wh = 0;
+                glfwGetWindowSize(d.window, &ww, &wh);
+                d.drag = Demo::Drag::Push;
+                d.pointerAt(0.5 * ww, 0.5 * wh);
+                d.drag = Demo::Drag::None;
+                pushUntil_ = drawn + static_cast<int>(a.value * 60.0);
+                break;
+            }
+            case K::Pin: d.pin(static_cast<std::uint32_t>(a.index % std::max<std::size_t>(1, d.scene.particleCount()))); break;
+            case K::Home:
+                // home is the same state every visit: running, not recording (a recorder's queue of
+                // frames in flight is not memory kept), nothing pinned, the first scene
+                if (d.runner->paused()) d.handle(Key::Pause);
+                if (d.recorder) d.toggleRecording();
+                d.pin(std::nullopt);
+                baseSpacing_ = home_.params.spacing;
+                d.applyScene(home_);
+                sampleAt_ = drawn + 2 * SoakPlan::kActionEvery;
+                samples_ = 0;
+                break;
+        }
+    }
+
+    SoakPlan plan_;
+    Scene home_;
+    int frames_;
+    float baseSpacing_ = 0.0f;
+    int pushUntil_ = -1, sampleAt_ = -1;
+    static constexpr int kSamples = 4, kSampleEvery = 8;  // at home + 30 .. 54 frames: no action before + 60
+    int samples_ = 0;
+    std::size_t visitRss_ = 0, visitHeap_ = 0;
+    std::vector<std::size_t> homeRss_;
+    int actions_ = 0, checked_ = 0, nonFinite_ = 0, outside_ = 0, stops_ = 0;
+    std::uint64_t lastGeneration_ = ~std::uint64_t{0};
+    int lastFrame_ = -1;
+    std::string lastError_;
+};
+
+
+SoakRun::SoakRun(const Options& o, const Scene& home) : s_(std::make_unique<State>(o, home)) {}
+SoakRun::~SoakRun() = default;
+void SoakRun::frame(Demo& d, int drawn) { s_->frame(d, drawn); }
+int SoakRun::finish(Demo& d) { return s_->finish(d); }
+
+}  // namespace sph::app
