@@ -18,6 +18,7 @@
 // one thread over a fixed neighbour order, so results are bit-identical for any thread count.
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -89,7 +90,12 @@ public:
     /// speedBound() or a density outside densityBound() is rolled back and retried with half the dt; after
     /// params().maxRetries halvings in a row the solver stops (failed() and failure() say why) at the last good
     /// state. Returns the number of steps taken.
-    int advance(double seconds);
+    /// `interrupt`, when given and set (by another thread), ends the frame early between two steps:
+    /// the simulated time advances by the steps taken (a front end that is about to restart the run
+    /// does not wait for a frame of thousands of steps).
+    int advance(double seconds, const std::atomic<bool>* interrupt = nullptr);
+    /// Whether the last advance() was ended early by its interrupt.
+    [[nodiscard]] bool interrupted() const { return interrupted_; }
     /// Good steps in a row after which a step cut by the guard doubles again (up to the limits' dt).
     static constexpr int kRecoverAfter = 8;
     /// A step shorter than this, s, counts as a failure (the guard's halvings or the force limit).
@@ -313,6 +319,7 @@ private:
     int timedSteps_ = 0;
     SolveTotals solve_;
     float lastDt_ = 0.0f;  // the last good step's length (DFSPH's divergence tolerance)
+    bool interrupted_ = false;
     // scratch for reordering by cell
     std::vector<std::uint32_t> scratchU32_;
     std::vector<float> scratchF_;

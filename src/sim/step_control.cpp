@@ -157,7 +157,8 @@ std::string Solver::checkDensity(float before) const {
     return "";
 }
 
-int Solver::advance(double seconds) {
+int Solver::advance(double seconds, const std::atomic<bool>* interrupt) {
+    interrupted_ = false;
     if (seconds <= 0.0 || failed()) return 0;
     runSources(seconds);
     if (shake_ && shake_->over(time_)) {
@@ -185,6 +186,10 @@ int Solver::advance(double seconds) {
     bool onPlan = !adaptive && scale == 1.0f;
     // On the plan: exactly `planned` steps (float dt rounding must not add one). Off it: until the frame is done.
     while (onPlan ? report_.steps < planned : remaining > 1e-9 * seconds) {
+        if (interrupt && report_.steps > 0 && interrupt->load(std::memory_order_relaxed)) {
+            interrupted_ = true;
+            break;
+        }
         stepStart_ = time_ + (seconds - remaining);
         saveState();
         computeForces();
@@ -262,7 +267,7 @@ int Solver::advance(double seconds) {
     }
     if (report_.steps == 0) report_.dtMin = 0.0f;
     // exactly: frame k ends at k / fps, whatever rounding the float steps had (or where the guard stopped)
-    time_ += failed() ? seconds - remaining : seconds;
+    time_ += failed() || interrupted_ ? seconds - remaining : seconds;
     return report_.steps;
 }
 

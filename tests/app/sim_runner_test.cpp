@@ -177,3 +177,59 @@ TEST(Panel, KeepSupportValidKeepsTheKernelsSupportBetweenItsLimits) {
     EXPECT_NE(keepSupportValid(p, spacing).find("lowered"), std::string::npos);
     EXPECT_NEAR(kernelSupport(p.kernel, p.h), 12.0f * spacing, 1e-5f);
 }
+
+// A new scene or a reset waits for no frame: the frame being computed ends at its next step. The
+// lecture at a fixed 0.1 us step needs 166,667 steps of about 0.12 s for one frame (hours); before the
+// solver's frame could be interrupted, a scene switch sat behind it (the soak's seed 7 sampled a home
+// visit while the scene before still ran: issue 27). 30 s is a hang guard far below that frame's length.
+TEST(SimRunner, ASceneSwitchTakesEffectDuringAFrameOfThousandsOfSteps) {
+    Scene slow = loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/lecture.toml", {"dt=1e-7", "solver.adaptive_dt=false"});
+    SimRunner r(slow, 1.0 / 60.0, ColorQuantity::Speed, false);
+    Snapshot s;
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return x.frame == 0; }));
+    const std::uint64_t slowGeneration = s.generation;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // well inside its first frame
+    const auto t0 = std::chrono::steady_clock::now();
+    r.loadScene(freeFall());
+    bool arrived = false;
+    while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30) && !arrived)
+        if (r.take(s) && s.generation != slowGeneration) arrived = true;
+        else std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ASSERT_TRUE(arrived) << "the new scene had not started after 30 s";
+    EXPECT_EQ(s.positions.size(), freeFall().particleCount()) << "the new scene's particles";
+    // and a reset likewise
+    Scene slowAgain = slow;
+    r.loadScene(slowAgain);
+    ASSERT_TRUE(waitFor(r, s, [&](const Snapshot& x) { return x.positions.size() == slow.particleCount(); }));
+    const std::uint64_t g = s.generation;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    const auto t1 = std::chrono::steady_clock::now();
+    r.reset();
+    arrived = false;
+    while (std::chrono::steady_clock::now() - t1 < std::chrono::seconds(30) && !arrived)
+        if (r.take(s) && s.generation != g) arrived = true;
+        else std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    EXPECT_TRUE(arrived) << "the reset had not happened after 30 s";
+}
+
+// Edits queued for a scene do not reach the next one: a method switch sent while the solver was busy
+// with a long frame, then a scene load, gave the new scene the old one's method and dt (the soak's
+// seed 7: the home scene ran WCSPH at the dam break's 0.1 ms step, 167 steps a frame; issue 27).
+TEST(SimRunner, ASceneLoadDropsTheEditsQueuedForTheSceneBefore) {
+    Scene slow = loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/lecture.toml", {"dt=1e-7", "solver.adaptive_dt=false"});
+    SimRunner r(slow, 1.0 / 60.0, ColorQuantity::Speed, false);
+    Snapshot s;
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return x.frame == 0; }));
+    const std::uint64_t slowGeneration = s.generation;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // inside its first frame (hours long)
+    SolverParams edited = slow.params;
+    edited.method = PressureMethod::Dfsph;
+    edited.B = 123.0f;
+    r.setParams(edited);  // for the lecture, still waiting: the solver is inside a step
+    const Scene next = hydrostatic();
+    r.loadScene(next);
+    ASSERT_TRUE(waitFor(r, s, [&](const Snapshot& x) { return x.generation != slowGeneration && x.frame >= 2; }));
+    EXPECT_EQ(s.params.method, next.params.method);
+    EXPECT_EQ(s.params.B, next.params.B);
+    EXPECT_EQ(s.params.dt, next.params.dt);
+}

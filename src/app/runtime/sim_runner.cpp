@@ -19,6 +19,7 @@ SimRunner::~SimRunner() {
     {
         std::lock_guard lock(mutex_);
         quit_ = true;
+        interrupt_ = true;
     }
     cv_.notify_all();
     thread_.join();
@@ -80,6 +81,7 @@ void SimRunner::run() {
             params.swap(pendingParams_);
             effects.swap(pendingEffects_);
             reset = std::exchange(pendingReset_, false);
+            interrupt_ = false;
             play.swap(pendingPlay_);
             republish = std::exchange(republish_, false);
             if (!paused_) {
@@ -90,16 +92,17 @@ void SimRunner::run() {
             }
         }
         try {
-            if (scene) {
-                restart(std::move(*scene));
-                republish = true;
-            } else if (reset) {
-                // The scene's particles again, with the parameters and effects as the user has set them.
-                Scene s = scene_;
-                s.params = solver_->params();
-                s.effects = solver_->effects();
+            if (scene || reset) {
+                // A reset: the scene's particles again, with the parameters and effects as the user has set them.
+                Scene s = scene ? std::move(*scene) : scene_;
+                if (!scene) {
+                    s.params = solver_->params();
+                    s.effects = solver_->effects();
+                }
                 restart(std::move(s));
-                republish = true;
+                // its initial state at once: the drawing side need not wait for the first frame (which
+                // may be long) to show that the scene changed
+                publish(0);
             }
             for (auto& command : play) command(*solver_);
             if (!play.empty() && !doFrame) republish = true;  // a drag or a marker shows while paused
@@ -111,7 +114,8 @@ void SimRunner::run() {
             }
             if (doFrame) {
                 solver_->resetTimers();
-                const int steps = solver_->advance(frameSeconds_);
+                const int steps = solver_->advance(frameSeconds_, &interrupt_);
+                if (solver_->interrupted()) continue;  // a restart is waiting: this frame would be thrown away
                 if (solver_->failed()) {
                     // The guard gave up: keep the last good state on screen, paused, and say why.
                     std::lock_guard lock(mutex_);
@@ -175,6 +179,7 @@ void SimRunner::reset() {
     {
         std::lock_guard lock(mutex_);
         pendingReset_ = true;
+        interrupt_ = true;
     }
     cv_.notify_all();
 }
@@ -183,6 +188,13 @@ void SimRunner::loadScene(Scene scene) {
     {
         std::lock_guard lock(mutex_);
         pendingScene_ = std::move(scene);
+        // what was queued for the scene before is not the new one's: parameters edited for the old
+        // particle set (a method switch on the dam break reached the next scene, which then ran WCSPH at
+        // the dam break's dt: issue 27), gestures and pins of its particles
+        pendingParams_.reset();
+        pendingEffects_.reset();
+        pendingPlay_.clear();
+        interrupt_ = true;
     }
     cv_.notify_all();
 }

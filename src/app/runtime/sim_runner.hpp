@@ -32,7 +32,9 @@ public:
     [[nodiscard]] bool paused() const { return paused_.load(); }
     void requestStep();                        ///< one frame, while paused
     void reset();                              ///< back to the scene's initial particles (keeps live parameter edits)
-    void loadScene(Scene scene);               ///< a new particle set: the new scene, from its start
+    /// A new particle set: the new scene, from its start. Parameter and effect edits and play commands
+    /// still queued for the scene before are dropped (they were the old particle set's).
+    void loadScene(Scene scene);
     void setParams(const SolverParams& p);     ///< at the next step, no reset (spacing excluded)
     void setEffects(std::vector<Effect> effects);
     void setQuantity(ColorQuantity q);
@@ -79,6 +81,10 @@ private:
     bool readyNew_ = false;
 
     std::atomic<bool> paused_;
+    /// A new scene or a reset is waiting, or the runner is quitting: the frame being computed ends at its
+    /// next step (it would be thrown away), so a scene switch (or closing the window) takes effect at
+    /// once even during a frame of thousands of steps.
+    std::atomic<bool> interrupt_{false};
     std::atomic<double> ratio_{0.0};
     // owned by the solver thread
     Scene scene_;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <deque>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -28,6 +29,18 @@ struct SoakRun::State {
             d.releasePointer();
             pushUntil_ = -1;
         }
+        // The visit is sampled once the home scene runs: its first frames (a new generation) and
+        // kSettleFrames of it. A long frame of the scene before (a viscous one at a tiny step) can hold
+        // the solver thread for seconds after the home action; sampled then, the old scene's arrays
+        // counted as memory kept at home (17 MB on seed 7's fourth visit). The plan's actions wait.
+        if (waitingHome_ >= 0 && d.snap.generation != homeGeneration_ && d.snap.frame >= kSettleFrames) {
+            if (drawn - waitingHome_ > 2 * SoakPlan::kActionEvery)
+                std::printf("soak: frame %d: the home scene ran its first %d frames %d drawn frames after the home action\n", drawn,
+                            kSettleFrames, drawn - waitingHome_);
+            waitingHome_ = -1;
+            sampleAt_ = drawn;
+            samples_ = 0;
+        }
         // A visit's figure is the least of kSamples samples kSampleEvery frames apart: what is in
         // flight (a snapshot, the solver's scratch of a step) comes and goes, a leak raises the floor.
         if (sampleAt_ >= 0 && drawn >= sampleAt_) {
@@ -41,7 +54,11 @@ struct SoakRun::State {
                             homeRss_.size(), homeRss_.back() / 1048576.0, visitHeap_ / 1048576.0, kSamples);
             }
         }
-        for (const SoakAction& a : plan_.at(drawn)) {
+        for (SoakAction& a : plan_.at(drawn)) deferred_.push_back(std::move(a));
+        // nothing is done while a home visit waits for its scene or its samples
+        while (!deferred_.empty() && waitingHome_ < 0 && sampleAt_ < 0) {
+            const SoakAction a = std::move(deferred_.front());
+            deferred_.pop_front();
             ++actions_;
             apply(d, a, drawn);
         }
@@ -150,9 +167,9 @@ struct SoakRun::State {
                 if (d.recorder) d.toggleRecording();
                 d.pin(std::nullopt);
                 baseSpacing_ = home_.params.spacing;
+                homeGeneration_ = d.snap.generation;
                 d.applyScene(home_);
-                sampleAt_ = drawn + 2 * SoakPlan::kActionEvery;
-                samples_ = 0;
+                waitingHome_ = drawn;
                 break;
         }
     }
@@ -162,7 +179,11 @@ struct SoakRun::State {
     int frames_;
     float baseSpacing_ = 0.0f;
     int pushUntil_ = -1, sampleAt_ = -1;
-    static constexpr int kSamples = 4, kSampleEvery = 8;  // at home + 30 .. 54 frames: no action before + 60
+    int waitingHome_ = -1;                  // the drawn frame of the home action, while its scene has not run yet
+    std::uint64_t homeGeneration_ = 0;      // the snapshots' generation before it
+    std::deque<SoakAction> deferred_;       // the plan's actions while a visit waits or samples
+    static constexpr int kSettleFrames = 30;  // simulated frames of the home scene before the first sample
+    static constexpr int kSamples = 4, kSampleEvery = 8;
     int samples_ = 0;
     std::size_t visitRss_ = 0, visitHeap_ = 0;
     std::vector<std::size_t> homeRss_;
