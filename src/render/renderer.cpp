@@ -307,7 +307,7 @@ void Renderer::setHighlights(const std::vector<HighlightGroup>& groups) {
         if (r[k].second > 0) highlightRanges_.push_back({r[k].first, r[k].second, groups[k].colour});
 }
 
-void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameContent& content) {
+void Renderer::drawBackground(const FrameView& v) {
     glViewport(v.originX, 0, v.width, v.height);
     glEnable(GL_SCISSOR_TEST);  // the clear stays inside this frame
     glScissor(v.originX, 0, v.width, v.height);
@@ -316,7 +316,6 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     glUseProgram(background_.id());
@@ -324,10 +323,9 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
     glUniform3f(background_.uniform("uTop"), 0.22f, 0.225f, 0.235f);
     glBindVertexArray(emptyVao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    const int left = std::clamp(v.sceneLeft, 0, v.width - 1);
-    glViewport(v.originX + left, 0, v.width - left, v.height);
+}
 
-    const glm::mat4 viewProj = v.projection * v.view;
+void Renderer::drawFloor(const glm::mat4& viewProj) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -341,77 +339,70 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
     glBindVertexArray(floorVao_);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     glDisable(GL_BLEND);
+}
 
-    if (solids_.indices > 0) {
-        glUseProgram(solid_.id());
-        glUniformMatrix4fv(solid_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
-        glUniformMatrix4fv(solid_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
-        glBindVertexArray(solids_.vao);
-        for (const SolidGroup& g : solidGroups_) {
-            glUniform3f(solid_.uniform("uTint"), g.tint.x, g.tint.y, g.tint.z);
-            glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.indexCount), GL_UNSIGNED_INT,
-                           reinterpret_cast<const void*>(g.firstIndex * sizeof(std::uint32_t)));
-        }
+void Renderer::drawSolids(const FrameView& v) {
+    if (solids_.indices == 0) return;
+    glUseProgram(solid_.id());
+    glUniformMatrix4fv(solid_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
+    glUniformMatrix4fv(solid_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
+    glBindVertexArray(solids_.vao);
+    for (const SolidGroup& g : solidGroups_) {
+        glUniform3f(solid_.uniform("uTint"), g.tint.x, g.tint.y, g.tint.z);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.indexCount), GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(g.firstIndex * sizeof(std::uint32_t)));
     }
-    const bool mesh = content.surface && meshIndices_ > 0;
-    const auto drawMesh = [&](float alpha) {
-        glUseProgram(surface_.id());
-        glUniformMatrix4fv(surface_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
-        glUniformMatrix4fv(surface_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
-        glUniform1f(surface_.uniform("uAlpha"), alpha);
-        glBindVertexArray(meshVao_);
-        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(meshIndices_), GL_UNSIGNED_INT, nullptr);
-    };
-    if (mesh && !content.particles) drawMesh(1.0f);
-    if (content.particles && count_ > 0) {
-        glEnable(GL_PROGRAM_POINT_SIZE);
-        glUseProgram(particles_.id());
-        glUniformMatrix4fv(particles_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
-        glUniformMatrix4fv(particles_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
-        const glm::vec3 offset = format_ == PositionFormat::Half16 ? 0.5f * (min_ + max_) : glm::vec3(0.0f);
-        glUniform3f(particles_.uniform("uOffset"), offset.x, offset.y, offset.z);
-        glUniform1f(particles_.uniform("uRadius_m"), style.radius_m);
-        const float pixelsPerUnit = 0.5f * static_cast<float>(v.height) / std::tan(0.5f * glm::radians(v.fovDeg));
-        glUniform1f(particles_.uniform("uPixelsPerUnitAtOne"), pixelsPerUnit);
-        glUniform1f(particles_.uniform("uMaxPointSize"), maxPointSize_);
-        glUniform2f(particles_.uniform("uRange"), style.rangeMin, style.rangeMax);
-        glUniform1i(particles_.uniform("uWater"), style.water ? 1 : 0);
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_1D, colormapTex_[style.colormap == Colormap::Viridis ? 0 : 1]);
-        glUniform1i(particles_.uniform("uColormap"), 0);
-        glBindVertexArray(particleVao_);
-        glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count_));
-    }
-    if (mesh && content.particles) {
-        // Translucent over the particles: blended, depth-tested against them, not writing depth.
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        glDepthMask(GL_FALSE);
-        drawMesh(0.45f);
-        glDepthMask(GL_TRUE);
-        glDisable(GL_BLEND);
-    }
-    if (!highlightRanges_.empty()) {
-        // X-ray: each group shows through the fluid and the groups before it (depth cleared), in depth
-        // order within itself; full-precision positions, a little larger than the particles they mark
-        glEnable(GL_PROGRAM_POINT_SIZE);
-        glUseProgram(particles_.id());
-        glUniformMatrix4fv(particles_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
-        glUniformMatrix4fv(particles_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
-        const float pixelsPerUnit = 0.5f * static_cast<float>(v.height) / std::tan(0.5f * glm::radians(v.fovDeg));
-        glUniform1f(particles_.uniform("uPixelsPerUnitAtOne"), pixelsPerUnit);
-        glUniform1f(particles_.uniform("uMaxPointSize"), maxPointSize_);
-        glUniform3f(particles_.uniform("uOffset"), 0.0f, 0.0f, 0.0f);
-        glUniform1f(particles_.uniform("uRadius_m"), 1.15f * style.radius_m);
-        glUniform1i(particles_.uniform("uWater"), 2);
-        glBindVertexArray(highlightVao_);
-        for (const Range& g : highlightRanges_) {
-            glClear(GL_DEPTH_BUFFER_BIT);
-            glUniform3f(particles_.uniform("uFlat"), g.colour.x, g.colour.y, g.colour.z);
-            glDrawArrays(GL_POINTS, static_cast<GLint>(g.first), static_cast<GLsizei>(g.count));
-        }
-    }
+}
 
+void Renderer::drawMesh(const FrameView& v, float alpha) {
+    glUseProgram(surface_.id());
+    glUniformMatrix4fv(surface_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
+    glUniformMatrix4fv(surface_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
+    glUniform1f(surface_.uniform("uAlpha"), alpha);
+    glBindVertexArray(meshVao_);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(meshIndices_), GL_UNSIGNED_INT, nullptr);
+}
+
+void Renderer::useSpheres(const FrameView& v, float radius_m) {
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glUseProgram(particles_.id());
+    glUniformMatrix4fv(particles_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
+    glUniformMatrix4fv(particles_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
+    const float pixelsPerUnit = 0.5f * static_cast<float>(v.height) / std::tan(0.5f * glm::radians(v.fovDeg));
+    glUniform1f(particles_.uniform("uPixelsPerUnitAtOne"), pixelsPerUnit);
+    glUniform1f(particles_.uniform("uMaxPointSize"), maxPointSize_);
+    glUniform1f(particles_.uniform("uRadius_m"), radius_m);
+}
+
+void Renderer::drawParticles(const FrameView& v, const ParticleStyle& style) {
+    useSpheres(v, style.radius_m);
+    const glm::vec3 offset = format_ == PositionFormat::Half16 ? 0.5f * (min_ + max_) : glm::vec3(0.0f);
+    glUniform3f(particles_.uniform("uOffset"), offset.x, offset.y, offset.z);
+    glUniform2f(particles_.uniform("uRange"), style.rangeMin, style.rangeMax);
+    glUniform1i(particles_.uniform("uWater"), style.water ? 1 : 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_1D, colormapTex_[style.colormap == Colormap::Viridis ? 0 : 1]);
+    glUniform1i(particles_.uniform("uColormap"), 0);
+    glBindVertexArray(particleVao_);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count_));
+}
+
+void Renderer::drawHighlights(const FrameView& v, const ParticleStyle& style) {
+    if (highlightRanges_.empty()) return;
+    // X-ray: each group shows through the fluid and the groups before it (depth cleared), in depth
+    // order within itself; full-precision positions, a little larger than the particles they mark
+    useSpheres(v, 1.15f * style.radius_m);
+    glUniform3f(particles_.uniform("uOffset"), 0.0f, 0.0f, 0.0f);
+    glUniform1i(particles_.uniform("uWater"), 2);
+    glBindVertexArray(highlightVao_);
+    for (const Range& g : highlightRanges_) {
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glUniform3f(particles_.uniform("uFlat"), g.colour.x, g.colour.y, g.colour.z);
+        glDrawArrays(GL_POINTS, static_cast<GLint>(g.first), static_cast<GLsizei>(g.count));
+    }
+}
+
+void Renderer::drawLines(const glm::mat4& viewProj) {
     glUseProgram(lines_.id());
     glUniformMatrix4fv(lines_.uniform("uViewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
     glUniform4f(lines_.uniform("uColour"), 0.72f, 0.75f, 0.80f, 1.0f);
@@ -426,6 +417,29 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
         }
         glEnable(GL_DEPTH_TEST);
     }
+}
+
+void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameContent& content) {
+    drawBackground(v);
+    const int left = std::clamp(v.sceneLeft, 0, v.width - 1);
+    glViewport(v.originX + left, 0, v.width - left, v.height);
+    const glm::mat4 viewProj = v.projection * v.view;
+    drawFloor(viewProj);
+    drawSolids(v);
+    const bool mesh = content.surface && meshIndices_ > 0;
+    if (mesh && !content.particles) drawMesh(v, 1.0f);
+    if (content.particles && count_ > 0) drawParticles(v, style);
+    if (mesh && content.particles) {
+        // Translucent over the particles: blended, depth-tested against them, not writing depth.
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+        drawMesh(v, 0.45f);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+    }
+    drawHighlights(v, style);
+    drawLines(viewProj);
     glBindVertexArray(0);
     glUseProgram(0);
     glDisable(GL_SCISSOR_TEST);

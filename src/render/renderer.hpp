@@ -103,6 +103,16 @@ public:
 
 private:
     void buildStatic();
+    // the passes of draw(), in order
+    void drawBackground(const FrameView& v);
+    void drawFloor(const glm::mat4& viewProj);
+    void drawSolids(const FrameView& v);
+    void drawMesh(const FrameView& v, float alpha);
+    /// The sphere impostors' program with the view's matrices and point size (particles, highlights).
+    void useSpheres(const FrameView& v, float radius_m);
+    void drawParticles(const FrameView& v, const ParticleStyle& style);
+    void drawHighlights(const FrameView& v, const ParticleStyle& style);
+    void drawLines(const glm::mat4& viewProj);
     void bindPositionFormat();
     struct MeshBuffers {
         GLuint vao = 0, positions = 0, normals = 0, ibo = 0;

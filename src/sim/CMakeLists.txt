@@ -12,6 +12,8 @@
 add_library(sphsim STATIC
   kernels.cpp
   solver.cpp
+  solver_play.cpp
+  solver_inspect.cpp
   solver_params.cpp
   step_control.cpp
   frame_stats.cpp
@@ -39,7 +41,8 @@ add_library(sphsim STATIC
   scene/elements.cpp
   scene/setup.cpp
   scene/describe.cpp
-  play/solids.cpp
+  play/shapes.cpp
+  play/rigid_bodies.cpp
   play/sources.cpp
   play/interaction.cpp
   io/particle_ply.cpp

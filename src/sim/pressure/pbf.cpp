@@ -133,35 +133,57 @@ public:
     }
 
 private:
+    /// What every pass of one projection reads: the step's constants and the arrays it moves.
+    struct Solve {
+        std::size_t n;
+        float s2, eps2, m, rho0, mr, fall, w0, S0, eps, omega, invWq, scorrK, margin, dt;
+        int lattice, scorrN, iterations;
+        const float *wx, *wy, *wz, *psi;
+        const Neighborhood* fluid;
+        const Neighborhood* walls;
+        bool self;
+        const std::uint16_t* nb;
+        const std::uint32_t* ids;
+        float *px, *py, *pz, *lambda, *rho;
+    };
+
     template <class K>
-    void solve(Context& c, const K& k, float dt) {
+    Solve prepare(Context& c, const K& k, float dt) {
         const PbfParams& p = c.params.pbf;
-        const std::size_t n = c.size();
-        const float s2 = c.support2();
-        const float eps2 = c.coincident2();
-        const float m = c.particleMass, rho0 = c.params.rho0, mr = m / rho0;
+        Solve v{};
+        v.n = c.size();
+        v.s2 = c.support2();
+        v.eps2 = c.coincident2();
+        v.m = c.particleMass;
+        v.rho0 = c.params.rho0;
+        v.mr = v.m / v.rho0;
         const auto wxSet_ = c.wallArrays();
-        const float *wx = wxSet_.x, *wy = wxSet_.y, *wz = wxSet_.z, *psi = wxSet_.psi;
-        const Neighborhood& fluid = c.fluid;
-        const Neighborhood* walls = c.walls;
-        const bool self = fluid.holdsSelf();
-        const float fall = projectionSpeedCap(c);
-        const float w0 = k.density(0.0f);
+        v.wx = wxSet_.x;
+        v.wy = wxSet_.y;
+        v.wz = wxSet_.z;
+        v.psi = wxSet_.psi;
+        v.fluid = &c.fluid;
+        v.walls = c.walls;
+        v.self = c.fluid.holdsSelf();
+        v.fall = projectionSpeedCap(c);
+        v.w0 = k.density(0.0f);
         const RestLattice& rest = rest_.of(c.params, c.support);
-        const float S0 = static_cast<float>(mr * mr * rest.gradientSquareSum);
-        const float eps = p.epsilon * S0;
+        v.S0 = static_cast<float>(v.mr * v.mr * rest.gradientSquareSum);
+        v.eps = p.epsilon * v.S0;
         // Jacobi relaxation: without it the stiffest pressure mode overshoots (pressure_solver.hpp)
-        const float omega = rest.relaxation;
-        // relaxed more where a particle has more neighbours than the lattice (see pressure_dfsph.cpp)
-        const int lattice = rest.neighbors;
-        const std::uint16_t* nb = c.state.neighbors.data();
+        v.omega = rest.relaxation;
+        // relaxed more where a particle has more neighbours than the lattice (see dfsph.cpp)
+        v.lattice = rest.neighbors;
+        v.nb = c.state.neighbors.data();
         const float dq = p.scorrDq * c.support;
-        const float invWq = 1.0f / std::max(k.density(dq * dq), 1e-30f);
-        const float scorrK = p.scorrK / S0;
-        const int scorrN = std::clamp(static_cast<int>(std::lround(p.scorrN)), 1, 15);
+        v.invWq = 1.0f / std::max(k.density(dq * dq), 1e-30f);
+        v.scorrK = p.scorrK / v.S0;
+        v.scorrN = std::clamp(static_cast<int>(std::lround(p.scorrN)), 1, 15);
         // with wall samples, half a spacing off the wall planes (keepOffWalls, context.hpp says why)
-        const float margin = c.boundary ? 0.5f * c.params.spacing : 0.0f;
-        const std::uint32_t* ids = c.state.id.data();
+        v.margin = c.boundary ? 0.5f * c.params.spacing : 0.0f;
+        v.ids = c.state.id.data();
+        v.dt = dt;
+        v.iterations = p.iterations;
         // x* as SoA (the grid's sorted copy), moved in place by the iterations
         x_.assign(c.grid.sortedX().begin(), c.grid.sortedX().end());
         y_.assign(c.grid.sortedY().begin(), c.grid.sortedY().end());
@@ -169,148 +191,198 @@ private:
         x0_ = x_;
         y0_ = y_;
         z0_ = z_;
-        lambda_.resize(n);
-        lambdaSum_.assign(n, 0.0f);
-        scale_.resize(n);
-        rho_.resize(n);
-        nx_.resize(n);
-        ny_.resize(n);
-        nz_.resize(n);
-        float* px = x_.data();
-        float* py = y_.data();
-        float* pz = z_.data();
-        float* lambda = lambda_.data();
-        float* rhoOut = rho_.data();
-        for (int it = 0; it < p.iterations; ++it) {
-            // Pass 1: densities and lambda. The constraint gradients (the denominator and the wall
-            // sum) are those of x* in every iteration: the positions move by a fraction of a spacing
-            // during the projection, and from the second iteration on the pass is a kernel sum only.
-            const bool first = it == 0;
-#pragma omp parallel for schedule(dynamic, 256)
-            for (std::size_t i = 0; i < n; ++i) {
-                const float xi = px[i], yi = py[i], zi = pz[i];
-                float rho;
-                if (first) {
-                    GradientSums g{0.0f, 0.0f, 0.0f, 0.0f, self ? 0.0f : w0};
-                    fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-                        const GradientSums d = gradientSpan<decltype(exact)>(k, idx, b, e, px, py, pz, xi, yi, zi, s2, eps2);
-                        g.gx += d.gx;
-                        g.gy += d.gy;
-                        g.gz += d.gz;
-                        g.g2 += d.g2;
-                        g.w += d.w;
-                    });
-                    rho = m * g.w;
-                    float bx = 0.0f, by = 0.0f, bz = 0.0f;
-                    if (walls) {
-                        walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-                            const GradientSums d = wallGradientSpan<decltype(exact)>(k, idx, b, e, wx, wy, wz, psi, xi, yi, zi, s2, eps2);
-                            bx += d.gx / rho0;
-                            by += d.gy / rho0;
-                            bz += d.gz / rho0;
-                            rho += d.w;
-                        });
-                    }
-                    const float sx = mr * g.gx + bx, sy = mr * g.gy + by, sz = mr * g.gz + bz;
-                    const float crowd = std::min(1.0f, static_cast<float>(lattice) / static_cast<float>(std::max<int>(nb[i], 1)));
-                    scale_[i] = omega * crowd / (sx * sx + sy * sy + sz * sz + mr * mr * g.g2 + eps);
-                    // the wall part of dx_i is lambda_i times the wall gradient sum: kept for pass 2
-                    nx_[i] = bx;
-                    ny_[i] = by;
-                    nz_[i] = bz;
-                } else {
-                    float w = self ? 0.0f : w0;
-                    fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-                        w += kernelSumSpan<decltype(exact)>(k, idx, b, e, px, py, pz, nullptr, xi, yi, zi, s2);
-                    });
-                    rho = m * w;
-                    if (walls) {
-                        walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-                            rho += kernelSumSpan<decltype(exact)>(k, idx, b, e, wx, wy, wz, psi, xi, yi, zi, s2);
-                        });
-                    }
-                }
-                lambda[i] = -std::max(rho / rho0 - 1.0f, 0.0f) * scale_[i];
-                lambdaSum_[i] += lambda[i];
-                rhoOut[i] = rho;
-            }
-            dx_.resize(n);
-            dy_.resize(n);
-            dz_.resize(n);
-#pragma omp parallel for schedule(dynamic, 256)
-            for (std::size_t i = 0; i < n; ++i) {
-                const float xi = px[i], yi = py[i], zi = pz[i], li = lambda[i];
-                Vec3Sum g{0.0f, 0.0f, 0.0f};
-                fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-                    const Vec3Sum d = scorrK > 0.0f ? displacementSpan<decltype(exact), true>(k, idx, b, e, px, py, pz, lambda, xi, yi, zi, li,
-                                                                                             s2, eps2, scorrK, invWq, scorrN)
-                                                    : displacementSpan<decltype(exact), false>(k, idx, b, e, px, py, pz, lambda, xi, yi, zi, li,
-                                                                                              s2, eps2, scorrK, invWq, scorrN);
-                    g.x += d.x;
-                    g.y += d.y;
-                    g.z += d.z;
-                });
-                dx_[i] = mr * g.x + li * nx_[i];
-                dy_[i] = mr * g.y + li * ny_[i];
-                dz_[i] = mr * g.z + li * nz_[i];
-            }
-            // No iteration moves a particle more than kMaxShift spacings: a particle squeezed between
-            // a solid and a wall (a sinking box landing on the floor) has a density many times rho0
-            // and, unbounded, was thrown a metre in one iteration. At rest and in a splash the shifts
-            // are a few hundredths of a spacing, so the bound does not act there.
-            // Nor more than half the gap between a lattice neighbour (one spacing) and the support's
-            // edge: the neighbours are those of x*, so a particle that moves further can enter the
-            // support of one it does not see and pass through it. With a support of 2 spacings or
-            // more (every shipped scene) this is kMaxShift again; at the smallest support (1.2
-            // spacings, 6 lattice neighbours) it is 0.1 spacing, and without it a splash there
-            // became a gas of overlapping pairs (speeds of 10 m/s at rest) or blew up.
-            // Nor faster than a fall through the domain's height (plus 1 m/s): a shift becomes a velocity
-            // shift / dt, and the guard's shorter retries would otherwise make it faster.
-            const float maxShift = std::min({kMaxShift * c.params.spacing, 0.5f * (c.support - c.params.spacing), fall * dt});
-            const float maxShift2 = maxShift * maxShift;
-#pragma omp parallel for schedule(static) if (n > kParallelBelow)
-            for (std::size_t i = 0; i < n; ++i) {
-                const glm::vec3 mi(particleMargin(margin, ids[i]));
-                const glm::vec3 lo = c.domain.min + mi, hi = c.domain.max - mi;
-                float ddx = dx_[i], ddy = dy_[i], ddz = dz_[i];
-                limitLength(ddx, ddy, ddz, maxShift2);
-                px[i] = std::clamp(px[i] + ddx, lo.x, hi.x);
-                py[i] = std::clamp(py[i] + ddy, lo.y, hi.y);
-                pz[i] = std::clamp(pz[i] + ddz, lo.z, hi.z);
-            }
+        lambda_.resize(v.n);
+        lambdaSum_.assign(v.n, 0.0f);
+        scale_.resize(v.n);
+        rho_.resize(v.n);
+        nx_.resize(v.n);
+        ny_.resize(v.n);
+        nz_.resize(v.n);
+        dx_.resize(v.n);
+        dy_.resize(v.n);
+        dz_.resize(v.n);
+        v.px = x_.data();
+        v.py = y_.data();
+        v.pz = z_.data();
+        v.lambda = lambda_.data();
+        v.rho = rho_.data();
+        return v;
+    }
+
+    template <class K>
+    void solve(Context& c, const K& k, float dt) {
+        const Solve v = prepare(c, k, dt);
+        for (int it = 0; it < v.iterations; ++it) {
+            lambdaPass(v, k, it == 0);
+            displacementPass(v, k);
+            shiftPass(c, v);
         }
-        last_.iterations = p.iterations;
-        // v = v* + (x_final - x*) / dt, then XSPH on the new velocities (Jacobi: read old, write new)
-        const float invDt = 1.0f / dt;
-        glm::vec3* v = c.state.velocity.data();
+        last_.iterations = v.iterations;
+        updateVelocities(c, v);
+        xsph(c, v, k);
+    }
+
+    /// Pass 1: densities and lambda. The constraint gradients (the denominator and the wall sum) are
+    /// those of x* in every iteration: the positions move by a fraction of a spacing during the
+    /// projection, and from the second iteration on the pass is a kernel sum only.
+    template <class K>
+    void lambdaPass(const Solve& v, const K& k, bool first) {
+        const float *px = v.px, *py = v.py, *pz = v.pz;
+        const float s2 = v.s2, eps2 = v.eps2, m = v.m, rho0 = v.rho0, mr = v.mr;
+        const Neighborhood& fluid = *v.fluid;
+        const Neighborhood* walls = v.walls;
+        float* lambda = v.lambda;
+        float* rhoOut = v.rho;
+#pragma omp parallel for schedule(dynamic, 256)
+        for (std::size_t i = 0; i < v.n; ++i) {
+            const float xi = px[i], yi = py[i], zi = pz[i];
+            float rho;
+            if (first) {
+                GradientSums g{0.0f, 0.0f, 0.0f, 0.0f, v.self ? 0.0f : v.w0};
+                fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                    const GradientSums d = gradientSpan<decltype(exact)>(k, idx, b, e, px, py, pz, xi, yi, zi, s2, eps2);
+                    g.gx += d.gx;
+                    g.gy += d.gy;
+                    g.gz += d.gz;
+                    g.g2 += d.g2;
+                    g.w += d.w;
+                });
+                rho = m * g.w;
+                float bx = 0.0f, by = 0.0f, bz = 0.0f;
+                if (walls) {
+                    walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                        const GradientSums d = wallGradientSpan<decltype(exact)>(k, idx, b, e, v.wx, v.wy, v.wz, v.psi, xi, yi, zi, s2, eps2);
+                        bx += d.gx / rho0;
+                        by += d.gy / rho0;
+                        bz += d.gz / rho0;
+                        rho += d.w;
+                    });
+                }
+                const float sx = mr * g.gx + bx, sy = mr * g.gy + by, sz = mr * g.gz + bz;
+                const float crowd = std::min(1.0f, static_cast<float>(v.lattice) / static_cast<float>(std::max<int>(v.nb[i], 1)));
+                scale_[i] = v.omega * crowd / (sx * sx + sy * sy + sz * sz + mr * mr * g.g2 + v.eps);
+                // the wall part of dx_i is lambda_i times the wall gradient sum: kept for pass 2
+                nx_[i] = bx;
+                ny_[i] = by;
+                nz_[i] = bz;
+            } else {
+                float w = v.self ? 0.0f : v.w0;
+                fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                    w += kernelSumSpan<decltype(exact)>(k, idx, b, e, px, py, pz, nullptr, xi, yi, zi, s2);
+                });
+                rho = m * w;
+                if (walls) {
+                    walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                        rho += kernelSumSpan<decltype(exact)>(k, idx, b, e, v.wx, v.wy, v.wz, v.psi, xi, yi, zi, s2);
+                    });
+                }
+            }
+            lambda[i] = -std::max(rho / rho0 - 1.0f, 0.0f) * scale_[i];
+            lambdaSum_[i] += lambda[i];
+            rhoOut[i] = rho;
+        }
+    }
+
+    /// Pass 2: each particle's shift from the multipliers (and the tensile correction, when on).
+    template <class K>
+    void displacementPass(const Solve& v, const K& k) {
+        const float *px = v.px, *py = v.py, *pz = v.pz, *lambda = v.lambda;
+        const float s2 = v.s2, eps2 = v.eps2, mr = v.mr, scorrK = v.scorrK, invWq = v.invWq;
+        const int scorrN = v.scorrN;
+        const Neighborhood& fluid = *v.fluid;
+#pragma omp parallel for schedule(dynamic, 256)
+        for (std::size_t i = 0; i < v.n; ++i) {
+            const float xi = px[i], yi = py[i], zi = pz[i], li = lambda[i];
+            Vec3Sum g{0.0f, 0.0f, 0.0f};
+            fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                const Vec3Sum d = scorrK > 0.0f ? displacementSpan<decltype(exact), true>(k, idx, b, e, px, py, pz, lambda, xi, yi, zi, li, s2,
+                                                                                         eps2, scorrK, invWq, scorrN)
+                                                : displacementSpan<decltype(exact), false>(k, idx, b, e, px, py, pz, lambda, xi, yi, zi, li, s2,
+                                                                                          eps2, scorrK, invWq, scorrN);
+                g.x += d.x;
+                g.y += d.y;
+                g.z += d.z;
+            });
+            dx_[i] = mr * g.x + li * nx_[i];
+            dy_[i] = mr * g.y + li * ny_[i];
+            dz_[i] = mr * g.z + li * nz_[i];
+        }
+    }
+
+    /// The shifts applied, each bounded, and the positions kept inside the domain's margin.
+    /// No iteration moves a particle more than kMaxShift spacings: a particle squeezed between a solid and
+    /// a wall (a sinking box landing on the floor) has a density many times rho0 and, unbounded, was
+    /// thrown a metre in one iteration. At rest and in a splash the shifts are a few hundredths of a
+    /// spacing, so the bound does not act there. Nor more than half the gap between a lattice neighbour
+    /// (one spacing) and the support's edge: the neighbours are those of x*, so a particle that moves
+    /// further can enter the support of one it does not see and pass through it. With a support of 2
+    /// spacings or more (every shipped scene) this is kMaxShift again; at the smallest support (1.2
+    /// spacings, 6 lattice neighbours) it is 0.1 spacing, and without it a splash there became a gas of
+    /// overlapping pairs (speeds of 10 m/s at rest) or blew up. Nor faster than a fall through the
+    /// domain's height (plus 1 m/s): a shift becomes a velocity shift / dt, and the guard's shorter
+    /// retries would otherwise make it faster.
+    void shiftPass(const Context& c, const Solve& v) {
+        const float maxShift = std::min({kMaxShift * c.params.spacing, 0.5f * (c.support - c.params.spacing), v.fall * v.dt});
+        const float maxShift2 = maxShift * maxShift;
+        float *px = v.px, *py = v.py, *pz = v.pz;
+        const std::size_t n = v.n;
+#pragma omp parallel for schedule(static) if (n > kParallelBelow)
+        for (std::size_t i = 0; i < n; ++i) {
+            const glm::vec3 mi(particleMargin(v.margin, v.ids[i]));
+            const glm::vec3 lo = c.domain.min + mi, hi = c.domain.max - mi;
+            float ddx = dx_[i], ddy = dy_[i], ddz = dz_[i];
+            limitLength(ddx, ddy, ddz, maxShift2);
+            px[i] = std::clamp(px[i] + ddx, lo.x, hi.x);
+            py[i] = std::clamp(py[i] + ddy, lo.y, hi.y);
+            pz[i] = std::clamp(pz[i] + ddz, lo.z, hi.z);
+        }
+    }
+
+    /// v = v* + (x_final - x*) / dt, the positions written back. The correction becomes velocity, but
+    /// no more than the fall speed of it in one step: what is left over removes an error the step
+    /// started with (an overlap from a clamp or a packed start), and turning it all into speed made the
+    /// guard's shorter retries faster still (a shift over a dt ever smaller). The positions keep the
+    /// whole correction: Macklin et al. 2014 ("Unified particle physics", sec. 4.4) treat a
+    /// pre-existing error the same way.
+    void updateVelocities(Context& c, const Solve& v) {
+        const std::size_t n = v.n;
+        const float invDt = 1.0f / v.dt;
+        const glm::vec3* vel = c.state.velocity.data();
         glm::vec3* x = c.state.position.data();
         vx_.resize(n);
         vy_.resize(n);
         vz_.resize(n);
         vol_.resize(n);
-        // The correction becomes velocity, but no more than the fall speed of it in one step: what
-        // is left over removes an error the step started with (an overlap from a clamp or a packed
-        // start), and turning it all into speed made the guard's shorter retries faster still (a
-        // shift over a dt ever smaller). The positions keep the whole correction: Macklin et al.
-        // 2014 ("Unified particle physics", sec. 4.4) treat a pre-existing error the same way.
-        const float cap2 = fall * fall;
+        const float cap2 = v.fall * v.fall;
+        const float *px = v.px, *py = v.py, *pz = v.pz, *rhoOut = v.rho;
+        const float m = v.m, rho0 = v.rho0;
+        const int iterations = v.iterations;
 #pragma omp parallel for schedule(static) if (n > kParallelBelow)
         for (std::size_t i = 0; i < n; ++i) {
             float ux = (px[i] - x0_[i]) * invDt, uy = (py[i] - y0_[i]) * invDt, uz = (pz[i] - z0_[i]) * invDt;
             limitLength(ux, uy, uz, cap2);
-            vx_[i] = v[i].x + ux;
-            vy_[i] = v[i].y + uy;
-            vz_[i] = v[i].z + uz;
-            vol_[i] = p.iterations > 0 ? m / rhoOut[i] : m / rho0;
+            vx_[i] = vel[i].x + ux;
+            vy_[i] = vel[i].y + uy;
+            vz_[i] = vel[i].z + uz;
+            vol_[i] = iterations > 0 ? m / rhoOut[i] : m / rho0;
             x[i] = {px[i], py[i], pz[i]};
         }
-        const float cx = p.xsph;
+    }
+
+    /// XSPH on the new velocities (Jacobi: read old, write new).
+    template <class K>
+    void xsph(Context& c, const Solve& v, const K& k) {
+        const float cx = c.params.pbf.xsph;
         const float* vx = vx_.data();
         const float* vy = vy_.data();
         const float* vz = vz_.data();
         const float* vol = vol_.data();
+        const float *px = v.px, *py = v.py, *pz = v.pz;
+        const float s2 = v.s2;
+        const Neighborhood& fluid = *v.fluid;
+        glm::vec3* vel = c.state.velocity.data();
 #pragma omp parallel for schedule(dynamic, 256)
-        for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t i = 0; i < v.n; ++i) {
             const float xi = px[i], yi = py[i], zi = pz[i], ui = vx[i], vi = vy[i], wi = vz[i];
             Vec3Sum s{0.0f, 0.0f, 0.0f};
             if (cx > 0.0f) {
@@ -321,7 +393,7 @@ private:
                     s.z += d.z;
                 });
             }
-            v[i] = {ui + cx * s.x, vi + cx * s.y, wi + cx * s.z};
+            vel[i] = {ui + cx * s.x, vi + cx * s.y, wi + cx * s.z};
         }
     }
 
