@@ -1,56 +1,106 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Physics and unit tests of the simulation room.
-add_executable(sim_tests
+# The tests mirror src/: tests/sim/<folder>/<file>_test.cpp tests src/sim/<folder>/<file>.cpp, one suite
+# per file named as the file (CamelCase); tests/support/ holds what they share (scene paths, image
+# support, running the binary). Each binary's properties are set once, here.
+
+# A GoogleTest binary from SOURCES linked with LIBS; its tests are discovered, each with a 600 s limit
+# and OpenMP's threads waiting passively (two tests share the two cores: scripts/test runs ctest -j2).
+function(sphdemo_tests name)
+  cmake_parse_arguments(T "OWN_MAIN" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(T_OWN_MAIN)
+    target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock)
+  else()
+    target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock)
+  endif()
+  target_compile_definitions(${name} PRIVATE
+    SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}"
+    SPHDEMO_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/assets/reference"
+    SPHDEMO_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden"
+    SPHDEMO_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus"
+    SPHDEMO_BIN="$<TARGET_FILE:sphdemo>")
+  add_dependencies(${name} sphdemo)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+endfunction()
+
+# The simulation room: physics against analytic and published values, and its pieces' unit tests.
+sphdemo_tests(sim_tests LIBS sphsim SOURCES
   sim/kernels_test.cpp
-  sim/neighbors/spatial_hash_test.cpp
-  sim/neighbors/neighbor_lists_test.cpp
-  sim/scene_test.cpp
   sim/conservation_test.cpp
+  sim/live_parameters_test.cpp
   sim/free_fall_test.cpp
   sim/hydrostatic_test.cpp
   sim/dam_break_test.cpp
   sim/hard_cases_test.cpp
-  sim/pressure_solvers_test.cpp
-  sim/play_test.cpp
-  sim/inspect_test.cpp
+  sim/solver_inspect_test.cpp
+  sim/effects/registry_test.cpp
+  sim/pressure/pressure_solvers_test.cpp
+  sim/neighbors/spatial_hash_test.cpp
+  sim/neighbors/neighbor_lists_test.cpp
+  sim/scene/scenes_test.cpp
+  sim/scene/blocks_test.cpp
+  sim/play/bodies_test.cpp
+  sim/play/meshes_test.cpp
+  sim/play/mouse_force_test.cpp
+  sim/play/obstacles_test.cpp
+  sim/play/play_scenes_test.cpp
+  sim/play/sources_test.cpp
+  sim/play/tank_motion_test.cpp
+  sim/io/atomic_file_test.cpp
+  sim/io/particle_ply_test.cpp
 )
-target_link_libraries(sim_tests PRIVATE sphsim GTest::gtest_main GTest::gmock)
-target_compile_definitions(sim_tests PRIVATE
-  SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}"
-  SPHDEMO_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/assets/reference")
-gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
-# Command-line tests: run the real sphdemo binary.
-add_executable(app_tests app/cli_test.cpp)
-target_link_libraries(app_tests PRIVATE GTest::gtest_main)
-target_compile_definitions(app_tests PRIVATE SPHDEMO_BIN="$<TARGET_FILE:sphdemo>" SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
-add_dependencies(app_tests sphdemo)
-gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+# The effect seam: a drag effect that only this binary registers (in its own main) shows in every place
+# the registry feeds. Its own process: the other binaries see only the built-in effects.
+sphdemo_tests(effect_seam_tests OWN_MAIN LIBS sphapp SOURCES sim/effects/effect_seam_test.cpp)
 
 # The surface room: marching cubes and the colour field.
-add_executable(surface_tests surface/marching_cubes_test.cpp)
-target_link_libraries(surface_tests PRIVATE sphsurface GTest::gtest_main)
-gtest_discover_tests(surface_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+sphdemo_tests(surface_tests LIBS sphsurface SOURCES surface/marching_cubes_test.cpp surface/color_field_test.cpp)
 
-# Render tests: the render room in-process (EGL), golden frames and frame properties through the binary.
-add_executable(render_tests render/renderer_test.cpp render/golden_test.cpp render/image_support.cpp)
-target_link_libraries(render_tests PRIVATE sphapp GTest::gtest_main)
-target_compile_definitions(render_tests PRIVATE SPHDEMO_BIN="$<TARGET_FILE:sphdemo>"
-  SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}" SPHDEMO_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden")
-add_dependencies(render_tests sphdemo)
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+# The render room in-process (EGL), and golden frames and frame properties through the binary.
+sphdemo_tests(render_tests LIBS sphapp SOURCES
+  render/colormap_test.cpp
+  render/half_float_test.cpp
+  render/camera_test.cpp
+  render/renderer_gl_test.cpp
+  render/golden_test.cpp
+  render/golden_compare_test.cpp
+  render/frame_properties_test.cpp
+  support/image_support.cpp
+)
 
-# The app room's pieces in-process (solver thread, panel rules).
-add_executable(app_unit_tests app/sim_runner_test.cpp app/play_input_test.cpp app/inspector_test.cpp)
-target_link_libraries(app_unit_tests PRIVATE sphapp GTest::gtest_main)
-target_compile_definitions(app_unit_tests PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
-gtest_discover_tests(app_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+# The command line as users and scripts see it: the real binary, its exit codes, messages and files.
+sphdemo_tests(app_tests SOURCES
+  app/cli/cli_test.cpp
+  app/cli/play_cli_test.cpp
+  app/cli/teach_cli_test.cpp
+  app/cli/faults_test.cpp
+)
+
+# The app room's pieces in-process: the solver thread, the script's input, the panel's rules, the
+# teaching views, compare's labels, the soak's plan.
+sphdemo_tests(app_unit_tests LIBS sphapp SOURCES
+  app/runtime/sim_runner_test.cpp
+  app/runtime/play_input_test.cpp
+  app/ui/panel_rules_test.cpp
+  app/ui/inspector_test.cpp
+  app/batch/compare_test.cpp
+  app/window/soak_plan_test.cpp
+)
+
+# The window under Xvfb.
+sphdemo_tests(window_tests LIBS glm::glm PkgConfig::STB SOURCES app/window/window_test.cpp support/image_support.cpp)
+
+# The fuzzer's corpus, replayed by the ordinary suite (the fuzzer itself: scripts/fuzz, with clang).
+sphdemo_tests(fuzz_replay_tests LIBS sphsim SOURCES fuzz/replay_test.cpp fuzz/scene_input.cpp)
 
 # The accuracy study's directions: one process for all its cases, so the (11 s) tiny study runs once
 # instead of once per discovered test.
-add_executable(study_tests app/study_test.cpp)
+add_executable(study_tests app/batch/study_test.cpp)
+target_include_directories(study_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(study_tests PRIVATE sphapp GTest::gmock GTest::gtest_main)
 target_compile_definitions(study_tests PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}")
 add_test(NAME Study.TinyStudyTradesGoTheExpectedWay COMMAND study_tests)
@@ -62,20 +112,6 @@ add_test(NAME Study.TinyStudyTradesGoTheExpectedWay COMMAND study_tests)
 set_tests_properties(Study.TinyStudyTradesGoTheExpectedWay PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
                      ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=1")
 
-# The window under Xvfb.
-add_executable(window_tests app/window_test.cpp render/image_support.cpp)
-target_link_libraries(window_tests PRIVATE GTest::gmock GTest::gtest_main glm::glm PkgConfig::STB)
-target_compile_definitions(window_tests PRIVATE SPHDEMO_BIN="$<TARGET_FILE:sphdemo>")
-add_dependencies(window_tests sphdemo)
-gtest_discover_tests(window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
-
 if(SPHDEMO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-
-# The fuzzer's corpus, replayed by the ordinary suite (the fuzzer itself: scripts/fuzz, with clang).
-add_executable(fuzz_replay_tests fuzz/replay_test.cpp fuzz/scene_input.cpp)
-target_link_libraries(fuzz_replay_tests PRIVATE sphsim GTest::gtest_main)
-target_compile_definitions(fuzz_replay_tests PRIVATE SPHDEMO_ASSET_DIR="${SPHDEMO_ASSET_DIR}"
-  SPHDEMO_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
-gtest_discover_tests(fuzz_replay_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")

@@ -171,7 +171,7 @@ public:
     /// stages that no longer run are freed (a disabled effect costs nothing), new ones allocated.
     void setEffects(std::vector<Effect> effects);
 
-    // ---- play: the player's inputs and the scene's elements (README "Play") ----
+    // ---- play: the player's inputs and the scene's elements (docs/play.md) ----
     /// The mouse force while the player drags (nullopt: released; the external stage then stops).
     void setPointer(std::optional<PointerForce> p);
     [[nodiscard]] const std::optional<PointerForce>& pointer() const { return pointer_; }
@@ -198,7 +198,7 @@ public:
     /// Fluid particles the solids' collision put back outside a solid since the start.
     [[nodiscard]] std::uint64_t solidContacts() const { return solidContacts_; }
 
-    // ---- teach: the inspector (README "Teach") ----
+    // ---- teach: the inspector (docs/teach.md) ----
     /// Follows fluid particle `id` (its index in the initial order, ParticleState::id): every step
     /// records its state, neighbours and force terms (inspection()). nullopt stops it; costs nothing then.
     void inspect(std::optional<std::uint32_t> id);

@@ -25,7 +25,7 @@ enum class BoundaryMethod {
 /// How the neighbours are held each step (solver.neighbor_form; see neighbors/neighborhood.hpp). The
 /// results differ only by float rounding (the sums run in another order); the speed differs a lot.
 enum class NeighborChoice {
-    Auto,    ///< lists below kListNeighborLimit lattice neighbours, ranges above (measured; README)
+    Auto,    ///< lists below kListNeighborLimit lattice neighbours, ranges above (measured: docs/performance.md)
     Lists,   ///< exact neighbour lists
     Ranges,  ///< candidate ranges of the cell grid, tested in every pass
 };

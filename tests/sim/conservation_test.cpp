@@ -7,6 +7,7 @@
 
 #include "sim/frame_stats.hpp"
 #include "sim/scene/scene.hpp"
+#include "support/sim_support.hpp"
 
 using namespace sph;
 
@@ -24,34 +25,8 @@ glm::dvec3 momentum(const Solver& s, double* scale = nullptr) {
     return p;
 }
 
-// Two blobs that collide head-on (with a net drift, so the total is not trivially zero) in a box far
-// larger than their motion: pressure (with negative pressure kept: both signs of force) and viscosity.
-const char* kCollision = R"(
-effects = ["pressure", "viscosity"]
-[domain]
-min = [-1.0, -1.0, -1.0]
-max = [1.0, 1.0, 1.0]
-[particles]
-spacing = 0.02
-[[fluid]]
-min = [-0.22, -0.1, -0.1]
-max = [-0.02, 0.1, 0.1]
-velocity = [0.6, 0.0, 0.02]
-[[fluid]]
-min = [0.02, -0.05, -0.08]
-max = [0.22, 0.15, 0.12]
-velocity = [-0.3, 0.1, 0.0]
-[solver]
-h = 0.026
-B = 2000.0
-mu = 0.5
-dt = 0.001
-clamp_negative_pressure = false
-gravity = [0.0, 0.0, 0.0]
-)";
-
 void expectMomentumConserved(const std::vector<std::string>& overrides) {
-    Solver s(parseScene(kCollision, "collision.toml", overrides).setup());
+    Solver s(parseScene(sph::test::kCollision, "collision.toml", overrides).setup());
     double scale = 0.0;
     const glm::dvec3 p0 = momentum(s, &scale);
     for (int k = 0; k < 1000; ++k) s.step(0.001f);
@@ -110,25 +85,3 @@ void expectCoincidentPairSeparates(KernelKind kernel) {
 TEST(Conservation, CoincidentParticlesGetFiniteOppositeForcesMuller) { expectCoincidentPairSeparates(KernelKind::Muller); }
 // The cubic spline's gradient is 0 at r = 0: the pair is pushed with the gradient's peak instead.
 TEST(Conservation, CoincidentParticlesGetFiniteOppositeForcesCubicSpline) { expectCoincidentPairSeparates(KernelKind::CubicSpline); }
-
-TEST(LiveParameters, ChangingHRebuildsTheGridAndBTakesEffectAtTheNextStep) {
-    // The panel changes h, B, mu and dt between steps without a reset (the demo issue relies on it).
-    Solver s(parseScene(kCollision, "collision.toml").setup());
-    s.step(0.001f);
-    const double before = measure(s).neighborsAvg.value_or(0.0);
-    SolverParams p = s.params();
-    p.h = 0.035f;  // support 0.052 -> 0.07 m: 2.4x the neighbours inside a blob, fewer at its surface
-    p.B = 4000.0f;
-    s.setParams(p);
-    EXPECT_FLOAT_EQ(s.support(), 0.07f);
-    EXPECT_NEAR(s.particleMass(), 1000.0 / latticeKernelSum(KernelKind::CubicSpline, 0.035f, 0.02f), 1e-9);
-    s.step(0.001f);
-    const double after = measure(s).neighborsAvg.value_or(0.0);
-    EXPECT_GT(after, 1.5 * before);
-    // Tait pressure of the densest particle is now computed with B = 4000.
-    const ParticleState& st = s.state();
-    std::size_t i = 0;
-    for (std::size_t k = 1; k < st.size(); ++k)
-        if (st.density[k] > st.density[i]) i = k;
-    EXPECT_NEAR(st.pressure[i], 4000.0 * (std::pow(st.density[i] / 1000.0, 7.0) - 1.0), 1e-3 * std::abs(st.pressure[i]) + 1e-3);
-}

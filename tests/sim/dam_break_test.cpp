@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/validation/dam_break_reference.hpp"
-#include "test_support.hpp"
+#include "support/sim_support.hpp"
 
 using namespace sph;
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/frame_stats.hpp"
-#include "test_support.hpp"
+#include "support/sim_support.hpp"
 
 using namespace sph;
 

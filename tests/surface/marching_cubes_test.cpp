@@ -1,5 +1,5 @@
-// Marching cubes against analytic surfaces (sphere, torus: topology, orientation, convergence of volume
-// and area) and the particle colour field against the fluid's volume.
+// Marching cubes against analytic surfaces (sphere, torus): topology, orientation, convergence of
+// volume and area.
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -161,48 +161,6 @@ TEST(MarchingCubes, MeshIsTheSameForAnyThreadCount) {
     EXPECT_EQ(a.indices, b.indices);
     ASSERT_EQ(a.positions.size(), b.positions.size());
     for (std::size_t i = 0; i < a.positions.size(); ++i) ASSERT_EQ(a.positions[i], b.positions[i]) << i;
-}
-
-// A ball of fluid particles on the lattice, at rest: the colour-field surface at the default iso-level
-// is closed and encloses the fluid's volume N spacing^3 to within 10 %, at the lecture's two steps.
-TEST(ColorField, ParticleBallGivesAClosedMeshEnclosingTheFluidVolume) {
-    const float s = 0.01f, radius = 0.1f;
-    std::vector<glm::vec3> p;
-    for (int i = -12; i <= 12; ++i)
-        for (int j = -12; j <= 12; ++j)
-            for (int k = -12; k <= 12; ++k) {
-                const glm::vec3 x = s * glm::vec3(i, j, k);
-                if (glm::length(x) <= radius) p.push_back(x + kCentre);
-            }
-    const double fluid = static_cast<double>(p.size()) * s * s * s;
-    SurfaceParams sp;
-    sp.smoothing_m = s;
-    sp.particleVolume_m3 = s * s * s;
-    for (float step : {1.5f * s, 0.75f * s}) {  // the lecture's h and h/2 for h = 1.5 spacings
-        sp.step_m = step;
-        const Mesh m = reconstructSurface(p, sp);
-        const Topology t = topology(m);
-        EXPECT_TRUE(t.closedManifold) << "step " << step;
-        EXPECT_EQ(t.euler, 2) << "step " << step;
-        const double v = enclosedVolume(m);
-        std::printf("ball of %zu particles, step %.4f m: volume %.4g m^3 vs N s^3 = %.4g (%+.2f %%), %zu triangles\n",
-                    p.size(), step, v, fluid, 100 * (v - fluid) / fluid, m.triangleCount());
-        EXPECT_NEAR(v, fluid, 0.10 * fluid) << "step " << step;
-    }
-}
-
-TEST(ColorField, OnlyBricksNearParticlesAreActive) {
-    // Two particles 1 m apart: the grid spans the gap, but only the bricks around each are active.
-    const std::vector<glm::vec3> p{{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}};
-    SurfaceParams sp;
-    sp.step_m = 0.005f;
-    sp.smoothing_m = 0.01f;
-    sp.particleVolume_m3 = 1e-6f;
-    ScalarGrid g;
-    sampleColorField(p, sp, g);
-    EXPECT_GT(g.active.size(), 20u);
-    EXPECT_LE(g.activeBrickCount(), 16u) << "of " << g.active.size();
-    EXPECT_GT(g.activeBrickCount(), 0u);
 }
 
 // Random values put every kind of ambiguous face in the grid. With the border outside, the mesh must

@@ -57,7 +57,7 @@ struct StudyPlan {
     double solverDamBreakSpacing = 0.014;   ///< m (h = 1.2 spacings)
 };
 
-/// The plans: "tiny" (the test's, seconds), "quick" (the README's figures, < 10 min on 2 cores),
+/// The plans: "tiny" (the test's, seconds), "quick" (the docs' figures, < 10 min on 2 cores),
 /// "full" (more values, longer settling).
 [[nodiscard]] StudyPlan studyPlan(const std::string& size);
 

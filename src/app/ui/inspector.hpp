@@ -1,5 +1,5 @@
 #pragma once
-// The teaching views' content, apart from any drawing (README "Teach"): the inspected particle's force
+// The teaching views' content, apart from any drawing (docs/teach.md): the inspected particle's force
 // terms as named, coloured arrows, the stage-by-stage walk through a step, the kernel view's samples
 // and formulas, and picking a particle with a ray. The panel (ImGui) and the renderer draw these.
 

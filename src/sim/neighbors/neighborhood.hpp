@@ -40,7 +40,7 @@ void forEachLatticeNeighbor(float support, float spacing, F&& f) {
 /// Lists below kListNeighborLimit lattice neighbours, ranges from there. Measured (sphbench
 /// Step/Form/*, the lecture block at 2 threads, both forms forced, median of 3): lists win by 1.8x at
 /// 27 neighbours, 1.7x at 74, 1.4x at 133 and 1.1x at 225 (257 in the lattice); ranges win by 6 % at
-/// 435 (515 in the lattice) and 18 % at 795 (README, "Performance").
+/// 435 (515 in the lattice) and 18 % at 795 (docs/performance.md).
 inline constexpr int kListNeighborLimit = 350;
 /// The same for the iterative pressure solvers (DFSPH, PBF), which read the neighbours 8 to 20 times a
 /// step, not twice: the list is written once and read that often. Measured on the lecture with DFSPH

@@ -1,6 +1,6 @@
 #pragma once
 // Scene files (TOML): the domain, the fluid blocks, the solver parameters, the camera and the list of
-// effects to simulate. The format is documented in README.md ("Scene files") and every shipped scene in
+// effects to simulate. The format is documented in docs/scene-format.md and every shipped scene in
 // assets/scenes/ is commented for students.
 
 #include <filesystem>
@@ -69,7 +69,7 @@ struct Scene {
     Camera camera;
     std::vector<Effect> effects;
     OutsidePolicy outside = OutsidePolicy::Error;
-    // play (README "Play"): solids, sources and a moving tank
+    // play (docs/play.md): solids, sources and a moving tank
     std::vector<ObstacleSpec> obstacles;
     std::vector<BodySpec> bodies;
     std::vector<EmitterSpec> emitters;

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/scene/scene.hpp"
-#include "test_support.hpp"
+#include "support/sim_support.hpp"
 
 using namespace sph;
 using ::testing::HasSubstr;

@@ -119,28 +119,6 @@ TEST(SimRunner, EffectTogglesApplyLiveAndFreeTheStage) {
     EXPECT_FALSE(s.stats.densityErrAvgPct) << "no density stage, no density figures";
 }
 
-// The panel's stability rule: dt never exceeds the CFL and viscous limits of the other parameters.
-TEST(Panel, KeepDtStableLowersDtToTheTightestLimitAndSaysWhy) {
-    const std::vector<Effect> kAll{Effect::Gravity, Effect::Pressure, Effect::Viscosity};
-    SolverParams p;
-    p.h = 0.03f;
-    p.B = 1e6f;
-    p.gamma = 7.0f;
-    p.rho0 = 1000.0f;
-    p.mu = 0.0f;
-    p.dt = 0.001f;
-    const std::string why = keepDtStable(p, kAll);
-    const float c = std::sqrt(7.0f * 1e6f / 1000.0f);
-    EXPECT_NEAR(p.dt, 0.4f * 0.03f / c, 1e-9f);
-    EXPECT_NE(why.find("c dt / h <= 0.4"), std::string::npos) << why;
-    EXPECT_EQ(keepDtStable(p, kAll), "") << "already stable: unchanged";
-    p.B = 1.0f;
-    p.mu = 1000.0f;
-    p.dt = 0.001f;
-    EXPECT_NE(keepDtStable(p, kAll).find("viscosity"), std::string::npos);
-    EXPECT_NEAR(p.dt, 0.125f * 0.03f * 0.03f * 1000.0f / 1000.0f, 1e-9f);
-}
-
 TEST(SimRunner, SurfaceIsComputedOnlyWhenEnabled) {
     SimRunner r(hydrostatic(), 1.0 / 60.0, ColorQuantity::Speed, true);
     Snapshot s;
@@ -156,26 +134,6 @@ TEST(SimRunner, SurfaceIsComputedOnlyWhenEnabled) {
     r.setSurface(SurfaceSettings{});
     ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return !x.hasSurface; }));
     EXPECT_EQ(s.mesh.triangleCount(), 0u);
-}
-
-// A kernel switch keeps h's support inside what a particle set can use (found by the soak test:
-// splash's h = 1 spacing with Mueller's kernel, support h, left particles without neighbours and PBF
-// threw one at 1e5 m/s).
-TEST(Panel, KeepSupportValidKeepsTheKernelsSupportBetweenItsLimits) {
-    SolverParams p;
-    const float spacing = 0.025f;
-    p.h = spacing;  // splash's
-    p.kernel = KernelKind::CubicSpline;
-    EXPECT_EQ(keepSupportValid(p, spacing), "");  // support 2 spacings
-    p.kernel = KernelKind::Muller;
-    const std::string why = keepSupportValid(p, spacing);
-    EXPECT_NEAR(p.h, 1.2f * spacing, 1e-6f);
-    EXPECT_NE(why.find("h raised to 30 mm"), std::string::npos) << why;
-    EXPECT_NE(why.find("1.2 .. 12 spacings"), std::string::npos) << why;
-    p.kernel = KernelKind::Gaussian;  // support 3h
-    p.h = 5.0f * spacing;
-    EXPECT_NE(keepSupportValid(p, spacing).find("lowered"), std::string::npos);
-    EXPECT_NEAR(kernelSupport(p.kernel, p.h), 12.0f * spacing, 1e-5f);
 }
 
 // A new scene or a reset waits for no frame: the frame being computed ends at its next step. The

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/kernels.hpp"
-#include "test_support.hpp"
+#include "support/sim_support.hpp"
 
 using namespace sph;
 
@@ -42,7 +42,7 @@ float scale(const ForceTerms& t) {
 
 }  // namespace
 
-TEST(Inspector, ReportsTheSolversOwnDensityPressureAndNeighbours) {
+TEST(SolverInspect, ReportsTheSolversOwnDensityPressureAndNeighbours) {
     Solver solver(coarseDam().setup());
     solver.prime();
     const glm::vec3 centre = 0.5f * (solver.state().position.front() + solver.state().position.back());
@@ -67,7 +67,7 @@ TEST(Inspector, ReportsTheSolversOwnDensityPressureAndNeighbours) {
     EXPECT_GT(in.neighbors.size(), 20u);
 }
 
-TEST(Inspector, WcsphTermsMatchBruteForceSumsAndAddUpToTheAcceleration) {
+TEST(SolverInspect, WcsphTermsMatchBruteForceSumsAndAddUpToTheAcceleration) {
     Solver solver(coarseDam().setup());
     for (int f = 0; f < 3; ++f) solver.advance(1.0 / 60.0);  // moving water: viscosity is not zero
     solver.prime();
@@ -118,7 +118,7 @@ TEST(Inspector, WcsphTermsMatchBruteForceSumsAndAddUpToTheAcceleration) {
     }
 }
 
-TEST(Inspector, IterativeSolversTermsAddUpToTheChangeOfVelocity) {
+TEST(SolverInspect, IterativeSolversTermsAddUpToTheChangeOfVelocity) {
     for (const char* method : {"dfsph", "pbf"}) {
         SCOPED_TRACE(method);
         Solver s(coarseDam({std::string("method=") + method}).setup());
@@ -135,7 +135,7 @@ TEST(Inspector, IterativeSolversTermsAddUpToTheChangeOfVelocity) {
     }
 }
 
-TEST(Inspector, FollowingAParticleChangesNothingInTheRun) {
+TEST(SolverInspect, FollowingAParticleChangesNothingInTheRun) {
     Solver a(coarseDam().setup()), b(coarseDam().setup());
     b.inspect(100);
     for (int f = 0; f < 4; ++f) {
@@ -153,7 +153,7 @@ TEST(Inspector, FollowingAParticleChangesNothingInTheRun) {
     EXPECT_FALSE(b.inspection());
 }
 
-TEST(Inspector, AnUnknownIdInspectsNothing) {
+TEST(SolverInspect, AnUnknownIdInspectsNothing) {
     Solver s(coarseDam().setup());
     s.inspect(static_cast<std::uint32_t>(s.state().size()));
     s.advance(1.0 / 60.0);

@@ -1,4 +1,4 @@
-#include "image_support.hpp"
+#include "support/image_support.hpp"
 
 #include <algorithm>
 #include <cstdlib>

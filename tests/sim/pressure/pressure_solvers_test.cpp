@@ -13,7 +13,7 @@
 
 #include "sim/frame_stats.hpp"
 #include "sim/pressure/pressure_solver.hpp"
-#include "test_support.hpp"
+#include "support/sim_support.hpp"
 
 using namespace sph;
 

@@ -1,5 +1,5 @@
-// The teaching views' content (app/inspector.hpp): picking a particle with the cursor's ray, the
-// kernel view's samples and marks, the terms and the stage-by-stage walk, the compare labels.
+// The teaching views' content (ui/inspector.hpp): picking a particle with the cursor's ray, the kernel
+// view's samples and marks, the terms and the stage-by-stage walk.
 #include <algorithm>
 #include <cmath>
 
@@ -179,37 +179,4 @@ TEST(Inspector, ArrowsPointAlongTheTermWithALengthThatFollowsIt) {
     EXPECT_NEAR(seg[1].z, -4.0f * spacing, 1e-6f);
     EXPECT_NEAR(arrowLength(1e4f, spacing), 15.0f * spacing, 1e-6f);
     EXPECT_TRUE(arrowSegments({0, 0, 0}, {0, 0, 0}, spacing).empty());
-}
-
-TEST(Compare, LabelsNameTheSettingsAndWhatTheyCost) {
-    EXPECT_EQ(settingsText({}), "the scene as it is");
-    EXPECT_EQ(settingsText({"kernel=muller", "solver.B=3000"}), "kernel=muller, solver.B=3000");
-    Snapshot s;
-    s.steps = 17;
-    s.stats.compressionAvgPct = 0.85;
-    s.stats.compressionMaxPct = 2.5;
-    s.quantity = ColorQuantity::Speed;
-    s.rangeMin = 0.0f;
-    s.rangeMax = 2.5f;
-    const auto l = compareLabel("kernel=muller", s, 12.5);
-    ASSERT_EQ(l.size(), 4u);
-    EXPECT_EQ(l[0], "kernel=muller");
-    EXPECT_NE(l[1].find("12.5 ms/step"), std::string::npos) << l[1];
-    EXPECT_NE(l[1].find("17 steps/frame"), std::string::npos) << l[1];
-    EXPECT_EQ(l[2], "speed 0 .. 2.5 m/s");  // the colour scale, each half its own unless --same-scale
-    EXPECT_NE(l[3].find("0.85 % avg"), std::string::npos) << l[3];
-    Snapshot a = s, b = s;
-    b.rangeMin = -1.0f;
-    b.rangeMax = 1.0f;
-    shareColorRange(a, b);
-    EXPECT_EQ(a.rangeMin, -1.0f);
-    EXPECT_EQ(b.rangeMax, 2.5f);
-    StepCost c;
-    s.msPerStep = 2.0;
-    c.push(s);
-    s.msPerStep = 4.0;
-    s.steps = 17;
-    c.push(s);
-    EXPECT_DOUBLE_EQ(c.msPerStep(), 3.0);
-    EXPECT_EQ(c.totalSteps(), 34);
 }

@@ -14,8 +14,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "../render/image_support.hpp"
-#include "../support/command.hpp"
+#include "support/image_support.hpp"
+#include "support/command.hpp"
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;

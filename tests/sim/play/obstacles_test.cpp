@@ -1,0 +1,108 @@
+// Obstacles keep the fluid out, move on their paths, follow the player's drag.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <gmock/gmock.h>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "sim/frame_stats.hpp"
+#include "sim/scene/scene.hpp"
+#include "sim/solver.hpp"
+#include "support/sim_support.hpp"
+#include "support/play_support.hpp"
+
+using namespace sph;
+using sph::test::restingTank;
+using ::testing::HasSubstr;
+
+TEST(Obstacles, NoParticleGetsThroughAThinWallAtFiveMetresPerSecond) {
+    for (const std::string method : {"pbf", "dfsph", "wcsph"}) {
+        const Scene sc = parseScene(R"(
+effects = ["pressure", "viscosity"]
+[domain]
+min = [0.0, 0.0, 0.0]
+max = [0.6, 0.2, 0.2]
+[particles]
+spacing = 0.02
+[[fluid]]
+min = [0.0, 0.0, 0.0]
+max = [0.2, 0.2, 0.2]
+velocity = [5.0, 0.0, 0.0]
+[solver]
+method = ")" + method + R"("
+h = 0.02
+B = 50000
+mu = 0.1
+[boundary]
+method = "particles"
+[[obstacle]]
+shape = "box"
+center = [0.4, 0.1, 0.1]
+size = [0.006, 0.2, 0.2]
+)",
+                                    "thin.toml");
+        Solver s(sc.setup());
+        std::size_t inside = 0, through = 0;
+        for (int f = 0; f < 30; ++f) {
+            s.advance(1.0 / 60.0);
+            for (const glm::vec3& x : s.state().position) {
+                inside += s.solids()[0].distance(x) < 0.0f ? 1 : 0;
+                through += x.x > 0.4f ? 1 : 0;
+            }
+        }
+        ASSERT_FALSE(s.failed()) << method << ": " << s.failure();
+        EXPECT_EQ(inside, 0u) << method;
+        EXPECT_EQ(through, 0u) << method;
+        EXPECT_GT(s.solidContacts(), 0u) << method << ": the fluid did reach the wall";
+    }
+}
+
+TEST(Obstacles, KinematicSphereOnAPathPushesThroughTheFluidAndStaysEmpty) {
+    const Scene sc = restingTank(R"(
+[[obstacle]]
+shape = "sphere"
+radius = 0.06
+path = [[0.0, 0.1, 0.2, 0.1], [1.0, 0.3, 0.2, 0.1]]
+loop = true
+)");
+    Solver s(sc.setup());
+    std::size_t inside = 0;
+    glm::vec3 first = s.solids()[0].position;
+    for (int f = 0; f < 60; ++f) {
+        s.advance(1.0 / 60.0);
+        for (const glm::vec3& x : s.state().position) inside += s.solids()[0].distance(x) < 0.0f ? 1 : 0;
+    }
+    ASSERT_FALSE(s.failed()) << s.failure();
+    EXPECT_EQ(inside, 0u);
+    EXPECT_NEAR(s.solids()[0].position.x, 0.3f, 1e-3f) << "at t = 1 s the sphere is at the path's second point";
+    EXPECT_NEAR(first.x, 0.1f, 1e-6f);
+    EXPECT_GT(s.solidContacts() + 1, 1u);
+}
+
+TEST(Obstacles, PlayerDragMovesAnObstacleAtBoundedSpeed) {
+    const Scene sc = restingTank(R"(
+[[obstacle]]
+shape = "box"
+size = [0.06, 0.06, 0.06]
+center = [0.1, 0.1, 0.3]
+)");
+    Solver s(sc.setup());
+    ASSERT_TRUE(s.dragObstacle(0, {0.3f, 0.3f, 0.3f}));
+    s.advance(1.0 / 60.0);
+    const float moved = glm::length(s.solids()[0].position - glm::vec3(0.1f, 0.1f, 0.3f));
+    EXPECT_NEAR(moved, kDragSpeed / 60.0f, 1e-3f);
+    for (int f = 0; f < 30; ++f) s.advance(1.0 / 60.0);
+    EXPECT_NEAR(glm::length(s.solids()[0].position - glm::vec3(0.3f, 0.3f, 0.3f)), 0.0f, 1e-4f);
+    s.releaseObstacle(0);
+    s.advance(1.0 / 60.0);
+    EXPECT_EQ(s.solids()[0].velocity, glm::vec3(0.0f));
+}
+
+// Meshes: the OBJ reader, the distance field and the mass properties.

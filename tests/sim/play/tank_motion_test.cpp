@@ -1,0 +1,90 @@
+// The moving tank: sloshing at its first mode against half of it.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <gmock/gmock.h>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "sim/frame_stats.hpp"
+#include "sim/scene/scene.hpp"
+#include "sim/solver.hpp"
+#include "support/sim_support.hpp"
+#include "support/play_support.hpp"
+
+using namespace sph;
+using sph::test::restingTank;
+using ::testing::HasSubstr;
+
+namespace {
+
+/// Peak surface rise at the tank's end walls over `seconds` with the tank shaken at `hz`.
+double sloshHeight(float hz, double seconds) {
+    char motion[160];
+    std::snprintf(motion, sizeof motion, "[motion]\namplitude = 0.004\nfrequency = %g\naxis = [1.0, 0.0, 0.0]\n", static_cast<double>(hz));
+    const Scene sc = parseScene(std::string(R"(
+effects = ["gravity", "pressure", "viscosity"]
+[domain]
+min = [0.0, 0.0, 0.0]
+max = [0.4, 0.06, 0.4]
+[particles]
+spacing = 0.01
+[[fluid]]
+min = [0.0, 0.0, 0.0]
+max = [0.4, 0.06, 0.15]
+[solver]
+method = "pbf"
+h = 0.01
+mu = 0.1
+[pbf]
+iterations = 8
+max_dt = 0.008333
+[boundary]
+method = "particles"
+)") + motion,
+                                "slosh.toml");
+    Solver s(sc.setup());
+    double peak = 0.0;
+    for (int f = 0; f < static_cast<int>(seconds * 60); ++f) {
+        s.advance(1.0 / 60.0);
+        for (const glm::vec3& x : s.state().position)
+            if (x.x < 0.03f || x.x > 0.37f) peak = std::max(peak, static_cast<double>(x.z) + 0.005 - 0.15);
+    }
+    EXPECT_FALSE(s.failed()) << s.failure();
+    return peak;
+}
+
+}  // namespace
+
+// A tank shaken at its first sloshing mode, omega^2 = g k tanh(k H) with k = pi / L, sloshes at least
+// three times higher than at half that frequency.
+TEST(TankMotion, ShakenAtTheFirstModeSloshesThreeTimesHigherThanAtHalfIt) {
+    const double L = 0.4, H = 0.15, k = std::acos(-1.0) / L;
+    const double f1 = std::sqrt(9.81 * k * std::tanh(k * H)) / (2.0 * std::acos(-1.0));
+    const double resonant = sloshHeight(static_cast<float>(f1), 4.0);
+    const double half = sloshHeight(static_cast<float>(0.5 * f1), 4.0);
+    std::printf("first mode %.3f Hz: rise %.1f mm; at %.3f Hz: %.1f mm\n", f1, 1e3 * resonant, 0.5 * f1, 1e3 * half);
+    EXPECT_GT(resonant, 3.0 * half);
+}
+
+TEST(TankMotion, ShakeIsOnePeriodAndEndsAtRest) {
+    Shake k;
+    k.start_s = 1.0;
+    k.frequency_hz = 2.0f;
+    EXPECT_EQ(k.displacement(1.0), glm::vec3(0.0f));
+    EXPECT_NEAR(k.displacement(1.25).x, k.amplitude_m, 1e-6f);
+    EXPECT_TRUE(k.over(1.5));
+    EXPECT_EQ(k.acceleration(1.6), glm::vec3(0.0f));
+    // the velocity (the integral of the acceleration) is zero at both ends: the tank comes back to rest
+    double v = 0.0;
+    for (int i = 0; i < 5000; ++i) v += k.acceleration(1.0 + (i + 0.5) * 1e-4).x * 1e-4;
+    EXPECT_NEAR(v, 0.0, 1e-4);
+}
+
+// Obstacles keep the fluid out, even a wall thinner than a spacing hit at 5 m/s.
