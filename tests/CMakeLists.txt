@@ -85,6 +85,7 @@ sphdemo_tests(app_tests SOURCES
 sphdemo_tests(app_unit_tests LIBS sphapp SOURCES
   app/runtime/sim_runner_test.cpp
   app/runtime/play_input_test.cpp
+  app/runtime/allocator_test.cpp
   app/ui/panel_rules_test.cpp
   app/ui/inspector_test.cpp
   app/batch/compare_test.cpp

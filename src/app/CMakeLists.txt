@@ -8,6 +8,7 @@
 #   record/   files a run writes: PNG and video frames, stats.csv, inspect.csv
 add_library(sphapp STATIC
   cli/command_line.cpp
+  runtime/allocator.cpp
   runtime/assets.cpp
   runtime/keys.cpp
   runtime/offscreen.cpp

@@ -8,6 +8,7 @@
 #include "app/batch/headless.hpp"
 #include "app/batch/study.hpp"
 #include "app/cli/command_line.hpp"
+#include "app/runtime/allocator.hpp"
 #include "app/runtime/assets.hpp"
 #include "app/window/window.hpp"
 #include "sim/scene/scene.hpp"
@@ -43,6 +44,7 @@ int runScene(const sph::app::Options& o) {
 
 int main(int argc, char** argv) {
     using namespace sph::app;
+    configureAllocator();
     int exitCode = 0;
     const std::optional<Command> cmd = parseCommandLine(argc, argv, exitCode);
     if (!cmd) return exitCode;

@@ -144,18 +144,20 @@ std::vector<SoakAction> SoakPlan::at(int frame) {
     return {a};
 }
 
-std::size_t heapInUseBytes() {
-    const struct mallinfo2 m = mallinfo2();
-    return m.uordblks + m.hblkhd;
-}
-
-std::size_t residentBytes() {
-    // what the process holds, not what the allocator keeps cached for it: freed heap pages go back first
+MemorySample sampleMemory() {
+    // what the process holds, not what the allocator could give back: freed heap pages go back first
     malloc_trim(0);
-    std::ifstream in("/proc/self/statm");
-    std::size_t pages = 0, resident = 0;
-    if (!(in >> pages >> resident)) return 0;
-    return resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    MemorySample m;
+    std::ifstream in("/proc/self/smaps_rollup");
+    for (std::string line; std::getline(in, line);) {
+        std::size_t kb = 0;
+        if (std::sscanf(line.c_str(), "Rss: %zu", &kb) == 1) m.resident = 1024 * kb;
+        else if (std::sscanf(line.c_str(), "Anonymous: %zu", &kb) == 1) m.anonymous = 1024 * kb;
+    }
+    const struct mallinfo2 mi = mallinfo2();
+    m.allocatorFree = mi.fordblks;
+    m.heapInUse = mi.uordblks + mi.hblkhd;
+    return m;
 }
 
 }  // namespace sph::app

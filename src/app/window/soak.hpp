@@ -68,12 +68,20 @@ private:
     SoakAction paramAction(const Slider& slider);
 };
 
-/// Resident set size of this process, bytes (/proc/self/statm), after returning freed heap pages to
-/// the system (malloc_trim); 0 if unknown.
-[[nodiscard]] std::size_t residentBytes();
-
-/// Bytes the program holds from the allocator (glibc's mallinfo2: in use plus mmapped blocks): unlike
-/// the resident set, not changed by how the allocator's free pages lie.
-[[nodiscard]] std::size_t heapInUseBytes();
+/// Where this process's memory is, bytes, after malloc_trim returned what glibc can give back.
+/// The soak judges `own()`: the anonymous resident pages less what the allocator keeps free for reuse.
+/// Neither of the two left out is the program's: the file-backed pages are the libraries' code and
+/// read-only data (shared, reclaimable), and glibc keeps freed memory at the top of a thread's arena
+/// resident (malloc_trim does not shrink a thread arena), so the resident set rose by up to 10 MB when
+/// the solver thread had freed a large scene's arrays, with the heap in use unchanged (issue 27).
+struct MemorySample {
+    std::size_t resident = 0;       ///< every resident page (/proc/self/smaps_rollup's Rss)
+    std::size_t anonymous = 0;      ///< anonymous pages: the heap, mmapped blocks, thread stacks, the GL driver's buffers
+    std::size_t allocatorFree = 0;  ///< freed memory the allocator keeps in its arenas (mallinfo2's fordblks)
+    std::size_t heapInUse = 0;      ///< what the program holds from the allocator (uordblks + hblkhd)
+    [[nodiscard]] std::size_t file() const { return resident > anonymous ? resident - anonymous : 0; }
+    [[nodiscard]] std::size_t own() const { return anonymous > allocatorFree ? anonymous - allocatorFree : 0; }
+};
+[[nodiscard]] MemorySample sampleMemory();
 
 }  // namespace sph::app

@@ -44,14 +44,15 @@ struct SoakRun::State {
         // A visit's figure is the least of kSamples samples kSampleEvery frames apart: what is in
         // flight (a snapshot, the solver's scratch of a step) comes and goes, a leak raises the floor.
         if (sampleAt_ >= 0 && drawn >= sampleAt_) {
-            const std::size_t r = residentBytes(), heap = heapInUseBytes();
-            visitRss_ = samples_ == 0 ? r : std::min(visitRss_, r);
-            visitHeap_ = samples_ == 0 ? heap : std::min(visitHeap_, heap);
+            const MemorySample m = sampleMemory();
+            if (samples_ == 0 || m.own() < visit_.own()) visit_ = m;
             sampleAt_ = ++samples_ < kSamples ? drawn + kSampleEvery : -1;
             if (sampleAt_ < 0) {
-                homeRss_.push_back(visitRss_);
-                std::printf("soak: frame %d home visit %zu: resident %.1f MB, heap in use %.1f MB (least of %d samples)\n", drawn,
-                            homeRss_.size(), homeRss_.back() / 1048576.0, visitHeap_ / 1048576.0, kSamples);
+                visits_.push_back(visit_);
+                std::printf("soak: frame %d home visit %zu: own %.1f MB, heap in use %.1f MB (resident %.1f MB: libraries %.1f, allocator's "
+                            "free %.1f; least of %d samples)\n",
+                            drawn, visits_.size(), mb(visit_.own()), mb(visit_.heapInUse), mb(visit_.resident), mb(visit_.file()),
+                            mb(visit_.allocatorFree), kSamples);
             }
         }
         for (SoakAction& a : plan_.at(drawn)) deferred_.push_back(std::move(a));
@@ -68,18 +69,26 @@ struct SoakRun::State {
     /// Prints the summary; returns the exit code (0, or 1 if an invariant broke).
     int finish(Demo& d) {
         check(d);
-        double growth = 0.0;
         // after warm-up: the second visit home is the reference (the first still fills allocator pools)
-        if (homeRss_.size() >= 3)
-            for (std::size_t k = 2; k < homeRss_.size(); ++k) growth = std::max(growth, static_cast<double>(homeRss_[k]) / homeRss_[1] - 1.0);
-        std::printf("soak: %d frames checked, %d actions, %zu home visits, resident at home %.1f -> %.1f MB (max growth after warm-up "
-                    "%+.1f %%), %d non-finite, %d outside the domain, %d solver stops\n",
-                    checked_, actions_, homeRss_.size(), homeRss_.empty() ? 0.0 : homeRss_.front() / 1048576.0,
-                    homeRss_.empty() ? 0.0 : homeRss_.back() / 1048576.0, 100.0 * growth, nonFinite_, outside_, stops_);
-        const bool ok = nonFinite_ == 0 && outside_ == 0 && stops_ == 0 && growth <= 0.05;
+        const auto growth = [&](auto of) {
+            double g = 0.0;
+            for (std::size_t k = 2; k < visits_.size(); ++k) g = std::max(g, static_cast<double>(of(visits_[k])) / of(visits_[1]) - 1.0);
+            return g;
+        };
+        const double own = growth([](const MemorySample& m) { return m.own(); });
+        const double heap = growth([](const MemorySample& m) { return m.heapInUse; });
+        const double resident = growth([](const MemorySample& m) { return m.resident; });
+        std::printf("soak: %d frames checked, %d actions, %zu home visits, own memory at home %.1f -> %.1f MB (max growth after warm-up "
+                    "%+.1f %%), heap in use %+.1f %%, resident %+.1f %% (not judged), %d non-finite, %d outside the domain, %d solver "
+                    "stops\n",
+                    checked_, actions_, visits_.size(), visits_.empty() ? 0.0 : mb(visits_.front().own()), visits_.empty() ? 0.0 : mb(visits_.back().own()),
+                    100.0 * own, 100.0 * heap, 100.0 * resident, nonFinite_, outside_, stops_);
+        const bool ok = nonFinite_ == 0 && outside_ == 0 && stops_ == 0 && own <= kMaxGrowth && heap <= kMaxGrowth;
         if (!ok) std::printf("soak: FAILED\n");
         return ok ? 0 : 1;
     }
+
+    static double mb(std::size_t bytes) { return static_cast<double>(bytes) / 1048576.0; }
 
     static std::vector<std::string> soakScenes() {
         // the shipped scenes that play near real time (the lecture's 64,000 particles would slow the walk)
@@ -185,8 +194,10 @@ struct SoakRun::State {
     static constexpr int kSettleFrames = 30;  // simulated frames of the home scene before the first sample
     static constexpr int kSamples = 4, kSampleEvery = 8;
     int samples_ = 0;
-    std::size_t visitRss_ = 0, visitHeap_ = 0;
-    std::vector<std::size_t> homeRss_;
+    MemorySample visit_;
+    std::vector<MemorySample> visits_;
+    /// The growth of the program's own memory (and of its heap in use) at home that the soak allows.
+    static constexpr double kMaxGrowth = 0.05;
     int actions_ = 0, checked_ = 0, nonFinite_ = 0, outside_ = 0, stops_ = 0;
     std::uint64_t lastGeneration_ = ~std::uint64_t{0};
     int lastFrame_ = -1;
