@@ -176,9 +176,12 @@ void Solver::configureGeometry() {
 }
 
 void Solver::setParams(const SolverParams& p) {
-    const bool geometry = p.h != params_.h || p.kernel != params_.kernel || p.boundary != params_.boundary ||
-                          p.boundaryLayers != params_.boundaryLayers || p.rho0 != params_.rho0 ||
-                          p.neighborForm != params_.neighborForm || p.method != params_.method;
+    const bool support = p.h != params_.h || p.kernel != params_.kernel || p.boundary != params_.boundary ||
+                         p.boundaryLayers != params_.boundaryLayers;
+    const bool geometry = support || p.rho0 != params_.rho0 || p.neighborForm != params_.neighborForm || p.method != params_.method;
+    // the densest particle before the change, in its own kernel (the last step weighed it); a second
+    // change before the next step keeps the first one's figure
+    if (support && relaxFrom_ == 0.0f) relaxFrom_ = std::max(maxDensity_ / params_.rho0, 1.0f);
     const float spacing = params_.spacing;
     SolverParams next = p;
     next.spacing = spacing;
@@ -194,6 +197,35 @@ void Solver::setParams(const SolverParams& p) {
     guardScale_ = 1.0f;  // new settings: the guard's earlier cut no longer applies
     goodInARow_ = 0;
     if (geometry) configureGeometry();
+}
+
+Solver::Checkpoint Solver::checkpoint() const {
+    return Checkpoint{params_,   effects_,  state_.id, state_.position, state_.velocity, solids_, time_,   steps_,
+                      emitted_,  drained_,  nextId_,   nextEmit_,       shake_,          lastDt_};
+}
+
+void Solver::restore(const Checkpoint& c) {
+    params_ = c.params;
+    state_.id = c.id;
+    state_.position = c.position;
+    state_.velocity = c.velocity;
+    state_.acceleration.assign(c.position.size(), glm::vec3(0.0f));
+    solids_ = c.solids;
+    time_ = c.time;
+    steps_ = c.steps;
+    emitted_ = c.emitted;
+    drained_ = c.drained;
+    nextId_ = c.nextId;
+    nextEmit_ = c.nextEmit;
+    shake_ = c.shake;
+    lastDt_ = c.lastDt;
+    pointer_.reset();
+    failure_.clear();
+    guardScale_ = 1.0f;
+    goodInARow_ = 0;
+    relaxFrom_ = 0.0f;
+    pressure_.reset();  // no warm start from the run that failed
+    setEffects(c.effects);  // the stages, the arrays, the pressure solver and the geometry of these settings
 }
 
 double Solver::stepMs() const { return std::accumulate(stageMs_.begin(), stageMs_.end(), 0.0); }
@@ -225,14 +257,19 @@ void Solver::weigh() {
     derivedFresh_ = true;
 }
 
-void Solver::projectNewState(float dt) {
+void Solver::projectNewState(float dt, float settle) {
     if (!pressure_ || !pressure_->projects() || !runs(Stage::Density)) return;
     refreshDensity();
     {
         ScopedTimer timer(timerOf(stageOf(Effect::Pressure)));
         stages::Context c = context();
         const glm::vec3 v0 = probing_ ? state_.velocity[indexOfId(probe_.id)] : glm::vec3(0.0f);
-        pressure_->project(c, dt);
+        // Only a step cut far below the solver's own spreads the old compression's correction over a
+        // longer time, the uncut step less 4 cut ones: a cut by up to 5x (the hydrostatic tank's
+        // viscous limit, 2x) keeps the plain projection bit for bit, and the settle time grows from
+        // there without a jump (a cut by 175x, 1,000 Pa s: 171 of its steps).
+        constexpr float kPlainCut = 4.0f;
+        pressure_->project(c, dt, std::max(dt, settle - kPlainCut * dt));
         if (probing_) probeSolveDv_ += state_.velocity[indexOfId(probe_.id)] - v0;
         noteSolve();
     }
@@ -357,7 +394,49 @@ void Solver::runStages(float dt) {
     finishStep(dt);
 }
 
-void Solver::prime() { refreshDensity(); }
+void Solver::prime() {
+    relaxPacking();
+    refreshDensity();
+}
+
+void Solver::relaxPacking() {
+    const float from = relaxFrom_;
+    relaxFrom_ = 0.0f;
+    if (from == 0.0f || !has(Effect::Pressure) || !runs(Stage::Density) || state_.size() == 0) return;
+    refreshDensity();
+    const float rho0 = params_.rho0;
+    if (maxDensity_ <= kRelaxAbove * from * rho0) return;
+    // With the clamp walls the relaxation borrows wall samples: the clamp let a sheet of fluid settle
+    // in the wall planes, and without samples the fluid behind it pushes it back into them.
+    const bool borrowed = !boundary_;
+    if (borrowed) {
+        boundary_ = std::make_unique<WallSamples>(makeBoxWallSamples(
+            domain_, params_.spacing, defaultWallLayers(params_.kernel, params_.h, params_.spacing), params_.kernel, params_.h, rho0));
+        derivedFresh_ = false;
+        refreshDensity();
+    }
+    // A projection's shift is bounded by a fall's speed times dt (pbf.cpp): this dt leaves only its
+    // bounds in spacings, so each round moves a particle at most half a spacing.
+    const float fall = std::sqrt(2.0f * glm::length(params_.gravity) * (domain_.max.z - domain_.min.z)) + 1.0f;
+    const float dt = params_.spacing / fall;
+    const std::unique_ptr<stages::PressureSolver> pbf = stages::makePbfPressure();
+    std::vector<glm::vec3> velocity;
+    for (int round = 0; round < kRelaxRounds && maxDensity_ > kRelaxTo * from * rho0; ++round) {
+        velocity = state_.velocity;
+        stages::Context c = context();
+        pbf->project(c, dt, dt);
+        clampToDomain();
+        state_.velocity.swap(velocity);  // positions only
+        derivedFresh_ = false;
+        refreshDensity();
+    }
+    if (borrowed) {
+        boundary_.reset();
+        wallNb_.clear();
+        wallFluidNb_.clear();
+        derivedFresh_ = false;
+    }
+}
 
 void Solver::sortByCell() {
     grid_.build(state_.position);

@@ -166,10 +166,32 @@ public:
     /// Changes parameters between steps. h, kernel or the boundary settings rebuild the grid, the wall
     /// particles and the particle mass; B, gamma, rho0, mu, dt, gravity and restitution take effect at the
     /// next step. Spacing is fixed by the particle set (a new spacing needs a new Solver).
+    /// A new support (h, kernel) or new walls can leave the fluid packed for the old ones far denser
+    /// than rho0 in the new kernel; the next prime() or advance() then relaxes it first (relaxPacking).
     void setParams(const SolverParams& p);
     /// Changes the effects between steps, keeping the particles: stages are re-resolved, arrays of
     /// stages that no longer run are freed (a disabled effect costs nothing), new ones allocated.
     void setEffects(std::vector<Effect> effects);
+
+    // ---- checkpoints: a state to come back to (the window's safety net, docs/stability-and-accuracy.md) ----
+    /// What the run is now and the settings it runs with: particles, solids, time, the sources' schedule.
+    struct Checkpoint {
+        SolverParams params;
+        std::vector<Effect> effects;
+        std::vector<std::uint32_t> id;
+        std::vector<glm::vec3> position, velocity;
+        std::vector<Solid> solids;
+        double time = 0.0;
+        std::uint64_t steps = 0, emitted = 0, drained = 0;
+        std::uint32_t nextId = 0;
+        std::vector<double> nextEmit;
+        std::optional<Shake> shake;
+        float lastDt = 0.0f;
+    };
+    [[nodiscard]] Checkpoint checkpoint() const;
+    /// Back to a checkpoint this solver took: its state and its settings (a pressure solver without
+    /// warm starts, the guard's cut of dt undone); a failure is cleared, the mouse force released.
+    void restore(const Checkpoint& c);
 
     // ---- play: the player's inputs and the scene's elements (docs/play.md) ----
     /// The mouse force while the player drags (nullopt: released; the external stage then stops).
@@ -230,14 +252,16 @@ private:
     void runStages(float dt);
     /// PBF: projects the drifted state (whose neighbours and density refreshDensity finds), clamps it
     /// and weighs it again. Nothing for the other solvers.
-    void projectNewState(float dt);
+    /// `settle`: see PressureSolver::project (dt when not given).
+    void projectNewState(float dt, float settle = 0.0f);
     void noteSolve();
     void computeForces();
     void finishStep(float dt);
     void integrate(float dt);
     void clampToDomain();
     /// dt of the next step from the limits, with the binding one; the forces of the step are known.
-    [[nodiscard]] float adaptiveDt(std::string_view& limit) const;
+    /// `ownDt`, when given, gets the step without the effects' limits (the pressure solver's own).
+    [[nodiscard]] float adaptiveDt(std::string_view& limit, float* ownDt = nullptr) const;
     /// Checks the state after a step; "" if healthy, else why not. Sets vmax2 to the largest |v|^2.
     [[nodiscard]] std::string checkHealth(float& vmax2) const;
     /// Sorts by cell, finds the neighbours and computes density (and the pressure solver's state) of
@@ -251,6 +275,17 @@ private:
     void saveState();
     void restoreState();
     void configureGeometry();
+    /// After a live change of the support or the walls (setParams): if the densest particle is more
+    /// than kRelaxAbove times what it was before the change (at least rho0), PBF's projection moves the
+    /// positions only (velocities kept) toward rho0, at most kRelaxRounds projections, until it is
+    /// within kRelaxTo times that; with the clamp walls, with wall samples borrowed for it. The clamp
+    /// lets a sheet of fluid settle in the wall planes under a wide support: at 1.17 spacings after
+    /// 1.99 it read 2.5 rho0, and every solver shot it along the floor within a frame (splash: PBF 35
+    /// m/s, DFSPH 21, WCSPH 20; with wall particles WCSPH 15); relaxed in 7 projections, 1.7-2.1 m/s.
+    /// Run at 1.17 spacings from the start the splash peaks at 2.6 m/s.
+    void relaxPacking();
+    static constexpr float kRelaxAbove = 1.1f, kRelaxTo = 1.05f;
+    static constexpr int kRelaxRounds = 40;
     void sortByCell();
     [[nodiscard]] stages::Context context();
     /// What the running effects need, together.
@@ -320,6 +355,7 @@ private:
     SolveTotals solve_;
     float lastDt_ = 0.0f;  // the last good step's length (DFSPH's divergence tolerance)
     bool interrupted_ = false;
+    float relaxFrom_ = 0.0f;  // > 0: relaxPacking is due, against this density (kg/m^3, before the change)
     // scratch for reordering by cell
     std::vector<std::uint32_t> scratchU32_;
     std::vector<float> scratchF_;

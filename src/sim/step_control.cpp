@@ -44,7 +44,7 @@ float Solver::speedBound() const {
            soundSpeed(p) + 1.0f;
 }
 
-float Solver::adaptiveDt(std::string_view& limit) const {
+float Solver::adaptiveDt(std::string_view& limit, float* ownDt) const {
     float vmax2 = 0.0f, amax2 = 0.0f;
     const std::size_t n = state_.size();
 #pragma omp parallel for schedule(static) reduction(max : vmax2, amax2)
@@ -75,10 +75,12 @@ float Solver::adaptiveDt(std::string_view& limit) const {
         // (the non-pressure acceleration included, so the step is bounded from rest too).
         const float lambda = params_.method == PressureMethod::Dfsph ? params_.dfsph.cfl : params_.pbf.cfl;
         tighten(stages::displacementStep(lambda, params_.spacing, std::sqrt(vmax2), std::sqrt(amax2)), "cfl");
+        if (ownDt) *ownDt = dt;
         effectLimits();
         return dt;
     }
     if (has(Effect::Pressure)) tighten(params_.cfl * h / (c + std::sqrt(vmax2)), "cfl");
+    if (ownDt) *ownDt = dt;
     effectLimits();
     if (amax2 > 0.0f) tighten(0.25f * std::sqrt(h / std::sqrt(amax2)), "force");
     return dt;
@@ -160,6 +162,7 @@ std::string Solver::checkDensity(float before) const {
 int Solver::advance(double seconds, const std::atomic<bool>* interrupt) {
     interrupted_ = false;
     if (seconds <= 0.0 || failed()) return 0;
+    relaxPacking();
     runSources(seconds);
     if (shake_ && shake_->over(time_)) {
         shake_.reset();
@@ -194,7 +197,8 @@ int Solver::advance(double seconds, const std::atomic<bool>* interrupt) {
         saveState();
         computeForces();
         std::string_view limit = "user";
-        float dt = onPlan ? plannedDt : (adaptive ? adaptiveDt(limit) : params_.dt) * scale;
+        float own = 0.0f;  // the step without the effects' limits and the guard's cut (PBF's settle time)
+        float dt = onPlan ? plannedDt : (adaptive ? adaptiveDt(limit, &own) : params_.dt) * scale;
         bool last = false;
         if (!(dt > kMinDt)) {
             failure_ = dt > 0.0f ? "the time step fell below 1e-9 s (forces too large for any step)"
@@ -208,6 +212,8 @@ int Solver::advance(double seconds, const std::atomic<bool>* interrupt) {
             const int n = static_cast<int>(std::clamp(std::ceil(remaining / dt - 1e-9), 1.0, 1e9));
             dt = static_cast<float>(remaining / n);
             last = n == 1;
+            // the same equal split for the uncut step (equal to dt when nothing cut it)
+            if (own > 0.0f) own = static_cast<float>(remaining / std::clamp(std::ceil(remaining / own - 1e-9), 1.0, 1e9));
         }
         // The health check comes between integration and the wall clamp: the clamp would put a NaN
         // position on a wall and hide it.
@@ -220,7 +226,7 @@ int Solver::advance(double seconds, const std::atomic<bool>* interrupt) {
             derivedFresh_ = false;
             // The new state's neighbours and density: checked here, used by the next step's forces.
             refreshDensity();
-            projectNewState(dt);  // PBF's constraint projection (nothing for the other solvers)
+            projectNewState(dt, own);  // PBF's constraint projection (nothing for the other solvers)
             if (pressure_ && pressure_->projects()) bad = checkHealth(vmax2);
             if (bad.empty()) bad = checkDensity(densityBefore);
         }

@@ -1,5 +1,7 @@
 // Live parameter changes: h rebuilds the grid and B takes effect at the next step, without a reset.
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -30,4 +32,37 @@ TEST(LiveParameters, ChangingHRebuildsTheGridAndBTakesEffectAtTheNextStep) {
     for (std::size_t k = 1; k < st.size(); ++k)
         if (st.density[k] > st.density[i]) i = k;
     EXPECT_NEAR(st.pressure[i], 4000.0 * (std::pow(st.density[i] / 1000.0, 7.0) - 1.0), 1e-3 * std::abs(st.pressure[i]) + 1e-3);
+}
+
+TEST(LiveParameters, AJumpOfTheSupportRelaxesTheFluidPackedForTheOldOneInsteadOfFlingingIt) {
+    // A splash in motion at a support of 1.99 spacings, then h of 1.17 spacings at once (a typed value,
+    // the soak's jump). Unrelaxed, the fluid packed for the wide support (a sheet in the clamp walls'
+    // planes: 2.5 rho0 in the new kernel) was shot along the floor within the next frame: PBF 35 m/s,
+    // DFSPH 21, WCSPH 20 with the clamp, WCSPH 15 with wall particles. Run at 1.17 spacings from the
+    // start the splash peaks at 2.6-2.9 m/s with every solver.
+    for (const char* method : {"wcsph", "dfsph", "pbf"}) {
+        for (const char* walls : {"clamp", "particles"}) {
+            SCOPED_TRACE(std::string(method) + ", " + walls);
+            Solver s(sph::test::shippedScene("splash", {"spacing=0.02", "h=0.0398", std::string("boundary=") + walls,
+                                                        std::string("method=") + method})
+                         .setup());
+            s.prime();
+            for (int f = 0; f < 7; ++f) s.advance(1.0 / 60.0);
+            const ParticleState& st = s.state();
+            std::vector<glm::vec3> before(st.size());
+            for (std::size_t i = 0; i < st.size(); ++i) before[st.id[i]] = st.velocity[i];
+            SolverParams p = s.params();
+            p.h = 1.17f * 0.02f;
+            s.setParams(p);
+            s.prime();
+            // the relaxation moves the particles, not their velocities
+            for (std::size_t i = 0; i < st.size(); ++i) ASSERT_EQ(st.velocity[i], before[st.id[i]]) << "particle " << st.id[i];
+            EXPECT_LT(s.maxDensity(), 1.25f * 1000.0f);
+            for (int f = 0; f < 2; ++f) {
+                s.advance(1.0 / 60.0);
+                ASSERT_FALSE(s.failed()) << s.failure();
+                EXPECT_LT(measure(s).maxSpeedMps, 4.0) << "frame " << f + 1 << " after the change";
+            }
+        }
+    }
 }

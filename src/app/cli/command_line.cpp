@@ -68,7 +68,7 @@ CLI::Option* addSets(CLI::App& app, std::vector<std::string>& sets, const std::s
 struct RunParse {
     Options& o;
     CLI::Option *render = nullptr, *size = nullptr, *inspect = nullptr;
-    std::string sizeText;
+    std::string sizeText{};
     std::int64_t inspectId = -1;
 };
 
@@ -161,7 +161,7 @@ void checkRun(RunParse& r) {
 struct CompareParse {
     CompareOptions& o;
     CLI::Option* size = nullptr;
-    std::string sizeText;
+    std::string sizeText{};
 };
 
 void addCompareOptions(CLI::App& app, CompareParse& c) {

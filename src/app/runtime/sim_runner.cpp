@@ -2,13 +2,15 @@
 
 #include <chrono>
 #include <algorithm>
+#include <cstdio>
 #include <exception>
 #include <utility>
 
 namespace sph::app {
 
-SimRunner::SimRunner(Scene scene, double frameSeconds, ColorQuantity quantity, bool startPaused, SurfaceSettings surface)
-    : frameSeconds_(frameSeconds), quantity_(quantity), surface_(surface), ready_(std::make_unique<Snapshot>()), paused_(startPaused),
+SimRunner::SimRunner(Scene scene, double frameSeconds, ColorQuantity quantity, bool startPaused, SurfaceSettings surface, bool safetyNet)
+    : frameSeconds_(frameSeconds), quantity_(quantity), surface_(surface), safetyNet_(safetyNet), ready_(std::make_unique<Snapshot>()),
+      paused_(startPaused),
       work_(std::make_unique<Snapshot>()) {
     restart(std::move(scene));
     publish(0);
@@ -39,6 +41,59 @@ void SimRunner::restart(Scene scene) {
     solver_->prime();
     ++generation_;
     frame_ = 0;
+    if (safetyNet_) stable_ = solver_->checkpoint();  // the scene's own start
+    candidate_.reset();
+    sinceChange_ = 0;
+    justRestored_ = false;
+}
+
+bool SimRunner::changes(const std::optional<SolverParams>& params, const std::optional<std::vector<Effect>>& effects) const {
+    if (effects && *effects != solver_->effects()) return true;
+    if (!params) return false;
+    SolverParams p = *params;
+    p.spacing = solver_->params().spacing;  // fixed by the particle set (Solver::setParams)
+    return !(p == solver_->params());
+}
+
+void SimRunner::beforeChange() {
+    if (!safetyNet_) return;
+    if (sinceChange_ >= kProvenFrames) stable_ = solver_->checkpoint();
+    candidate_.reset();
+    sinceChange_ = 0;
+    justRestored_ = false;
+}
+
+void SimRunner::afterGoodFrame() {
+    if (!safetyNet_ || ++sinceChange_ % kProvenFrames != 0) return;
+    if (candidate_) {
+        stable_ = std::move(candidate_);
+        justRestored_ = false;
+    }
+    candidate_ = solver_->checkpoint();
+}
+
+bool SimRunner::recover() {
+    if (!safetyNet_ || !stable_ || justRestored_) return false;
+    char notice[160];
+    std::snprintf(notice, sizeof notice, "the simulation blew up at t = %.3f s; back to t = %.3f s with the settings that ran stable there",
+                  solver_->time(), stable_->time);
+    std::string line = notice;
+    line += " (" + solver_->failure() + ")";
+    solver_->restore(*stable_);
+    solver_->prime();
+    candidate_.reset();
+    sinceChange_ = 0;
+    justRestored_ = true;
+    ++generation_;  // time went back: the panel's plots start again
+    ++restores_;
+    std::lock_guard lock(mutex_);
+    restored_ = Restored{std::move(line), solver_->params(), solver_->effects()};
+    return true;
+}
+
+std::optional<SimRunner::Restored> SimRunner::takeRestored() {
+    std::lock_guard lock(mutex_);
+    return std::exchange(restored_, std::nullopt);
 }
 
 void SimRunner::publish(int steps) {
@@ -106,6 +161,7 @@ void SimRunner::run() {
             }
             for (auto& command : play) command(*solver_);
             if (!play.empty() && !doFrame) republish = true;  // a drag or a marker shows while paused
+            if (changes(params, effects)) beforeChange();
             if (params) solver_->setParams(*params);
             if (effects) solver_->setEffects(*effects);
             if (params || effects) {
@@ -116,12 +172,15 @@ void SimRunner::run() {
                 solver_->resetTimers();
                 const int steps = solver_->advance(frameSeconds_, &interrupt_);
                 if (solver_->interrupted()) continue;  // a restart is waiting: this frame would be thrown away
-                if (solver_->failed()) {
+                const bool failed = solver_->failed();
+                if (failed && !recover()) {
                     // The guard gave up: keep the last good state on screen, paused, and say why.
                     std::lock_guard lock(mutex_);
                     error_ = "the simulation blew up at t = " + std::to_string(solver_->time()) + " s: " + solver_->failure() +
                              ". Lower dt or B, or tick adaptive dt, then Reset.";
                     paused_ = true;
+                } else if (!failed) {
+                    afterGoodFrame();
                 }
                 ++frame_;
                 windowSim += frameSeconds_;

@@ -22,7 +22,9 @@ namespace sph::app {
 
 class SimRunner {
 public:
-    SimRunner(Scene scene, double frameSeconds, ColorQuantity quantity, bool startPaused, SurfaceSettings surface = {});
+    /// With `safetyNet`, a blow-up in the window goes back to a stable state (see takeRestored).
+    SimRunner(Scene scene, double frameSeconds, ColorQuantity quantity, bool startPaused, SurfaceSettings surface = {},
+              bool safetyNet = false);
     ~SimRunner();
     SimRunner(const SimRunner&) = delete;
     SimRunner& operator=(const SimRunner&) = delete;
@@ -55,10 +57,38 @@ public:
     /// The last solver failure (an exception from a step), or "".
     [[nodiscard]] std::string error() const;
 
+    /// The window's safety net (off by default: headless runs and comparisons show a blow-up as it
+    /// is; see the constructor). When the blow-up guard gives up, the run goes back to its last stable checkpoint, with the
+    /// settings that produced it, and goes on; error() stays empty. A checkpoint is stable when its
+    /// settings ran kProvenFrames frames without a failure: the state just before a change of settings
+    /// that ran that long, or one taken kProvenFrames frames after such a change and itself followed by
+    /// kProvenFrames good frames; a scene's frame 0 is one. If the run fails again before any new
+    /// checkpoint or change of settings, it stops as without the net (error(), paused).
+    struct Restored {
+        std::string notice;  ///< one line: when and why it blew up, to when it went back
+        SolverParams params; ///< the settings it went back to (the panel takes them)
+        std::vector<Effect> effects;
+    };
+    /// The last restore not taken yet.
+    [[nodiscard]] std::optional<Restored> takeRestored();
+    /// Restores since the runner started.
+    [[nodiscard]] int restores() const { return restores_.load(); }
+    static constexpr int kProvenFrames = 60;
+
 private:
     void run();
     void publish(int steps);
     void restart(Scene scene);
+    /// Whether these edits change the solver's settings.
+    [[nodiscard]] bool changes(const std::optional<SolverParams>& params, const std::optional<std::vector<Effect>>& effects) const;
+    /// Before a change of settings: the state of the settings before it becomes the stable
+    /// checkpoint if they ran kProvenFrames frames.
+    void beforeChange();
+    /// After a good frame: the checkpoints' schedule.
+    void afterGoodFrame();
+    /// After a failed frame: back to the stable checkpoint (true), or false if the net is off or was
+    /// just used.
+    bool recover();
 
     const double frameSeconds_;
     mutable std::mutex mutex_;
@@ -76,6 +106,8 @@ private:
     ColorQuantity quantity_;
     SurfaceSettings surface_;
     std::string error_;
+    const bool safetyNet_;
+    std::optional<Restored> restored_;
     // published frames, under mutex_
     std::unique_ptr<Snapshot> ready_;
     bool readyNew_ = false;
@@ -86,6 +118,7 @@ private:
     /// once even during a frame of thousands of steps.
     std::atomic<bool> interrupt_{false};
     std::atomic<double> ratio_{0.0};
+    std::atomic<int> restores_{0};
     // owned by the solver thread
     Scene scene_;
     std::unique_ptr<Solver> solver_;
@@ -93,6 +126,10 @@ private:
     surface::ScalarGrid surfaceGrid_;
     std::uint64_t generation_ = 0;
     int frame_ = 0;
+    // the safety net's checkpoints (solver thread)
+    std::optional<Solver::Checkpoint> stable_, candidate_;
+    int sinceChange_ = 0;  // good frames since the last change of settings, scene start or restore
+    bool justRestored_ = false;
     std::thread thread_;
 };
 

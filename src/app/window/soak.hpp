@@ -68,19 +68,18 @@ private:
     SoakAction paramAction(const Slider& slider);
 };
 
-/// Where this process's memory is, bytes, after malloc_trim returned what glibc can give back.
-/// The soak judges `own()`: the anonymous resident pages less what the allocator keeps free for reuse.
-/// Neither of the two left out is the program's: the file-backed pages are the libraries' code and
-/// read-only data (shared, reclaimable), and glibc keeps freed memory at the top of a thread's arena
-/// resident (malloc_trim does not shrink a thread arena), so the resident set rose by up to 10 MB when
-/// the solver thread had freed a large scene's arrays, with the heap in use unchanged (issue 27).
+/// Where this process's memory is, bytes, after malloc_trim gave back the free pages glibc holds (in
+/// every arena, the middle of the heap too). The soak judges `own` (and `heapInUse`): the anonymous
+/// pages of the mappings that belong to no file, i.e. the heap, the allocator's thread arenas and
+/// mapped blocks, the threads' stacks and what the GL driver maps for itself. Left out are the
+/// libraries' pages, file-backed or copied on write from them (their relocations: 8 MB of LLVM's, which
+/// llvmpipe loads), fixed once loaded.
 struct MemorySample {
-    std::size_t resident = 0;       ///< every resident page (/proc/self/smaps_rollup's Rss)
-    std::size_t anonymous = 0;      ///< anonymous pages: the heap, mmapped blocks, thread stacks, the GL driver's buffers
-    std::size_t allocatorFree = 0;  ///< freed memory the allocator keeps in its arenas (mallinfo2's fordblks)
-    std::size_t heapInUse = 0;      ///< what the program holds from the allocator (uordblks + hblkhd)
-    [[nodiscard]] std::size_t file() const { return resident > anonymous ? resident - anonymous : 0; }
-    [[nodiscard]] std::size_t own() const { return anonymous > allocatorFree ? anonymous - allocatorFree : 0; }
+    std::size_t resident = 0;       ///< every resident page (/proc/self/smaps's Rss, summed)
+    std::size_t libraries = 0;      ///< the resident pages of file mappings, the copied-on-write ones included
+    std::size_t own = 0;            ///< anonymous pages of the mappings of no file ([heap], [stack], unnamed)
+    std::size_t allocatorFree = 0;  ///< freed memory glibc keeps in its arenas (mallinfo2's fordblks; not all resident)
+    std::size_t heapInUse = 0;      ///< what the program holds from the allocator (uordblks + hblkhd), the driver's included
 };
 [[nodiscard]] MemorySample sampleMemory();
 

@@ -45,13 +45,13 @@ struct SoakRun::State {
         // flight (a snapshot, the solver's scratch of a step) comes and goes, a leak raises the floor.
         if (sampleAt_ >= 0 && drawn >= sampleAt_) {
             const MemorySample m = sampleMemory();
-            if (samples_ == 0 || m.own() < visit_.own()) visit_ = m;
+            if (samples_ == 0 || m.own < visit_.own) visit_ = m;
             sampleAt_ = ++samples_ < kSamples ? drawn + kSampleEvery : -1;
             if (sampleAt_ < 0) {
                 visits_.push_back(visit_);
                 std::printf("soak: frame %d home visit %zu: own %.1f MB, heap in use %.1f MB (resident %.1f MB: libraries %.1f, allocator's "
                             "free %.1f; least of %d samples)\n",
-                            drawn, visits_.size(), mb(visit_.own()), mb(visit_.heapInUse), mb(visit_.resident), mb(visit_.file()),
+                            drawn, visits_.size(), mb(visit_.own), mb(visit_.heapInUse), mb(visit_.resident), mb(visit_.libraries),
                             mb(visit_.allocatorFree), kSamples);
             }
         }
@@ -75,15 +75,15 @@ struct SoakRun::State {
             for (std::size_t k = 2; k < visits_.size(); ++k) g = std::max(g, static_cast<double>(of(visits_[k])) / of(visits_[1]) - 1.0);
             return g;
         };
-        const double own = growth([](const MemorySample& m) { return m.own(); });
+        const double own = growth([](const MemorySample& m) { return m.own; });
         const double heap = growth([](const MemorySample& m) { return m.heapInUse; });
         const double resident = growth([](const MemorySample& m) { return m.resident; });
         std::printf("soak: %d frames checked, %d actions, %zu home visits, own memory at home %.1f -> %.1f MB (max growth after warm-up "
                     "%+.1f %%), heap in use %+.1f %%, resident %+.1f %% (not judged), %d non-finite, %d outside the domain, %d solver "
-                    "stops\n",
-                    checked_, actions_, visits_.size(), visits_.empty() ? 0.0 : mb(visits_.front().own()), visits_.empty() ? 0.0 : mb(visits_.back().own()),
-                    100.0 * own, 100.0 * heap, 100.0 * resident, nonFinite_, outside_, stops_);
-        const bool ok = nonFinite_ == 0 && outside_ == 0 && stops_ == 0 && own <= kMaxGrowth && heap <= kMaxGrowth;
+                    "stops, %d restores\n",
+                    checked_, actions_, visits_.size(), visits_.empty() ? 0.0 : mb(visits_.front().own), visits_.empty() ? 0.0 : mb(visits_.back().own),
+                    100.0 * own, 100.0 * heap, 100.0 * resident, nonFinite_, outside_, stops_, restores_);
+        const bool ok = nonFinite_ == 0 && outside_ == 0 && stops_ == 0 && restores_ == 0 && own <= kMaxGrowth && heap <= kMaxGrowth;
         if (!ok) std::printf("soak: FAILED\n");
         return ok ? 0 : 1;
     }
@@ -118,6 +118,11 @@ struct SoakRun::State {
             std::printf("soak: the solver stopped: %s\n", err.c_str());
         }
         lastError_ = err;
+        // the window's safety net caught a blow-up: the run went on, but the guard ran out of halvings
+        if (const int r = d.runner->restores(); r != restores_) {
+            std::printf("soak: frame %d: the run went back to a stable state (%d so far)\n", d.snap.frame, r);
+            restores_ = r;
+        }
     }
 
     /// A live change as the panel makes it: its rules for h's support and a fixed dt apply.
@@ -198,7 +203,7 @@ struct SoakRun::State {
     std::vector<MemorySample> visits_;
     /// The growth of the program's own memory (and of its heap in use) at home that the soak allows.
     static constexpr double kMaxGrowth = 0.05;
-    int actions_ = 0, checked_ = 0, nonFinite_ = 0, outside_ = 0, stops_ = 0;
+    int actions_ = 0, checked_ = 0, nonFinite_ = 0, outside_ = 0, stops_ = 0, restores_ = 0;
     std::uint64_t lastGeneration_ = ~std::uint64_t{0};
     int lastFrame_ = -1;
     std::string lastError_;

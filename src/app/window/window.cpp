@@ -108,7 +108,8 @@ std::string setUpDemo(Demo& d, const Options& o, const Scene& startScene, const 
     } catch (const render::GlError& e) {
         return e.what();
     }
-    d.runner = std::make_unique<SimRunner>(first, 1.0 / o.fps, d.view.quantity, o.paused, d.view.surface);
+    // the safety net: a blow-up goes back to a stable state (a comparison shows its blow-up as it is)
+    d.runner = std::make_unique<SimRunner>(first, 1.0 / o.fps, d.view.quantity, o.paused, d.view.surface, compare == nullptr);
     if (compare) {
         // the two runs in step: each solver waits until its frame is drawn, and frames are taken in pairs
         d.compare = compare;
@@ -192,6 +193,12 @@ private:
             if (frame == drawn_) d_.keys.push_back(key);
         next_ = runDueEvents(script_, next_, d_.snap.time_s, d_);
         for (Key k : std::exchange(d_.keys, {})) d_.handle(k);
+        if (std::optional<SimRunner::Restored> r = d_.runner->takeRestored()) {
+            // the panel shows the settings the run went back to
+            d_.params = r->params;
+            d_.effects = r->effects;
+            d_.say(r->notice);
+        }
         if (std::string err = d_.runner->error(); err != d_.solverError) {
             if (!err.empty()) std::cout << "sphdemo: solver stopped: " << err << std::endl;
             d_.solverError = std::move(err);

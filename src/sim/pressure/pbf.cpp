@@ -22,6 +22,7 @@
 // scenes are viscous enough to need it nowhere.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "sim/pressure/pair_gradients.hpp"
 #include "sim/pressure/pressure_solver.hpp"
@@ -113,6 +114,21 @@ public:
         const float* rho = c.state.density.data();
         float* pr = c.state.pressure.data();
         for (std::size_t i = 0; i < n; ++i) pr[i] = std::max(eosPressure(p, rho[i] / p.rho0), 0.0f);
+        // the projected state's densities: the error the next step starts with
+        if (std::exchange(projected_, false)) startDensity_.assign(rho, rho + n);
+    }
+    void reorder(const std::vector<std::uint32_t>& order) override {
+        if (startDensity_.size() != order.size()) {
+            startDensity_.clear();
+            return;
+        }
+        scratch_.resize(order.size());
+        for (std::size_t k = 0; k < order.size(); ++k) scratch_[k] = startDensity_[order[k]];
+        startDensity_.swap(scratch_);
+    }
+    void forget() override {
+        startDensity_.clear();
+        projected_ = false;
     }
     void addForces(Context&, PairTerm) override {}
     [[nodiscard]] bool projects() const override { return true; }
@@ -127,16 +143,17 @@ public:
         sampleQ.clear();
     }
 
-    void project(Context& c, float dt) override {
+    void project(Context& c, float dt, float settle) override {
         last_ = {};
-        withKernel(c.params.kernel, c.params.h, [&](const auto& k) { solve(c, k, dt); });
+        withKernel(c.params.kernel, c.params.h, [&](const auto& k) { solve(c, k, dt, settle); });
+        projected_ = true;
     }
 
 private:
     /// What every pass of one projection reads: the step's constants and the arrays it moves.
     struct Solve {
         std::size_t n;
-        float s2, eps2, m, rho0, mr, fall, w0, S0, eps, omega, invWq, scorrK, margin, dt;
+        float s2, eps2, m, rho0, mr, fall, w0, S0, eps, omega, invWq, scorrK, margin, dt, settle;
         int lattice, scorrN, iterations;
         const float *wx, *wy, *wz, *psi;
         const Neighborhood* fluid;
@@ -148,7 +165,7 @@ private:
     };
 
     template <class K>
-    Solve prepare(Context& c, const K& k, float dt) {
+    Solve prepare(Context& c, const K& k, float dt, float settle) {
         const PbfParams& p = c.params.pbf;
         Solve v{};
         v.n = c.size();
@@ -183,6 +200,7 @@ private:
         v.margin = c.boundary ? 0.5f * c.params.spacing : 0.0f;
         v.ids = c.state.id.data();
         v.dt = dt;
+        v.settle = std::max(dt, settle);
         v.iterations = p.iterations;
         // x* as SoA (the grid's sorted copy), moved in place by the iterations
         x_.assign(c.grid.sortedX().begin(), c.grid.sortedX().end());
@@ -210,16 +228,59 @@ private:
     }
 
     template <class K>
-    void solve(Context& c, const K& k, float dt) {
-        const Solve v = prepare(c, k, dt);
+    void solve(Context& c, const K& k, float dt, float settle) {
+        const Solve v = prepare(c, k, dt, settle);
         for (int it = 0; it < v.iterations; ++it) {
             lambdaPass(v, k, it == 0);
             displacementPass(v, k);
             shiftPass(c, v);
         }
         last_.iterations = v.iterations;
-        updateVelocities(c, v);
+        const bool split = v.settle > v.dt && startDensity_.size() == v.n;
+        if (split) startSharePass(c, v, k);
+        updateVelocities(c, v, split);
         xsph(c, v, k);
+    }
+
+    /// For a step shorter than the solver's own (see updateVelocities): the share of each particle's
+    /// correction that removes the compression the step started with. A pair's push,
+    /// (Lambda_i + Lambda_j) grad W_ij (Lambda summed over the iterations), is each end's in proportion
+    /// to its |Lambda|, and each end's old share is o = min(C0 / C*, 1); the wall term is i's own. A
+    /// particle at the free surface is not compressed itself (o undefined) but is pushed by the layer
+    /// below: it takes that layer's share. Written to share_.
+    template <class K>
+    void startSharePass(const Context& c, const Solve& v, const K& k) {
+        const std::size_t n = v.n;
+        const float rho0 = v.rho0, s2 = v.s2, eps2 = v.eps2, rp = k.gradientPeak();
+        const float* start = startDensity_.data();
+        const float* now = c.state.density.data();  // of x*
+        old_.resize(n);
+        share_.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const float c0 = std::max(start[i] - rho0, 0.0f), cs = std::max(now[i] - rho0, 0.0f);
+            old_[i] = cs > 0.0f ? std::min(c0 / cs, 1.0f) : 0.0f;
+        }
+        const float *px = x0_.data(), *py = y0_.data(), *pz = z0_.data(), *L = lambdaSum_.data(), *o = old_.data();
+        const Neighborhood& fluid = *v.fluid;
+#pragma omp parallel for schedule(dynamic, 256)
+        for (std::size_t i = 0; i < n; ++i) {
+            const float xi = px[i], yi = py[i], zi = pz[i], li = std::abs(L[i]);
+            const float wall = li * std::sqrt(nx_[i] * nx_[i] + ny_[i] * ny_[i] + nz_[i] * nz_[i]);
+            float num = wall * o[i], den = wall;
+            fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                for (std::size_t m = b; m < e; ++m) {
+                    const auto j = spanIndex<decltype(exact)>(idx, m);
+                    const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+                    const float r2 = dx * dx + dy * dy + dz * dz;
+                    if (j == i || r2 >= s2 || r2 <= eps2) continue;
+                    const float g = std::abs(k.gradient(std::max(std::sqrt(r2), rp))) / v.mr;
+                    const float lj = std::abs(L[j]);
+                    num += g * (li * o[i] + lj * o[j]);
+                    den += g * (li + lj);
+                }
+            });
+            share_[i] = den > 0.0f ? num / den : o[i];
+        }
     }
 
     /// Pass 1: densities and lambda. The constraint gradients (the denominator and the wall sum) are
@@ -344,9 +405,17 @@ private:
     /// guard's shorter retries faster still (a shift over a dt ever smaller). The positions keep the
     /// whole correction: Macklin et al. 2014 ("Unified particle physics", sec. 4.4) treat a
     /// pre-existing error the same way.
-    void updateVelocities(Context& c, const Solve& v) {
+    /// When the step is shorter than the solver's own (settle > dt: a very viscous fluid's step limit,
+    /// the guard's halvings), the share of a particle's correction that removes the compression the
+    /// step started with (startSharePass: from C0 / C*, C0 after the last projection, C* at x*)
+    /// becomes velocity over `settle`, the rest over dt. Over dt it all did, and the residual compression of every
+    /// projection, a fraction of a percent, became a velocity as large as dt is short: a tank at rest
+    /// at PBF's steps of 5.6 ms got 3.3 m/s at 0.032 ms (a viscosity of 1000 Pa s in the window's
+    /// soak, issue 27). At the solver's own step (settle = dt) nothing changes.
+    void updateVelocities(Context& c, const Solve& v, bool split) {
         const std::size_t n = v.n;
-        const float invDt = 1.0f / v.dt;
+        const float invDt = 1.0f / v.dt, invSettle = 1.0f / v.settle;
+        const float* share = split ? share_.data() : nullptr;
         const glm::vec3* vel = c.state.velocity.data();
         glm::vec3* x = c.state.position.data();
         vx_.resize(n);
@@ -359,7 +428,9 @@ private:
         const int iterations = v.iterations;
 #pragma omp parallel for schedule(static) if (n > kParallelBelow)
         for (std::size_t i = 0; i < n; ++i) {
-            float ux = (px[i] - x0_[i]) * invDt, uy = (py[i] - y0_[i]) * invDt, uz = (pz[i] - z0_[i]) * invDt;
+            float s = invDt;
+            if (split) s = (1.0f - share[i]) * invDt + share[i] * invSettle;
+            float ux = (px[i] - x0_[i]) * s, uy = (py[i] - y0_[i]) * s, uz = (pz[i] - z0_[i]) * s;
             limitLength(ux, uy, uz, cap2);
             vx_[i] = vel[i].x + ux;
             vy_[i] = vel[i].y + uy;
@@ -398,6 +469,9 @@ private:
     }
 
     RestLattice rest_;  // the relaxation and the lattice constants, per kernel, h and spacing
+    bool projected_ = false;           // the next afterDensity weighs a projected state
+    std::vector<float> startDensity_;  // the densities after the last projection, in the particles' order
+    std::vector<float> scratch_, old_, share_;
     std::vector<float> lambdaSum_;  // sum of lambda_i over the iterations (a body's force)
     std::vector<float> x_, y_, z_, x0_, y0_, z0_, lambda_, scale_, rho_, nx_, ny_, nz_, dx_, dy_, dz_, vx_, vy_, vz_, vol_;
 };

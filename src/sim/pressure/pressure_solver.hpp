@@ -14,6 +14,7 @@
 //   dt (the controller's limits; stepLimit for the CFL one)
 //   v += a dt; correctVelocities; x += v dt                           DFSPH: constant-density solve
 //   clamp; sort + neighbours + density of the new state; project     PBF: constraint projection
+//   (the projected state weighed again: afterDensity once more)
 // Per-particle state a solver keeps across steps (warm starts) follows the particles through
 // reorder() and is dropped by forget() when the guard rolls a step back.
 
@@ -56,7 +57,10 @@ public:
     [[nodiscard]] virtual bool projects() const { return false; }
     /// After the new state's sort, neighbours and density: may move particles (positions and
     /// velocities of state; the caller clamps, resyncs the grid and recomputes the density).
-    virtual void project(Context& /*c*/, float /*dt*/) {}
+    /// `settle` (>= dt) is the step the solver would take were it not cut short (by an effect's step
+    /// limit, the guard's halving): what corrects an error the step started with becomes velocity
+    /// over that time, not over dt (PBF; see pbf.cpp).
+    virtual void project(Context& /*c*/, float /*dt*/, float /*settle*/) {}
     /// For the inspector (Solver::inspect), after addForces: particle i's pressure acceleration from
     /// the fluid and from the walls' samples (and repulsion), as addForces added them. False for the
     /// solvers whose pressure acts through their solves (the solver then measures their change of v).

@@ -31,7 +31,7 @@ TEST(Allocator, BlocksAThreadFreesLeaveItsResidentMemory) {
             }
         }
         const MemorySample after = sampleMemory();
-        grown = static_cast<long>(after.anonymous) - static_cast<long>(before.anonymous);
+        grown = static_cast<long>(after.own) - static_cast<long>(before.own);
     });
     t.join();
     // 24 MB were written and freed; what stays is the allocator's bookkeeping, well under a block

@@ -1,7 +1,10 @@
 // The solver thread as the window drives it: frames arrive in order, live parameter changes apply at
 // the next step without a reset, a reset or a new particle set starts again, lockstep loses nothing.
 #include <chrono>
+#include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -190,4 +193,76 @@ TEST(SimRunner, ASceneLoadDropsTheEditsQueuedForTheSceneBefore) {
     EXPECT_EQ(s.params.method, next.params.method);
     EXPECT_EQ(s.params.B, next.params.B);
     EXPECT_EQ(s.params.dt, next.params.dt);
+}
+
+namespace {
+
+/// The hydrostatic tank with the guard at no halvings: a step it rejects stops the solver.
+Scene brittleTank(const std::vector<std::string>& more = {}) {
+    std::vector<std::string> o{"spacing=0.02", "h=0.03", "dt=0.0002", "solver.adaptive_dt=false", "solver.max_retries=0"};
+    o.insert(o.end(), more.begin(), more.end());
+    return loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/hydrostatic.toml", o);
+}
+
+template <class P>
+bool waitUntil(P pred) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kPatienceS);
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (pred()) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return false;
+}
+
+}  // namespace
+
+TEST(SimRunner, WithTheSafetyNetABlowUpGoesBackToTheLastStableStateWithItsSettings) {
+    const Scene tank = brittleTank();
+    SimRunner r(tank, 1.0 / 60.0, ColorQuantity::Speed, false, {}, true);
+    Snapshot s;
+    // settings that ran 60 frames: the state just before the next change is stable
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return x.frame >= SimRunner::kProvenFrames + 5; }));
+    SolverParams bad = tank.params;
+    bad.dt = 0.01f;  // 50 times the tank's stable step, fixed: the first step is rejected
+    r.setParams(bad);
+    std::optional<SimRunner::Restored> back;
+    ASSERT_TRUE(waitUntil([&] { return (back = r.takeRestored()).has_value(); }));
+    EXPECT_NE(back->notice.find("blew up"), std::string::npos) << back->notice;
+    EXPECT_EQ(back->notice.find('\n'), std::string::npos) << "one line";
+    EXPECT_EQ(back->params.dt, tank.params.dt) << "the settings that ran stable";
+    EXPECT_EQ(back->effects, tank.effects);
+    EXPECT_EQ(r.restores(), 1);
+    // and it goes on: frames keep coming, with the restored settings, and nothing stopped it
+    const std::uint64_t g = s.generation;
+    ASSERT_TRUE(waitFor(r, s, [&](const Snapshot& x) { return x.generation > g && x.steps > 0; }));
+    const int frame = s.frame;
+    ASSERT_TRUE(waitFor(r, s, [&](const Snapshot& x) { return x.frame >= frame + 5; }));
+    EXPECT_EQ(s.params.dt, tank.params.dt);
+    EXPECT_TRUE(r.error().empty()) << r.error();
+    EXPECT_FALSE(r.paused());
+}
+
+TEST(SimRunner, WithoutTheSafetyNetABlowUpStopsTheRunAndSaysWhy) {
+    const Scene tank = brittleTank();
+    SimRunner r(tank, 1.0 / 60.0, ColorQuantity::Speed, false);
+    Snapshot s;
+    ASSERT_TRUE(waitFor(r, s, [](const Snapshot& x) { return x.frame >= 3; }));
+    SolverParams bad = tank.params;
+    bad.dt = 0.01f;
+    r.setParams(bad);
+    ASSERT_TRUE(waitUntil([&] { return !r.error().empty(); }));
+    EXPECT_NE(r.error().find("blew up"), std::string::npos) << r.error();
+    EXPECT_TRUE(r.paused());
+    EXPECT_FALSE(r.takeRestored().has_value());
+    EXPECT_EQ(r.restores(), 0);
+}
+
+TEST(SimRunner, TheSafetyNetGoesBackOnceAndStopsIfTheSameSettingsBlowUpAgain) {
+    // a scene whose own settings blow up in its first frame: back to frame 0 once, then it stops
+    const Scene doomed = brittleTank({"dt=0.01"});
+    SimRunner r(doomed, 1.0 / 60.0, ColorQuantity::Speed, false, {}, true);
+    ASSERT_TRUE(waitUntil([&] { return !r.error().empty(); }));
+    EXPECT_EQ(r.restores(), 1);
+    EXPECT_TRUE(r.paused());
+    EXPECT_NE(r.error().find("blew up"), std::string::npos) << r.error();
 }

@@ -261,15 +261,20 @@ TEST(Window, CompareShowsTheTwoRunsSideBySide) {
 
 // The soak test, short: 1,500 drawn frames of a seeded random walk of inputs (sliders to their ends,
 // kernel, method, walls, effects, resets, spacing and scene changes, recording, screenshots, the mouse
-// force, pinning): no non-finite value, no particle outside the domain, the solver never stops,
-// resident memory at the home visits within 5 % after warm-up, and every file written is whole.
-TEST(Window, SoakRandomWalkKeepsTheInvariants) {
+// force, pinning): no non-finite value, no particle outside the domain, the solver never stops (nor
+// does the window's safety net have to go back), the program's own memory and its heap in use at the
+// home visits within 5 % after warm-up, and every file written is whole. Seeds 11 and 12 are the two
+// that failed in 3 minutes (issue 27): the solver stopped after a live jump of h, memory grew.
+class SoakSeed : public ::testing::TestWithParam<int> {};
+
+TEST_P(SoakSeed, RandomWalkKeepsTheInvariants) {
     if (skipWithoutXvfb()) GTEST_SKIP() << "xvfb-run is not installed";
-    const fs::path dir = tempDir("soak");
+    const fs::path dir = tempDir("soak" + std::to_string(GetParam()));
     std::string out;
-    const int rc = run(inXvfb("--soak 1500 --soak-seed 7 --size 640x360 --out " + dir.string(), "640x360x24"), out);
+    const int rc =
+        run(inXvfb("--soak 1500 --soak-seed " + std::to_string(GetParam()) + " --size 640x360 --out " + dir.string(), "640x360x24"), out);
     EXPECT_EQ(rc, 0) << out.substr(out.size() > 4000 ? out.size() - 4000 : 0);
-    EXPECT_THAT(out, HasSubstr("0 non-finite, 0 outside the domain, 0 solver stops"));
+    EXPECT_THAT(out, HasSubstr("0 non-finite, 0 outside the domain, 0 solver stops, 0 restores"));
     EXPECT_THAT(out, HasSubstr("4 home visits"));
     EXPECT_THAT(out, Not(HasSubstr("FAILED")));
     // every file the walk wrote (screenshots, recordings) is whole; no part file is left
@@ -285,3 +290,5 @@ TEST(Window, SoakRandomWalkKeepsTheInvariants) {
     EXPECT_GT(pngs, 0);
     if (!HasFailure()) fs::remove_all(dir);
 }
+
+INSTANTIATE_TEST_SUITE_P(Window, SoakSeed, ::testing::Values(7, 11, 12), [](const auto& info) { return "Seed" + std::to_string(info.param); });

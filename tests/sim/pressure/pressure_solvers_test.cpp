@@ -143,6 +143,30 @@ TEST(PressureSolvers, PbfProjectionAddsAtMostAFallsSpeedInOneStep) {
 }
 
 // The warm start (half the previous step's pressure) saves DFSPH iterations on the dam break, and
+
+// A step cut far below PBF's own (a viscosity of 1,000 Pa s in the slosh tank at spacing x0.8: the
+// viscous limit 0.032 ms against PBF's 5.6 ms) must not turn the water's resting compression into
+// speed. Each projection leaves a residual correction; converted into velocity over the short step,
+// it became 5.8 m/s at the free surface of a tank at rest (the soak's seed 12 stopped the solver on
+// it). The pre-existing part is now spread over PBF's own step (pbf.cpp, the settle share); a tank at
+// rest then moves at its sloshing's speed, 0.26 m/s at the frame before the change.
+TEST(PressureSolvers, PbfAtAStepFarBelowItsOwnKeepsTheTankAtRest) {
+    Solver s(loadScene(test::scenePath("slosh"), {"spacing=0.016", "h=0.016"}).setup());
+    ASSERT_EQ(s.params().method, PressureMethod::Pbf);
+    s.prime();
+    s.advance(1.0 / 60.0);
+    SolverParams p = s.params();
+    p.mu = 1000.0f;
+    s.setParams(p);
+    for (int f = 1; f <= 4; ++f) {
+        s.advance(1.0 / 60.0);
+        ASSERT_FALSE(s.failed()) << s.failure();
+        ASSERT_LT(s.report().dtMax, 1e-4) << "the viscous limit cuts the step";
+        const double vmax = measure(s).maxSpeedMps;
+        std::printf("PBF slosh, mu 1000 Pa s, frame %d after: max speed %.3g m/s, dt %.3g s\n", f, vmax, s.report().dtMax);
+        EXPECT_LT(vmax, 1.0) << "frame " << f << " after the change";
+    }
+}
 // both solves still meet their tolerances.
 TEST(PressureSolvers, DfsphWarmStartLowersTheIterationCountOnTheDamBreak) {
     const Solver warm = runScene("dam_break", {"method=dfsph"}, 20, omp_get_num_procs());
