@@ -66,6 +66,7 @@ sphdemo_tests(render_tests LIBS sphapp SOURCES
   render/half_float_test.cpp
   render/camera_test.cpp
   render/renderer_gl_test.cpp
+  render/renderer_water_test.cpp
   render/golden_test.cpp
   render/golden_compare_test.cpp
   render/frame_properties_test.cpp

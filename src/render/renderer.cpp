@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -43,7 +44,12 @@ Renderer::Renderer(glm::vec3 domainMin, glm::vec3 domainMax, std::size_t capacit
       floor_("floor", shaders::floor_vert, shaders::floor_frag),
       background_("background", shaders::background_vert, shaders::background_frag),
       surface_("surface", shaders::surface_vert, shaders::surface_frag),
-      solid_("solid", shaders::surface_vert, shaders::solid_frag) {
+      solid_("solid", shaders::surface_vert, shaders::solid_frag),
+      waterSplat_("water_splat", shaders::particles_vert, shaders::water_splat_frag),
+      waterFilter_("water_filter", shaders::fullscreen_vert, shaders::water_filter_frag),
+      waterBlur_("water_blur", shaders::fullscreen_vert, shaders::water_blur_frag),
+      waterShade_("water_shade", shaders::fullscreen_vert, shaders::water_shade_frag),
+      water_(std::make_unique<WaterTargets>()) {
     createMesh(solids_);
     glGenVertexArrays(1, &markerVao_);
     glGenBuffers(1, &markerVbo_);
@@ -160,6 +166,12 @@ void Renderer::setDomain(glm::vec3 lo, glm::vec3 hi) {
 void Renderer::uploadParticles(std::span<const glm::vec3> positions, std::span<const float> scalars) {
     reserve(positions.size());
     count_ = positions.size();
+    fluidMin_ = glm::vec3(std::numeric_limits<float>::max());
+    fluidMax_ = glm::vec3(std::numeric_limits<float>::lowest());
+    for (const glm::vec3& p : positions) {
+        fluidMin_ = glm::min(fluidMin_, p);
+        fluidMax_ = glm::max(fluidMax_, p);
+    }
     bindPositionFormat();
     glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
     if (format_ == PositionFormat::Float32) {
@@ -315,6 +327,7 @@ void Renderer::drawBackground(const FrameView& v) {
     glDisable(GL_BLEND);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClearDepth(1.0);
+    glDepthMask(GL_TRUE);  // the clear writes depth only through the mask
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
@@ -374,6 +387,20 @@ void Renderer::useSpheres(const FrameView& v, float radius_m) {
     glUniform1f(particles_.uniform("uRadius_m"), radius_m);
 }
 
+void Renderer::setSpriteUniforms(const GlProgram& p, const FrameView& v, float radius_m, int targetHeight, const ParticleStyle& style) {
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glUseProgram(p.id());
+    glUniformMatrix4fv(p.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
+    glUniformMatrix4fv(p.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
+    const float pixelsPerUnit = 0.5f * static_cast<float>(targetHeight) / std::tan(0.5f * glm::radians(v.fovDeg));
+    glUniform1f(p.uniform("uPixelsPerUnitAtOne"), pixelsPerUnit);
+    glUniform1f(p.uniform("uMaxPointSize"), maxPointSize_);
+    glUniform1f(p.uniform("uRadius_m"), radius_m);
+    const glm::vec3 offset = format_ == PositionFormat::Half16 ? 0.5f * (min_ + max_) : glm::vec3(0.0f);
+    glUniform3f(p.uniform("uOffset"), offset.x, offset.y, offset.z);
+    glUniform2f(p.uniform("uRange"), style.rangeMin, style.rangeMax);
+}
+
 void Renderer::drawParticles(const FrameView& v, const ParticleStyle& style) {
     useSpheres(v, style.radius_m);
     const glm::vec3 offset = format_ == PositionFormat::Half16 ? 0.5f * (min_ + max_) : glm::vec3(0.0f);
@@ -424,19 +451,23 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
     const int left = std::clamp(v.sceneLeft, 0, v.width - 1);
     glViewport(v.originX + left, 0, v.width - left, v.height);
     const glm::mat4 viewProj = v.projection * v.view;
-    drawFloor(viewProj);
-    drawSolids(v);
-    const bool mesh = content.surface && meshIndices_ > 0;
-    if (mesh && !content.particles) drawMesh(v, 1.0f);
-    if (content.particles && count_ > 0) drawParticles(v, style);
-    if (mesh && content.particles) {
-        // Translucent over the particles: blended, depth-tested against them, not writing depth.
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        glDepthMask(GL_FALSE);
-        drawMesh(v, 0.45f);
-        glDepthMask(GL_TRUE);
-        glDisable(GL_BLEND);
+    if (content.water && count_ > 0) {
+        drawWater(v, style);  // the scene without the fluid, then the water over it, depth written
+    } else {
+        drawFloor(viewProj);
+        drawSolids(v);
+        const bool mesh = content.surface && meshIndices_ > 0;
+        if (mesh && !content.particles) drawMesh(v, 1.0f);
+        if (content.particles && count_ > 0) drawParticles(v, style);
+        if (mesh && content.particles) {
+            // Translucent over the particles: blended, depth-tested against them, not writing depth.
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            glDepthMask(GL_FALSE);
+            drawMesh(v, 0.45f);
+            glDepthMask(GL_TRUE);
+            glDisable(GL_BLEND);
+        }
     }
     drawHighlights(v, style);
     drawLines(viewProj);

@@ -4,7 +4,9 @@
 // solver or of the UI. Needs a current OpenGL 3.3 core context with glad loaded.
 
 #include <cstddef>
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -14,6 +16,7 @@
 
 #include "render/colormap.hpp"
 #include "render/gl_program.hpp"
+#include "render/water_targets.hpp"
 
 namespace sph::render {
 
@@ -25,6 +28,31 @@ enum class PositionFormat { Float32, Half16 };
 struct FrameContent {
     bool particles = true;
     bool surface = false;  ///< the uploaded mesh; translucent over the particles when both are shown
+    bool water = false;    ///< the particles as a screen-space water surface (renderer_water.cpp) instead of spheres
+};
+
+/// The depth filter of the water mode.
+enum class WaterFilter { NarrowRange, Bilateral };
+
+/// How the water mode looks and what it costs: its passes (depth, thickness, filter) run at
+/// 1/`divisor` of the view's resolution (1 full, 2 half, 4 quarter).
+struct WaterLook {
+    glm::vec3 colour{0.10f, 0.45f, 0.70f};  ///< what is left of white light after `clarity_m` of water
+    float clarity_m = 0.25f;                ///< the depth at which the water's colour is reached (Beer-Lambert)
+    WaterFilter filter = WaterFilter::NarrowRange;
+    int divisor = 1;
+    int filterPasses = 2;      ///< x-then-y passes of the depth filter
+    float filterRadius = 4.0f; ///< the filter's radius, particle radii (in pixels from the size at each depth)
+    float spacing_m = 0.02f;   ///< the particles' spacing: thickness counts the volume each one stands for
+    float splatSpacings = 0.75f; ///< the spheres' radius in the water's passes, spacings (from 0.71 a lattice seen face on has no holes)
+    [[nodiscard]] float splatRadius_m() const { return splatSpacings * spacing_m; }
+};
+
+/// Milliseconds each pass of the last water frame took (filled only with Renderer::setProfiling(true):
+/// each pass then ends with glFinish, which a real frame does not).
+struct WaterTimings {
+    double scene = 0, depth = 0, thickness = 0, filter = 0, shade = 0;
+    [[nodiscard]] double total() const { return scene + depth + thickness + filter + shade; }
 };
 
 struct ParticleStyle {
@@ -33,6 +61,7 @@ struct ParticleStyle {
     float rangeMin = 0.0f;               ///< scalar at the map's first colour
     float rangeMax = 1.0f;               ///< ... and at its last
     float radius_m = 0.01f;              ///< sphere radius, world metres
+    WaterLook look;                      ///< the water mode's look (FrameContent::water)
 };
 
 struct FrameView {
@@ -100,6 +129,12 @@ public:
 
     /// Draws into the bound framebuffer (viewport set from `v`).
     void draw(const FrameView& v, const ParticleStyle& style, const FrameContent& content = {});
+    /// Times each water pass (a glFinish after each: for benchmarks, not for frames people watch).
+    void setProfiling(bool on) { profiling_ = on; }
+    [[nodiscard]] const WaterTimings& waterTimings() const { return waterTimings_; }
+    /// The last water frame's smoothed eye-space depth (metres; 1e5 where there is no water), rows bottom
+    /// to top, at the passes' resolution (`width` x `height` set): what the normals are made from.
+    std::vector<float> readWaterDepth(int& width, int& height) const;
 
 private:
     void buildStatic();
@@ -110,6 +145,19 @@ private:
     void drawMesh(const FrameView& v, float alpha);
     /// The sphere impostors' program with the view's matrices and point size (particles, highlights).
     void useSpheres(const FrameView& v, float radius_m);
+    /// `p`'s sprite uniforms (particles.vert) for a target `targetHeight` pixels high.
+    void setSpriteUniforms(const GlProgram& p, const FrameView& v, float radius_m, int targetHeight, const ParticleStyle& style);
+    // the water mode's passes (renderer_water.cpp)
+    void drawWater(const FrameView& v, const ParticleStyle& style);
+    void drawWaterScene(const FrameView& v, int w, int h);
+    void drawWaterSplats(const FrameView& v, const ParticleStyle& style, int pass);
+    void filterWater(const FrameView& v, const ParticleStyle& style);
+    void shadeWater(const FrameView& v, const ParticleStyle& style, GLuint target, int left);
+    /// The particles' bounding box on screen (x0, y0, x1, y1 in the view's pixels, y up), grown by `margin`.
+    [[nodiscard]] std::array<int, 4> waterRectangle(const FrameView& v, const ParticleStyle& style, int w, int margin) const;
+    /// Scissors to waterRect_ scaled to a target of the given size.
+    void scissorWater(int targetWidth, int targetHeight) const;
+    std::array<int, 4> waterRect_{0, 0, 0, 0};
     void drawParticles(const FrameView& v, const ParticleStyle& style);
     void drawHighlights(const FrameView& v, const ParticleStyle& style);
     void drawLines(const glm::mat4& viewProj);
@@ -124,6 +172,10 @@ private:
                          std::span<const std::uint32_t> indices);
 
     GlProgram particles_, lines_, floor_, background_, surface_, solid_;
+    GlProgram waterSplat_, waterFilter_, waterBlur_, waterShade_;
+    std::unique_ptr<WaterTargets> water_;
+    bool profiling_ = false;
+    WaterTimings waterTimings_;
     MeshBuffers solids_;
     std::vector<SolidGroup> solidGroups_;
     GLuint markerVao_ = 0, markerVbo_ = 0;
@@ -145,6 +197,7 @@ private:
     PositionFormat format_ = PositionFormat::Float32;
     PositionFormat boundFormat_ = PositionFormat::Float32;
     glm::vec3 min_{0.0f}, max_{1.0f};
+    glm::vec3 fluidMin_{0.0f}, fluidMax_{0.0f};  ///< the uploaded particles' bounding box (the water's shading rectangle)
     float maxPointSize_ = 64.0f;
     std::vector<std::uint16_t> halfScratch_;
 };

@@ -1,6 +1,6 @@
 // Google Benchmark of the drawing side on this machine's GL (llvmpipe here): the per-frame upload of
 // the particle buffer in float and half-float positions, drawing the particles, reading a frame back
-// and encoding it as PNG (what recording costs per frame). Needs an EGL context; prints what it measured.
+// and encoding it as PNG (what recording costs per frame), and the water mode by pass and resolution. Needs an EGL context; prints what it measured.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -101,6 +101,52 @@ void draw(benchmark::State& state) {
     state.counters["particles"] = static_cast<double>(n);
 }
 
+/// The water mode at 1280x720 with its passes at 1/divisor: the frame, and each pass's share (the
+/// counters, ms; timed with a glFinish after each pass, which the frame itself does not need).
+void drawWater(benchmark::State& state, int divisor) {
+    const auto n = static_cast<std::size_t>(state.range(0));
+    const int w = 1280, h = 720;
+    std::vector<glm::vec3> pos;
+    std::vector<float> scalar;
+    particles(n, pos, scalar);
+    render::Renderer r({-0.5f, -0.5f, 0.0f}, {0.5f, 0.5f, 1.0f}, n);
+    r.uploadParticles(pos, scalar);
+    render::OffscreenTarget target(w, h);
+    target.bind();
+    const render::FrameView v = lectureView(w, h);
+    render::ParticleStyle style;
+    style.water = true;
+    style.radius_m = 0.009f;
+    style.look.spacing_m = 0.018f;
+    style.look.divisor = divisor;
+    render::FrameContent content;
+    content.water = true;
+    r.draw(v, style, content);
+    glFinish();
+    for (auto _ : state) {
+        r.draw(v, style, content);
+        glFinish();
+    }
+    r.setProfiling(true);
+    render::WaterTimings sum;
+    constexpr int kProfiled = 5;
+    for (int k = 0; k < kProfiled; ++k) {
+        r.draw(v, style, content);
+        const render::WaterTimings& t = r.waterTimings();
+        sum.scene += t.scene / kProfiled;
+        sum.depth += t.depth / kProfiled;
+        sum.thickness += t.thickness / kProfiled;
+        sum.filter += t.filter / kProfiled;
+        sum.shade += t.shade / kProfiled;
+    }
+    state.counters["particles"] = static_cast<double>(n);
+    state.counters["ms_scene"] = sum.scene;
+    state.counters["ms_depth"] = sum.depth;
+    state.counters["ms_thickness"] = sum.thickness;
+    state.counters["ms_filter"] = sum.filter;
+    state.counters["ms_shade"] = sum.shade;
+}
+
 void readback(benchmark::State& state, bool png) {
     const int w = 1280, h = 720;
     render::Renderer r({-0.5f, -0.5f, 0.0f}, {0.5f, 0.5f, 1.0f}, 5760);
@@ -142,6 +188,9 @@ int main(int argc, char** argv) {
         benchmark::RegisterBenchmark("Upload/Half16", upload, render::PositionFormat::Half16)->Arg(n)->Unit(benchmark::kMicrosecond)->UseRealTime();
         benchmark::RegisterBenchmark("PackHalf", packHalf)->Arg(n)->Unit(benchmark::kMicrosecond)->UseRealTime();
         benchmark::RegisterBenchmark("Draw/Points/1280x720", draw)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
+        benchmark::RegisterBenchmark("Draw/Water/1280x720/full", drawWater, 1)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
+        benchmark::RegisterBenchmark("Draw/Water/1280x720/half", drawWater, 2)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
+        benchmark::RegisterBenchmark("Draw/Water/1280x720/quarter", drawWater, 4)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
     }
     benchmark::RegisterBenchmark("Readback/1280x720", readback, false)->Unit(benchmark::kMillisecond)->UseRealTime();
     benchmark::RegisterBenchmark("ReadbackAndPng/1280x720", readback, true)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -75,10 +75,10 @@ struct RunParse {
 void addDisplayOptions(CLI::App& app, RunParse& r) {
     Options& o = r.o;
     r.render = app.add_option("--render", o.render,
-                              "What is drawn: none (headless: stats and PLY only), points, surface (marching cubes) or "
-                              "points+surface; headless default none (points when --size, --ui or --video is given), "
+                              "What is drawn: none (headless: stats and PLY only), points, surface (marching cubes), "
+                              "points+surface or water (screen-space water); headless default none (points when --size, --ui or --video is given), "
                               "window default points")
-                   ->check(CLI::IsMember({"none", "points", "surface", "points+surface"}));
+                   ->check(CLI::IsMember({"none", "points", "surface", "points+surface", "water"}));
     r.size = app.add_option("--size", r.sizeText, "Frame size in pixels, WxH (default 1280x720)")->type_name("WxH");
     app.add_flag("--ui", o.ui, "Headless: draw the control panel into the frames (documentation screenshots)");
     app.add_option("--video", o.video, "Also write the frames as an H.264 MP4 through ffmpeg")->type_name("FILE.mp4");
@@ -184,8 +184,8 @@ void addCompareOptions(CLI::App& app, CompareParse& c) {
     app.add_option("--color", o.color, "Colour the particles by: water, speed, density or pressure")
         ->check(CLI::IsMember({"water", "speed", "density", "pressure"}))
         ->capture_default_str();
-    app.add_option("--render", o.render, "What is drawn: points, surface or points+surface")
-        ->check(CLI::IsMember({"points", "surface", "points+surface"}))
+    app.add_option("--render", o.render, "What is drawn: points, surface, points+surface or water")
+        ->check(CLI::IsMember({"points", "surface", "points+surface", "water"}))
         ->capture_default_str();
     app.add_option("--threads", o.threads, "Solver threads (default: OMP_NUM_THREADS, else all cores)")->check(CLI::Range(1, 256));
     app.add_flag("--same-scale", o.sameScale, "One colour scale for both halves (default: each its own, as its single run draws it)");

@@ -39,12 +39,13 @@ std::string_view renderModeName(RenderMode m) {
         case RenderMode::Points: return "points";
         case RenderMode::Surface: return "surface";
         case RenderMode::PointsAndSurface: return "points+surface";
+        case RenderMode::Water: return "water";
     }
     return "?";
 }
 
 std::optional<RenderMode> renderModeFromName(std::string_view name) {
-    for (RenderMode m : {RenderMode::Points, RenderMode::Surface, RenderMode::PointsAndSurface}) {
+    for (RenderMode m : {RenderMode::Points, RenderMode::Surface, RenderMode::PointsAndSurface, RenderMode::Water}) {
         if (renderModeName(m) == name) return m;
     }
     return std::nullopt;

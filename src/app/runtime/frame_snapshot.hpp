@@ -31,11 +31,11 @@ inline constexpr std::array<ColorQuantity, 4> kAllColorQuantities{ColorQuantity:
 /// Speed and pressure use viridis; density uses the diverging map centred on rho0.
 [[nodiscard]] render::Colormap colormapFor(ColorQuantity q);
 
-/// What is drawn: particles, the marching-cubes surface, or both.
-enum class RenderMode { Points, Surface, PointsAndSurface };
-[[nodiscard]] std::string_view renderModeName(RenderMode m);  ///< "points", "surface", "points+surface"
+/// What is drawn: particles, the marching-cubes surface, both, or the particles as screen-space water.
+enum class RenderMode { Points, Surface, PointsAndSurface, Water };
+[[nodiscard]] std::string_view renderModeName(RenderMode m);  ///< "points", "surface", "points+surface", "water"
 [[nodiscard]] std::optional<RenderMode> renderModeFromName(std::string_view name);
-[[nodiscard]] inline bool showsSurface(RenderMode m) { return m != RenderMode::Points; }
+[[nodiscard]] inline bool showsSurface(RenderMode m) { return m == RenderMode::Surface || m == RenderMode::PointsAndSurface; }
 
 /// The surface's knobs, in the units the panel shows. A step or smoothing of 0 means "from the scene":
 /// step h/2 (the finer of the lecture's two), smoothing one particle spacing.

@@ -120,8 +120,11 @@ void drawSnapshot(render::Renderer& r, const render::OrbitCamera& camera, const 
     style.rangeMin = s.rangeMin;
     style.rangeMax = s.rangeMax;
     style.radius_m = view.radiusSpacings * spacing_m;
+    style.look = view.water;
+    style.look.spacing_m = spacing_m;
     render::FrameContent content;
     content.particles = view.mode != RenderMode::Surface;
+    content.water = view.mode == RenderMode::Water;
     content.surface = showsSurface(view.mode) && s.hasSurface;
     r.draw(v, style, content);
 }

@@ -339,14 +339,32 @@ void drawSurfaceKnobs(float h, float spacing, SurfaceSettings& surface) {
     surface.smoothing_m = smoothing * spacing;
 }
 
+/// The water mode's look and what it costs: quality (its passes' resolution), filter, colour, clarity.
+void drawWaterKnobs(const PanelInput& in, render::WaterLook& water) {
+    int quality = water.divisor >= 4 ? 2 : water.divisor >= 2 ? 1 : 0;
+    const char* const qualities[] = {"full", "half", "quarter"};
+    if (ImGui::Combo("water quality", &quality, qualities, 3)) water.divisor = 1 << quality;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Resolution of the depth, thickness and filter passes: their cost is per pixel");
+    int filter = water.filter == render::WaterFilter::Bilateral ? 1 : 0;
+    const char* const filters[] = {"narrow-range", "bilateral"};
+    if (ImGui::Combo("depth filter", &filter, filters, 2))
+        water.filter = filter == 1 ? render::WaterFilter::Bilateral : render::WaterFilter::NarrowRange;
+    ImGui::SliderInt("filter passes", &water.filterPasses, 0, 4);
+    ImGui::ColorEdit3("water colour", &water.colour.x, ImGuiColorEditFlags_NoInputs);
+    ImGui::SliderFloat("clarity", &water.clarity_m, 0.02f, 2.0f, "%.2f m", ImGuiSliderFlags_Logarithmic);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The depth of water after which only its colour is left (Beer-Lambert)");
+    if (in.drawMs > 0.0) ImGui::TextDisabled("drawing: %.1f ms a frame", in.drawMs);
+}
+
 /// How the fluid is drawn: mode, surface, colour and its legend, size, position format.
 void drawViewSection(const PanelInput& in, const SolverParams& params, ViewSettings& view) {
     sectionHeader("View");
     int mode = static_cast<int>(view.mode);
-    const char* const modes[] = {"points", "surface (marching cubes)", "points + surface"};
-    if (ImGui::Combo("draw", &mode, modes, 3)) view.mode = static_cast<RenderMode>(mode);
+    const char* const modes[] = {"points", "surface (marching cubes)", "points + surface", "water (screen space)"};
+    if (ImGui::Combo("draw", &mode, modes, 4)) view.mode = static_cast<RenderMode>(mode);
     view.surface.enabled = showsSurface(view.mode);
     if (view.surface.enabled) drawSurfaceKnobs(params.h, in.sceneSpacing_m, view.surface);
+    if (view.mode == RenderMode::Water) drawWaterKnobs(in, view.water);
     int q = static_cast<int>(view.quantity);
     const char* const quantities[] = {"water", "speed", "density", "pressure"};
     if (ImGui::Combo("colour", &q, quantities, 4)) view.quantity = static_cast<ColorQuantity>(q);

@@ -24,6 +24,7 @@ struct ViewSettings {
     render::PositionFormat positions = render::PositionFormat::Float32;
     RenderMode mode = RenderMode::Points;
     SurfaceSettings surface;  ///< enabled follows the mode
+    render::WaterLook water;  ///< the water mode's look and quality (its spacing is the scene's)
     // teach (inspector.hpp)
     bool inspectorArrows = true;  ///< the inspected particle's force terms as arrows
     int walkShown = -1;           ///< stage-by-stage: how many of the step's stages are revealed (-1: all)
@@ -44,6 +45,7 @@ struct PanelInput {
     std::string recording;            ///< "" or what is being recorded, where
     std::string message;              ///< last notice (screenshot saved, error, ...)
     double surfaceUploadMs = 0.0;     ///< last mesh upload to the GPU
+    double drawMs = 0.0;              ///< the last frame's drawing (the 3D view and the panel), wall ms
     PlaySettings* play = nullptr;     ///< edited in place
     // teach
     std::string description;          ///< the scene's description

@@ -43,6 +43,7 @@ struct Demo final : ScriptTarget {
     std::uint64_t generation = 0;
     bool showPanel = true;
     double surfaceUploadMs = 0.0;
+    double drawMs = 0.0;  ///< the 3D view's drawing, wall ms, smoothed
     float panelRight = panelRightEstimate(1.0f);  // window coordinates
     std::vector<Key> keys;                        // pressed this frame, handled in the loop
     PlaySettings play;

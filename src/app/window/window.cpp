@@ -153,7 +153,11 @@ public:
             glfwGetFramebufferSize(d_.window, &fw, &fh);
             glfwGetWindowSize(d_.window, &ww, &wh);
             if (fw > 0 && fh > 0) {
+                const auto drawStart = std::chrono::steady_clock::now();
                 drawScene(fw, fh, ww);
+                glFinish();  // the panel's "drawing: X ms" (llvmpipe draws on the CPU; the swap would wait anyway)
+                const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - drawStart).count();
+                d_.drawMs = d_.drawMs > 0.0 ? 0.9 * d_.drawMs + 0.1 * ms : ms;
                 record(fresh, fw, fh);
             }
             const PanelActions actions = drawUi(ww);
@@ -299,6 +303,7 @@ private:
         if (d.video) in.recording += (in.recording.empty() ? "" : ", ") + o_.video;
         in.message = d.runner->error().empty() ? d.message : "solver stopped: " + d.runner->error();
         in.surfaceUploadMs = d.surfaceUploadMs;
+        in.drawMs = d.drawMs;
         in.play = &d.play;
         in.description = d.scene.description;
         in.notes = d.scene.notes;
