@@ -65,4 +65,16 @@ void checkGl(const char* where) {
     throw GlError(b);
 }
 
+std::string rendererName() {
+    const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    return name ? std::string(name) : std::string();
+}
+
+bool isSoftwareRenderer() {
+    const std::string n = rendererName();
+    for (const char* soft : {"llvmpipe", "softpipe", "SwiftShader"})
+        if (n.find(soft) != std::string::npos) return true;
+    return false;
+}
+
 }  // namespace sph::render

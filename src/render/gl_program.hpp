@@ -31,6 +31,11 @@ private:
     GLuint id_ = 0;
 };
 
+/// The current context's GL_RENDERER, and whether it rasterises on the CPU (Mesa's llvmpipe or
+/// softpipe, SwiftShader): there every pixel a pass touches costs the cores the solver needs.
+[[nodiscard]] std::string rendererName();
+[[nodiscard]] bool isSoftwareRenderer();
+
 /// Throws GlError naming `where` if the GL reports an error (glGetError drained).
 void checkGl(const char* where);
 

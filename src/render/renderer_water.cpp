@@ -54,6 +54,17 @@ void bindTexture(int unit, GLenum target, GLuint texture) {
     glBindTexture(target, texture);
 }
 
+/// One separable pass pair of the bound program (its source on unit 0, `uDirection` its step): x from
+/// textures[0] into fbos[1], then y from textures[1] back into fbos[0].
+void separablePasses(const GlProgram& p, const GLuint (&fbos)[2], const GLuint (&textures)[2], int w, int h) {
+    for (int k = 0; k < 2; ++k) {
+        glBindFramebuffer(GL_FRAMEBUFFER, fbos[1 - k]);
+        bindTexture(0, GL_TEXTURE_2D, textures[k]);
+        glUniform2f(p.uniform("uDirection"), k == 0 ? 1.0f / static_cast<float>(w) : 0.0f, k == 0 ? 0.0f : 1.0f / static_cast<float>(h));
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+}
+
 }  // namespace
 
 std::array<int, 4> Renderer::waterRectangle(const FrameView& v, const ParticleStyle& style, int w, int margin) const {
@@ -173,13 +184,7 @@ void Renderer::drawWaterSplats(const FrameView& v, const ParticleStyle& style, i
     glUseProgram(waterBlur_.id());
     glUniform1i(waterBlur_.uniform("uSource"), 0);
     glBindVertexArray(emptyVao_);
-    for (int k = 0; k < 2; ++k) {
-        glBindFramebuffer(GL_FRAMEBUFFER, water_->thickFbo[1 - k]);
-        bindTexture(0, GL_TEXTURE_2D, water_->thickTex[k]);
-        glUniform2f(waterBlur_.uniform("uDirection"), k == 0 ? 1.0f / static_cast<float>(rw) : 0.0f,
-                    k == 0 ? 0.0f : 1.0f / static_cast<float>(rh));
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-    }
+    separablePasses(waterBlur_, water_->thickFbo, water_->thickTex, rw, rh);
     glDisable(GL_SCISSOR_TEST);
 }
 
@@ -205,15 +210,8 @@ void Renderer::filterWater(const FrameView& v, const ParticleStyle& style) {
     // change with the resolution (at 720 lines: 24 taps a side)
     glUniform1i(waterFilter_.uniform("uMaxRadius"), std::clamp(rh / 15, 2, 48));
     glBindVertexArray(emptyVao_);
-    for (int pass = 0; pass < std::max(style.look.filterPasses, 0); ++pass) {
-        for (int k = 0; k < 2; ++k) {
-            glBindFramebuffer(GL_FRAMEBUFFER, water_->filterFbo[1 - k]);
-            bindTexture(0, GL_TEXTURE_2D, water_->depthTex[k]);
-            glUniform2f(waterFilter_.uniform("uDirection"), k == 0 ? 1.0f / static_cast<float>(rw) : 0.0f,
-                        k == 0 ? 0.0f : 1.0f / static_cast<float>(rh));
-            glDrawArrays(GL_TRIANGLES, 0, 3);
-        }
-    }
+    for (int pass = 0; pass < std::max(style.look.filterPasses, 0); ++pass)
+        separablePasses(waterFilter_, water_->filterFbo, water_->depthTex, rw, rh);
     glDisable(GL_SCISSOR_TEST);
 }
 

@@ -10,7 +10,7 @@
 #include <glm/gtc/packing.hpp>
 #include <gtest/gtest.h>
 
-#include "app/runtime/egl_context.hpp"
+#include "support/gl_support.hpp"
 #include "support/image_support.hpp"
 #include "render/camera.hpp"
 #include "render/colormap.hpp"
@@ -25,17 +25,8 @@ namespace {
 
 // Two spheres on the line of sight: the nearer one's colour wins at the centre (depth test), and where
 // two spheres interpenetrate side by side the seam follows the impostor depth, not the sprite's square.
-class RendererGl : public ::testing::Test {
+class RendererGl : public sph::test::GlTest {
 protected:
-    void SetUp() override {
-        std::string err;
-        egl_ = sph::app::EglContext::create(err);
-        if (!egl_) {
-            const char* require = std::getenv("SPHDEMO_REQUIRE_GL");
-            if (require && std::string(require) == "1") FAIL() << "no EGL context: " << err;
-            GTEST_SKIP() << "no EGL context on this machine: " << err;
-        }
-    }
     sph::test::Image drawAndRead(Renderer& r, const OrbitCamera& cam, const ParticleStyle& style, int w, int h) {
         OffscreenTarget target(w, h);
         target.bind();
@@ -52,7 +43,6 @@ protected:
         readPixelsUpright(w, h, img.rgb);
         return img;
     }
-    std::unique_ptr<sph::app::EglContext> egl_;
 };
 
 TEST_F(RendererGl, NearerSphereHidesFartherOneAndImageIsUpright) {

@@ -13,9 +13,9 @@
 #include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
-#include "app/runtime/egl_context.hpp"
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
+#include "support/gl_support.hpp"
 #include "support/image_support.hpp"
 
 using namespace sph::render;
@@ -53,17 +53,8 @@ double contrast(const sph::test::Image& img, int x, int y, int w, int h) {
 
 }  // namespace
 
-class RendererWater : public ::testing::Test {
+class RendererWater : public sph::test::GlTest {
 protected:
-    void SetUp() override {
-        std::string err;
-        egl_ = sph::app::EglContext::create(err);
-        if (!egl_) {
-            const char* require = std::getenv("SPHDEMO_REQUIRE_GL");
-            if (require && std::string(require) == "1") FAIL() << "no EGL context: " << err;
-            GTEST_SKIP() << "no EGL context on this machine: " << err;
-        }
-    }
     /// Draws the particles (none: the dry scene) as water seen by `cam` and reads the image back.
     sph::test::Image draw(Renderer& r, const OrbitCamera& cam, const std::vector<glm::vec3>& pos, const ParticleStyle& style,
                           int w, int h) {
@@ -92,7 +83,6 @@ protected:
         return s;
     }
     FrameView v_;
-    std::unique_ptr<sph::app::EglContext> egl_;
 };
 
 // Beer-Lambert: through 2 layers (4 cm) of water the floor's 10 cm grid keeps most of its contrast;

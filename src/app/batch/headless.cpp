@@ -72,6 +72,8 @@ struct HeadlessGraphics {
         view.quantity = colorQuantityFromName(o.color).value_or(ColorQuantity::Speed);
         view.positions = o.halfPositions ? render::PositionFormat::Half16 : render::PositionFormat::Float32;
         view.mode = renderModeFromName(o.render).value_or(RenderMode::Points);
+        // headless frames are the same on every machine unless asked: the water's passes at full resolution
+        view.water.divisor = waterDivisor(o.waterQuality.empty() ? "full" : o.waterQuality, false);
         ui = o.ui;
         if (ui) scenes = shippedScenes();
         return "";

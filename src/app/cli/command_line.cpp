@@ -67,7 +67,7 @@ CLI::Option* addSets(CLI::App& app, std::vector<std::string>& sets, const std::s
 /// The run's options and what the parser needs to check them afterwards.
 struct RunParse {
     Options& o;
-    CLI::Option *render = nullptr, *size = nullptr, *inspect = nullptr;
+    CLI::Option *render = nullptr, *size = nullptr, *inspect = nullptr, *color = nullptr;
     std::string sizeText{};
     std::int64_t inspectId = -1;
 };
@@ -77,15 +77,20 @@ void addDisplayOptions(CLI::App& app, RunParse& r) {
     r.render = app.add_option("--render", o.render,
                               "What is drawn: none (headless: stats and PLY only), points, surface (marching cubes), "
                               "points+surface or water (screen-space water); headless default none (points when --size, --ui or --video is given), "
-                              "window default points")
+                              "window default water")
                    ->check(CLI::IsMember({"none", "points", "surface", "points+surface", "water"}));
     r.size = app.add_option("--size", r.sizeText, "Frame size in pixels, WxH (default 1280x720)")->type_name("WxH");
     app.add_flag("--ui", o.ui, "Headless: draw the control panel into the frames (documentation screenshots)");
     app.add_option("--video", o.video, "Also write the frames as an H.264 MP4 through ffmpeg")->type_name("FILE.mp4");
-    app.add_option("--color", o.color, "Colour the particles by: water, speed, density or pressure")
-        ->check(CLI::IsMember({"water", "speed", "density", "pressure"}))
-        ->capture_default_str();
+    r.color = app.add_option("--color", o.color, "Colour the particles by: water, speed, density or pressure "
+                                                 "(default speed; in the window's water mode, water)")
+                  ->check(CLI::IsMember({"water", "speed", "density", "pressure"}))
+                  ->capture_default_str();
     app.add_flag("--half-positions", o.halfPositions, "Send positions to the GPU as half floats (8 bytes, not 12)");
+    app.add_option("--water-quality", o.waterQuality,
+                   "The water mode's depth, thickness and filter passes at full, half or quarter resolution "
+                   "(default: full on a GPU, half on a software renderer)")
+        ->check(CLI::IsMember({"full", "half", "quarter"}));
     app.add_option("--surface-step", o.surfaceStep, "Marching-cubes grid step in metres (default h/2)")->check(CLI::Range(1e-4f, 1.0f));
     app.add_option("--iso", o.iso, "Iso-level of the colour field (0..1, default 0.5: halfway between fluid and air)")
         ->check(CLI::Range(0.01f, 0.99f))
@@ -153,6 +158,8 @@ void checkRun(RunParse& r) {
     checkOut(o.out);
     if (!o.renderGiven && (o.ui || o.sizeGiven || !o.video.empty())) o.render = "points";
     if (!o.headless && o.render == "none") o.render = "points";  // the window always draws something
+    if (!o.headless && !o.renderGiven) o.render = "water";       // the window shows water unless asked otherwise
+    if (!o.headless && o.render == "water" && r.color->count() == 0) o.color = "water";  // untinted
     if (o.ui && o.render == "none") throw CLI::ValidationError("--ui", "needs --render points (it draws the panel into the frames)");
     if (!o.video.empty() && o.render == "none" && o.headless)
         throw CLI::ValidationError("--video", "needs --render points (there is nothing to film with --render none)");

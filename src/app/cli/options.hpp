@@ -34,6 +34,7 @@ struct Options {
     float surfaceStep = 0.0f;      ///< marching-cubes grid step, m (0: h/2)
     float iso = 0.5f;              ///< colour-field iso-level
     float surfaceSmoothing = 0.0f; ///< colour-field smoothing length, m (0: one spacing)
+    std::string waterQuality;      ///< the water mode's passes: "full", "half", "quarter" ("": the machine's default)
     int exportMeshEvery = 0;       ///< headless: DIR/surface_NNNNN.ply every K frames
     std::string script;            ///< --script FILE: timed input events (app/script.hpp)
     int soak = 0;                  ///< window: the soak test's random walk for this many drawn frames (app/soak.hpp)

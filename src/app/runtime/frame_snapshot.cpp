@@ -51,6 +51,13 @@ std::optional<RenderMode> renderModeFromName(std::string_view name) {
     return std::nullopt;
 }
 
+int waterDivisor(std::string_view quality, bool softwareRenderer) {
+    if (quality == "full") return 1;
+    if (quality == "half") return 2;
+    if (quality == "quarter") return 4;
+    return softwareRenderer ? 2 : 1;
+}
+
 surface::SurfaceParams SurfaceSettings::resolve(const SolverParams& p) const {
     surface::SurfaceParams sp;
     sp.step_m = step_m > 0.0f ? step_m : 0.5f * p.h;

@@ -35,6 +35,9 @@ inline constexpr std::array<ColorQuantity, 4> kAllColorQuantities{ColorQuantity:
 enum class RenderMode { Points, Surface, PointsAndSurface, Water };
 [[nodiscard]] std::string_view renderModeName(RenderMode m);  ///< "points", "surface", "points+surface", "water"
 [[nodiscard]] std::optional<RenderMode> renderModeFromName(std::string_view name);
+/// The water mode's pass divisor for a --water-quality name ("full" 1, "half" 2, "quarter" 4); "" or
+/// another name: half on a software renderer (llvmpipe), full on a GPU.
+[[nodiscard]] int waterDivisor(std::string_view quality, bool softwareRenderer);
 [[nodiscard]] inline bool showsSurface(RenderMode m) { return m == RenderMode::Surface || m == RenderMode::PointsAndSurface; }
 
 /// The surface's knobs, in the units the panel shows. A step or smoothing of 0 means "from the scene":

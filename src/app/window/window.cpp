@@ -108,6 +108,16 @@ std::string setUpDemo(Demo& d, const Options& o, const Scene& startScene, const 
     } catch (const render::GlError& e) {
         return e.what();
     }
+    const bool software = render::isSoftwareRenderer();
+    d.view.water.divisor = waterDivisor(o.waterQuality, software);
+    if (software && o.waterQuality.empty() && d.view.mode == RenderMode::Water) {
+        // measured: the default scene at 1280x720 under Xvfb keeps 0.94x real time with the water at half
+        // resolution (18 fps drawn; full: 9 fps; spheres: 43 fps)
+        const std::string name = render::rendererName();
+        d.say("software renderer (" + name.substr(0, name.find(" (")) +
+              "): the water's passes at half resolution ('water quality' in the panel, spheres in 'draw')");
+        std::fprintf(stderr, "sphdemo: %s\n", d.message.c_str());
+    }
     // the safety net: a blow-up goes back to a stable state (a comparison shows its blow-up as it is)
     d.runner = std::make_unique<SimRunner>(first, 1.0 / o.fps, d.view.quantity, o.paused, d.view.surface, compare == nullptr);
     if (compare) {

@@ -98,7 +98,7 @@ TEST(Window, RecordingHoldsEverySimulatedFrameExactlyOnce) {
     std::string out;
     // recording from drawn frame 5 to 420: at least 20 simulated frames however slow the solver is
     // beside the drawing (under ThreadSanitizer 115 drawn frames held 8 to 10 of them)
-    const int rc = run(inXvfb("free_fall --size 320x240 --quit-after 450 --press Tab@0 --press V@5 --press V@420 --out " +
+    const int rc = run(inXvfb("free_fall --render points --size 320x240 --quit-after 450 --press Tab@0 --press V@5 --press V@420 --out " +
                               (dir / "window").string()),
                        out);
     ASSERT_EQ(rc, 0) << out;
