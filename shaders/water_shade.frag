@@ -13,6 +13,8 @@ uniform sampler2D uSceneDepth;   // window-space depth of the scene
 uniform sampler2D uWaterDepth;   // smoothed eye depth, metres (kFar: none)
 uniform sampler2D uThickness;    // r: thickness, metres; g: thickness times the colour quantity (0..1)
 uniform sampler1D uColormap;
+uniform sampler2D uNormals;      // the mesh's view-space normals (uMeshNormals 1)
+uniform int uMeshNormals;
 uniform mat4 uProj;
 uniform mat3 uViewToWorld;
 uniform vec2 uTexel;             // one texel of uWaterDepth, uv units
@@ -48,7 +50,7 @@ void main() {
     if (dl < kFar && (dr >= kFar || abs(ddx2.z) < abs(ddx.z))) ddx = ddx2;
     vec3 ddy = eyePos(vUv + vec2(0.0, uTexel.y), du) - p, ddy2 = p - eyePos(vUv - vec2(0.0, uTexel.y), dd);
     if (dd < kFar && (du >= kFar || abs(ddy2.z) < abs(ddy.z))) ddy = ddy2;
-    vec3 n = normalize(cross(ddx, ddy));
+    vec3 n = uMeshNormals == 1 ? normalize(texture(uNormals, vUv).xyz) : normalize(cross(ddx, ddy));
     vec3 v = normalize(-p);
     if (dot(n, v) < 0.0) n = -n;
 

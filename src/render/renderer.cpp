@@ -49,6 +49,7 @@ Renderer::Renderer(glm::vec3 domainMin, glm::vec3 domainMax, std::size_t capacit
       waterFilter_("water_filter", shaders::fullscreen_vert, shaders::water_filter_frag),
       waterBlur_("water_blur", shaders::fullscreen_vert, shaders::water_blur_frag),
       waterShade_("water_shade", shaders::fullscreen_vert, shaders::water_shade_frag),
+      waterMesh_("water_mesh", shaders::surface_vert, shaders::water_mesh_frag),
       water_(std::make_unique<WaterTargets>()) {
     createMesh(solids_);
     glGenVertexArrays(1, &markerVao_);
@@ -215,6 +216,12 @@ void Renderer::uploadMesh(std::span<const glm::vec3> positions, std::span<const 
     glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(indices.size_bytes()), indices.data());
     glBindVertexArray(0);
     meshIndices_ = indices.size();
+    meshMin_ = glm::vec3(std::numeric_limits<float>::max());
+    meshMax_ = glm::vec3(std::numeric_limits<float>::lowest());
+    for (const glm::vec3& p : positions) {
+        meshMin_ = glm::min(meshMin_, p);
+        meshMax_ = glm::max(meshMax_, p);
+    }
 }
 
 void Renderer::createMesh(MeshBuffers& m) {
@@ -451,8 +458,9 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
     const int left = std::clamp(v.sceneLeft, 0, v.width - 1);
     glViewport(v.originX + left, 0, v.width - left, v.height);
     const glm::mat4 viewProj = v.projection * v.view;
-    if (content.water && count_ > 0) {
-        drawWater(v, style);  // the scene without the fluid, then the water over it, depth written
+    const bool meshWater = content.water && content.surface && !content.particles && meshIndices_ > 0;
+    if (meshWater || (content.water && !content.surface && count_ > 0)) {
+        drawWater(v, style, meshWater);  // the scene without the fluid, then the water over it, depth written
     } else {
         drawFloor(viewProj);
         drawSolids(v);

@@ -28,7 +28,8 @@ enum class PositionFormat { Float32, Half16 };
 struct FrameContent {
     bool particles = true;
     bool surface = false;  ///< the uploaded mesh; translucent over the particles when both are shown
-    bool water = false;    ///< the particles as a screen-space water surface (renderer_water.cpp) instead of spheres
+    bool water = false;    ///< the particles as a screen-space water surface (renderer_water.cpp) instead of spheres;
+                           ///< with `surface` and not `particles`: the mesh shaded as the same water
 };
 
 /// The depth filter of the water mode.
@@ -148,13 +149,16 @@ private:
     /// `p`'s sprite uniforms (particles.vert) for a target `targetHeight` pixels high.
     void setSpriteUniforms(const GlProgram& p, const FrameView& v, float radius_m, int targetHeight, const ParticleStyle& style);
     // the water mode's passes (renderer_water.cpp)
-    void drawWater(const FrameView& v, const ParticleStyle& style);
+    /// `mesh`: the surface mesh in the water's passes instead of the particles' spheres.
+    void drawWater(const FrameView& v, const ParticleStyle& style, bool mesh);
     void drawWaterScene(const FrameView& v, int w, int h);
     void drawWaterSplats(const FrameView& v, const ParticleStyle& style, int pass);
+    void drawWaterMesh(const FrameView& v, int pass);
     void filterWater(const FrameView& v, const ParticleStyle& style);
-    void shadeWater(const FrameView& v, const ParticleStyle& style, GLuint target, int left);
+    void blurThickness();
+    void shadeWater(const FrameView& v, const ParticleStyle& style, GLuint target, int left, bool mesh);
     /// The particles' bounding box on screen (x0, y0, x1, y1 in the view's pixels, y up), grown by `margin`.
-    [[nodiscard]] std::array<int, 4> waterRectangle(const FrameView& v, const ParticleStyle& style, int w, int margin) const;
+    [[nodiscard]] std::array<int, 4> waterRectangle(const FrameView& v, glm::vec3 lo, glm::vec3 hi, int w, int margin) const;
     /// Scissors to waterRect_ scaled to a target of the given size.
     void scissorWater(int targetWidth, int targetHeight) const;
     std::array<int, 4> waterRect_{0, 0, 0, 0};
@@ -172,7 +176,8 @@ private:
                          std::span<const std::uint32_t> indices);
 
     GlProgram particles_, lines_, floor_, background_, surface_, solid_;
-    GlProgram waterSplat_, waterFilter_, waterBlur_, waterShade_;
+    GlProgram waterSplat_, waterFilter_, waterBlur_, waterShade_, waterMesh_;
+    glm::vec3 meshMin_{0.0f}, meshMax_{0.0f};  ///< the uploaded mesh's bounding box
     std::unique_ptr<WaterTargets> water_;
     bool profiling_ = false;
     WaterTimings waterTimings_;

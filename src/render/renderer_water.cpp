@@ -67,10 +67,8 @@ void separablePasses(const GlProgram& p, const GLuint (&fbos)[2], const GLuint (
 
 }  // namespace
 
-std::array<int, 4> Renderer::waterRectangle(const FrameView& v, const ParticleStyle& style, int w, int margin) const {
+std::array<int, 4> Renderer::waterRectangle(const FrameView& v, glm::vec3 lo, glm::vec3 hi, int w, int margin) const {
     int x0 = 0, y0 = 0, x1 = w, y1 = v.height;
-    const float r = style.look.splatRadius_m();
-    const glm::vec3 lo = fluidMin_ - glm::vec3(r), hi = fluidMax_ + glm::vec3(r);
     const glm::mat4 viewProj = v.projection * v.view;
     float sx0 = 1e9f, sy0 = 1e9f, sx1 = -1e9f, sy1 = -1e9f;
     for (int k = 0; k < 8; ++k) {
@@ -101,7 +99,7 @@ void Renderer::scissorWater(int targetWidth, int targetHeight) const {
     glScissor(x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0));
 }
 
-void Renderer::drawWater(const FrameView& v, const ParticleStyle& style) {
+void Renderer::drawWater(const FrameView& v, const ParticleStyle& style, bool mesh) {
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
     const int left = std::clamp(v.sceneLeft, 0, v.width - 1);
@@ -109,25 +107,31 @@ void Renderer::drawWater(const FrameView& v, const ParticleStyle& style) {
     water_->resize(w, h, std::clamp(style.look.divisor, 1, 8));
     // The passes after the splats run only over the particles' bounding box on screen, grown by what
     // the thickness blur reaches (4 of its texels); outside it there is no water.
-    waterRect_ = waterRectangle(v, style, w, 10 * std::clamp(style.look.divisor, 1, 8) + 2);
+    const float r = style.look.splatRadius_m();
+    waterRect_ = mesh ? waterRectangle(v, meshMin_, meshMax_, w, 10 * std::clamp(style.look.divisor, 1, 8) + 2)
+                      : waterRectangle(v, fluidMin_ - glm::vec3(r), fluidMax_ + glm::vec3(r), w,
+                                       10 * std::clamp(style.look.divisor, 1, 8) + 2);
     {
         PassClock clock(profiling_, waterTimings_.scene);
         drawWaterScene(v, w, h);
     }
     {
         PassClock clock(profiling_, waterTimings_.depth);
-        drawWaterSplats(v, style, 0);
+        if (mesh) drawWaterMesh(v, 0);
+        else drawWaterSplats(v, style, 0);
     }
     {
         PassClock clock(profiling_, waterTimings_.thickness);
-        drawWaterSplats(v, style, 1);
+        if (mesh) drawWaterMesh(v, 1);
+        else drawWaterSplats(v, style, 1);
+        blurThickness();
     }
     {
         PassClock clock(profiling_, waterTimings_.filter);
-        filterWater(v, style);
+        if (!mesh) filterWater(v, style);  // the mesh is smooth already, and its normals are its own
     }
     PassClock clock(profiling_, waterTimings_.shade);
-    shadeWater(v, style, static_cast<GLuint>(target), left);
+    shadeWater(v, style, static_cast<GLuint>(target), left, mesh);
     checkGl("the water passes");
 }
 
@@ -175,10 +179,60 @@ void Renderer::drawWaterSplats(const FrameView& v, const ParticleStyle& style, i
     glBindVertexArray(particleVao_);
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count_));
     glDisable(GL_BLEND);
-    if (pass == 0) return;
-    // blur the thickness: x into [1] (cleared first: outside the rectangle nothing is drawn), y back into [0]
+}
+
+/// The depth and thickness passes for the surface mesh (water_mesh.frag).
+void Renderer::drawWaterMesh(const FrameView& v, int pass) {
+    const int rw = pass == 0 ? water_->reducedWidth() : water_->thickWidth();
+    const int rh = pass == 0 ? water_->reducedHeight() : water_->thickHeight();
+    glViewport(0, 0, rw, rh);
+    glDisable(GL_CULL_FACE);
+    if (pass == 0) {
+        glBindFramebuffer(GL_FRAMEBUFFER, water_->depthFbo);
+        const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        glDrawBuffers(2, both);
+        glClearColor(kFar, 0.0f, 0.0f, 1.0f);
+        glClearDepth(1.0);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_BLEND);
+    } else {
+        glBindFramebuffer(GL_FRAMEBUFFER, water_->thickFbo[0]);
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE);
+    }
+    glUseProgram(waterMesh_.id());
+    glUniformMatrix4fv(waterMesh_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
+    glUniformMatrix4fv(waterMesh_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
+    glUniform1i(waterMesh_.uniform("uPass"), pass);
+    glUniform2f(waterMesh_.uniform("uTargetSize"), static_cast<float>(rw), static_cast<float>(rh));
+    const glm::vec3 centre = 0.5f * (meshMin_ + meshMax_);
+    glUniform1f(waterMesh_.uniform("uReference_m"), -(v.view * glm::vec4(centre, 1.0f)).z);
+    bindTexture(1, GL_TEXTURE_2D, water_->sceneDepth);
+    glUniform1i(waterMesh_.uniform("uSceneDepth"), 1);
+    glBindVertexArray(meshVao_);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(meshIndices_), GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_BLEND);
+    if (pass == 0) {
+        const GLenum first[] = {GL_COLOR_ATTACHMENT0};
+        glDrawBuffers(1, first);
+    }
+}
+
+/// Blurs the thickness: x into [1] (cleared first: outside the rectangle nothing is drawn), y back into [0].
+void Renderer::blurThickness() {
+    const int rw = water_->thickWidth(), rh = water_->thickHeight();
+    glViewport(0, 0, rw, rh);
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
     glBindFramebuffer(GL_FRAMEBUFFER, water_->thickFbo[1]);
     glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     scissorWater(rw, rh);
     glUseProgram(waterBlur_.id());
@@ -215,7 +269,7 @@ void Renderer::filterWater(const FrameView& v, const ParticleStyle& style) {
     glDisable(GL_SCISSOR_TEST);
 }
 
-void Renderer::shadeWater(const FrameView& v, const ParticleStyle& style, GLuint target, int left) {
+void Renderer::shadeWater(const FrameView& v, const ParticleStyle& style, GLuint target, int left, bool mesh) {
     glBindFramebuffer(GL_FRAMEBUFFER, target);  // read too: the caller reads its pixels back
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     const int w = v.width - left;
@@ -240,8 +294,10 @@ void Renderer::shadeWater(const FrameView& v, const ParticleStyle& style, GLuint
     bindTexture(2, GL_TEXTURE_2D, water_->depthTex[0]);
     bindTexture(3, GL_TEXTURE_2D, water_->thickTex[0]);
     bindTexture(4, GL_TEXTURE_1D, colormapTex_[style.colormap == Colormap::Viridis ? 0 : 1]);
-    const char* names[] = {"uSceneColour", "uSceneDepth", "uWaterDepth", "uThickness", "uColormap"};
-    for (int k = 0; k < 5; ++k) glUniform1i(waterShade_.uniform(names[k]), k);
+    bindTexture(5, GL_TEXTURE_2D, water_->normalTex);
+    const char* names[] = {"uSceneColour", "uSceneDepth", "uWaterDepth", "uThickness", "uColormap", "uNormals"};
+    for (int k = 0; k < 6; ++k) glUniform1i(waterShade_.uniform(names[k]), k);
+    glUniform1i(waterShade_.uniform("uMeshNormals"), mesh ? 1 : 0);
     glUniformMatrix4fv(waterShade_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
     const glm::mat3 viewToWorld = glm::transpose(glm::mat3(v.view));
     glUniformMatrix3fv(waterShade_.uniform("uViewToWorld"), 1, GL_FALSE, glm::value_ptr(viewToWorld));
@@ -249,7 +305,7 @@ void Renderer::shadeWater(const FrameView& v, const ParticleStyle& style, GLuint
                 1.0f / static_cast<float>(water_->reducedHeight()));
     glUniform3f(waterShade_.uniform("uWaterColour"), style.look.colour.x, style.look.colour.y, style.look.colour.z);
     glUniform1f(waterShade_.uniform("uClarity_m"), style.look.clarity_m);
-    glUniform1i(waterShade_.uniform("uTint"), style.water ? 0 : 1);
+    glUniform1i(waterShade_.uniform("uTint"), style.water || mesh ? 0 : 1);  // the mesh carries no quantity
     const glm::vec3 light = glm::normalize(glm::vec3(0.35f, 0.55f, 0.75f));  // particles.frag's key light
     glUniform3f(waterShade_.uniform("uLightView"), light.x, light.y, light.z);
     glUniform1f(waterShade_.uniform("uRefraction"), 0.12f);

@@ -40,10 +40,10 @@ WaterTargets::~WaterTargets() { release(); }
 void WaterTargets::release() {
     const GLuint fbos[] = {sceneFbo, depthFbo, filterFbo[0], filterFbo[1], thickFbo[0], thickFbo[1]};
     glDeleteFramebuffers(6, fbos);
-    const GLuint textures[] = {sceneColour, sceneDepth, depthTex[0], depthTex[1], thickTex[0], thickTex[1]};
-    glDeleteTextures(6, textures);
+    const GLuint textures[] = {sceneColour, sceneDepth, depthTex[0], depthTex[1], thickTex[0], thickTex[1], normalTex};
+    glDeleteTextures(7, textures);
     glDeleteRenderbuffers(1, &depthBuffer);
-    sceneFbo = sceneColour = sceneDepth = depthFbo = depthBuffer = 0;
+    sceneFbo = sceneColour = sceneDepth = depthFbo = depthBuffer = normalTex = 0;
     for (int k = 0; k < 2; ++k) depthTex[k] = filterFbo[k] = thickFbo[k] = thickTex[k] = 0;
     width_ = height_ = divisor_ = rw_ = rh_ = tw_ = th_ = 0;
 }
@@ -73,6 +73,9 @@ void WaterTargets::resize(int width, int height, int divisor) {
     glBindRenderbuffer(GL_RENDERBUFFER, depthBuffer);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, rw_, rh_);
     depthFbo = makeFbo(depthTex[0], 0, depthBuffer, "depth");
+    normalTex = makeTexture(GL_RGBA16F, GL_RGBA, GL_FLOAT, rw_, rh_, GL_NEAREST);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, normalTex, 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GlError("the water's depth target is incomplete");
     for (int k = 0; k < 2; ++k) {
         filterFbo[k] = makeFbo(depthTex[k], 0, 0, "filter");
         thickFbo[k] = makeFbo(thickTex[k], 0, 0, "thickness");

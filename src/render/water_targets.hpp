@@ -27,7 +27,8 @@ public:
     [[nodiscard]] int thickHeight() const { return th_; }
 
     GLuint sceneFbo = 0, sceneColour = 0, sceneDepth = 0;
-    GLuint depthFbo = 0, depthTex[2] = {0, 0}, depthBuffer = 0;  ///< depthFbo draws into depthTex[0]
+    GLuint depthFbo = 0, depthTex[2] = {0, 0}, depthBuffer = 0;  ///< depthFbo draws into depthTex[0] (and normalTex)
+    GLuint normalTex = 0;  ///< the surface mesh's view-space normals (its second colour attachment)
     GLuint filterFbo[2] = {0, 0};                                ///< filterFbo[k] draws into depthTex[k]
     GLuint thickFbo[2] = {0, 0}, thickTex[2] = {0, 0};
 

@@ -3,6 +3,7 @@
 // flattens a flat surface's sprite bumps, and nothing changes outside the particles' silhouette (no halo).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -51,13 +52,38 @@ double contrast(const sph::test::Image& img, int x, int y, int w, int h) {
     return std::sqrt(s2 / (static_cast<double>(w) * h));
 }
 
+/// A closed box mesh (outward normals, flat per face) over the floor: x, y in [-half, half], z in [0, top].
+void boxMesh(float half, float top, std::vector<glm::vec3>& pos, std::vector<glm::vec3>& nrm, std::vector<std::uint32_t>& idx) {
+    pos.clear();
+    nrm.clear();
+    idx.clear();
+    const glm::vec3 lo(-half, -half, 0.0f), hi(half, half, top);
+    for (int axis = 0; axis < 3; ++axis)
+        for (int side = 0; side < 2; ++side) {
+            glm::vec3 n(0.0f);
+            n[axis] = side ? 1.0f : -1.0f;
+            const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+            const auto base = static_cast<std::uint32_t>(pos.size());
+            for (int c = 0; c < 4; ++c) {
+                glm::vec3 p;
+                p[axis] = side ? hi[axis] : lo[axis];
+                p[a] = (c & 1) ? hi[a] : lo[a];
+                p[b] = (c & 2) ? hi[b] : lo[b];
+                pos.push_back(p);
+                nrm.push_back(n);
+            }
+            for (std::uint32_t t : {0u, 1u, 3u, 0u, 3u, 2u}) idx.push_back(base + t);
+        }
+}
+
 }  // namespace
 
 class RendererWater : public sph::test::GlTest {
 protected:
-    /// Draws the particles (none: the dry scene) as water seen by `cam` and reads the image back.
+    /// Draws the particles (none: the dry scene) as water seen by `cam` and reads the image back;
+    /// `mesh`: the uploaded surface mesh instead (the surface mode).
     sph::test::Image draw(Renderer& r, const OrbitCamera& cam, const std::vector<glm::vec3>& pos, const ParticleStyle& style,
-                          int w, int h) {
+                          int w, int h, bool mesh = false) {
         r.uploadParticles(pos, {});
         OffscreenTarget target(w, h);
         target.bind();
@@ -68,6 +94,8 @@ protected:
         v_.projection = cam.projection(static_cast<float>(w) / static_cast<float>(h));
         FrameContent content;
         content.water = true;
+        content.particles = !mesh;
+        content.surface = mesh;
         r.draw(v_, style, content);
         sph::test::Image img;
         img.width = w;
@@ -184,4 +212,32 @@ TEST_F(RendererWater, NothingChangesOutsideTheParticlesSilhouette) {
     std::printf("pixels changed beyond 2 px of the sprites: %d; inside them: %d of %d\n", changedOutside, changedInside, inside);
     EXPECT_EQ(changedOutside, 0);
     EXPECT_GT(changedInside, inside * 9 / 10) << "the water must show where the particles are";
+}
+
+// The surface mode's mesh shaded as the same water: its thickness is the path inside the closed mesh
+// (the depths where rays leave it less those where they enter), so a box 4 cm deep lets the grid
+// through and one 60 cm deep does not, as with the particles.
+TEST_F(RendererWater, TheSurfaceMeshAbsorbsByThePathInsideIt) {
+    Renderer r({-0.5f, -0.5f, 0.0f}, {0.5f, 0.5f, 1.0f}, 16);
+    const OrbitCamera cam({0.0f, -0.25f, 1.6f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, 40.0f);
+    const ParticleStyle style = waterStyle();
+    const int w = 320, h = 240, px = 120, py = 80, pw = 80, ph = 80;
+    std::vector<glm::vec3> pos, nrm;
+    std::vector<std::uint32_t> idx;
+    r.uploadMesh({}, {}, {});
+    const double dry = contrast(draw(r, cam, {}, style, w, h, true), px, py, pw, ph);
+    boxMesh(0.3f, 0.04f, pos, nrm, idx);
+    r.uploadMesh(pos, nrm, idx);
+    const double thin = contrast(draw(r, cam, {}, style, w, h, true), px, py, pw, ph);
+    boxMesh(0.3f, 0.6f, pos, nrm, idx);
+    r.uploadMesh(pos, nrm, idx);
+    const sph::test::Image deepImage = draw(r, cam, {}, style, w, h, true);
+    const double deep = contrast(deepImage, px, py, pw, ph);
+    std::printf("grid detail under the mesh: dry %.2f, 4 cm %.2f, 60 cm %.2f\n", dry, thin, deep);
+    ASSERT_GT(dry, 3.0);
+    EXPECT_GT(thin, 0.5 * dry);
+    EXPECT_LT(deep, 0.15 * dry);
+    // and it is water: bluer than the dry floor in the middle
+    const glm::ivec3 c = deepImage.at(w / 2, h / 2);
+    EXPECT_GT(c.z, c.x + 20) << "deep water takes its colour";
 }

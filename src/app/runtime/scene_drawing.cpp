@@ -124,7 +124,7 @@ void drawSnapshot(render::Renderer& r, const render::OrbitCamera& camera, const 
     style.look.spacing_m = spacing_m;
     render::FrameContent content;
     content.particles = view.mode != RenderMode::Surface;
-    content.water = view.mode == RenderMode::Water;
+    content.water = view.mode == RenderMode::Water || view.mode == RenderMode::Surface;  // the surface alone: the mesh as water
     content.surface = showsSurface(view.mode) && s.hasSurface;
     r.draw(v, style, content);
 }
