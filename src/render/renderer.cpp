@@ -56,6 +56,8 @@ Renderer::Renderer(glm::vec3 domainMin, glm::vec3 domainMax, std::size_t capacit
     glGenBuffers(1, &markerVbo_);
     glGenVertexArrays(1, &highlightVao_);
     glGenBuffers(1, &highlightVbo_);
+    glGenVertexArrays(1, &diffuseVao_);
+    glGenBuffers(1, &diffuseVbo_);
     GLfloat range[2] = {1.0f, 64.0f};
     glGetFloatv(GL_POINT_SIZE_RANGE, range);
     maxPointSize_ = range[1];
@@ -90,6 +92,8 @@ Renderer::~Renderer() {
     glDeleteBuffers(1, &markerVbo_);
     glDeleteVertexArrays(1, &highlightVao_);
     glDeleteBuffers(1, &highlightVbo_);
+    glDeleteVertexArrays(1, &diffuseVao_);
+    glDeleteBuffers(1, &diffuseVbo_);
     glDeleteVertexArrays(1, &meshVao_);
     const GLuint buffers[] = {positionVbo_, scalarVbo_, lineVbo_, floorVbo_, meshPositionVbo_, meshNormalVbo_, meshIbo_};
     glDeleteBuffers(7, buffers);
@@ -318,6 +322,41 @@ void Renderer::setMarkers(const std::vector<LineGroup>& groups) {
         if (r[k].second > 0) markerRanges_.push_back({r[k].first, r[k].second, groups[k].colour});
 }
 
+void Renderer::uploadDiffuse(std::span<const glm::vec3> positions, const std::array<std::size_t, 3>& counts) {
+    diffuseCounts_ = counts;
+    if (positions.empty()) {
+        diffuseCounts_ = {0, 0, 0};
+        return;
+    }
+    glBindVertexArray(diffuseVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, diffuseVbo_);
+    if (positions.size() > diffuseCap_) {
+        diffuseCap_ = positions.size() + positions.size() / 2;
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(diffuseCap_ * sizeof(glm::vec3)), nullptr, GL_STREAM_DRAW);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        glEnableVertexAttribArray(0);
+    }
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(positions.size_bytes()), positions.data());
+    glBindVertexArray(0);
+}
+
+void Renderer::drawDiffuse(const FrameView& v, const ParticleStyle& style) {
+    if (diffuseCounts_[0] + diffuseCounts_[1] + diffuseCounts_[2] == 0) return;
+    // small depth-tested spheres: the water's surface (its depth is written) hides the bubbles below it
+    useSpheres(v, 0.15f * style.look.spacing_m);
+    glUniform3f(particles_.uniform("uOffset"), 0.0f, 0.0f, 0.0f);
+    glUniform1i(particles_.uniform("uWater"), 2);
+    glBindVertexArray(diffuseVao_);
+    const glm::vec3 colours[3] = {{0.95f, 0.97f, 1.0f}, {0.92f, 0.94f, 0.96f}, {0.70f, 0.85f, 0.95f}};
+    std::size_t first = 0;
+    for (int k = 0; k < 3; ++k) {
+        glUniform3f(particles_.uniform("uFlat"), colours[k].x, colours[k].y, colours[k].z);
+        if (diffuseCounts_[static_cast<std::size_t>(k)] > 0)
+            glDrawArrays(GL_POINTS, static_cast<GLint>(first), static_cast<GLsizei>(diffuseCounts_[static_cast<std::size_t>(k)]));
+        first += diffuseCounts_[static_cast<std::size_t>(k)];
+    }
+}
+
 void Renderer::setHighlights(const std::vector<HighlightGroup>& groups) {
     const auto r = fillPoints(highlightVao_, highlightVbo_, highlightCap_, groups,
                               [](const HighlightGroup& g) -> const auto& { return g.positions; });
@@ -477,6 +516,7 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
             glDisable(GL_BLEND);
         }
     }
+    drawDiffuse(v, style);
     drawHighlights(v, style);
     drawLines(viewProj);
     glBindVertexArray(0);

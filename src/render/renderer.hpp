@@ -111,6 +111,9 @@ public:
     void uploadSolids(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
                       std::span<const std::uint32_t> indices, std::vector<SolidGroup> groups);
     [[nodiscard]] std::size_t solidTriangles() const { return solids_.indices / 3; }
+    /// The foam effect's diffuse particles, grouped by kind (counts: spray, foam, bubbles), drawn as small
+    /// sprites over the fluid in every mode: spray and foam white, bubbles pale blue. Empty: none.
+    void uploadDiffuse(std::span<const glm::vec3> positions, const std::array<std::size_t, 3>& counts);
     /// Line segments (pairs of world points) drawn over everything in `colour`: the mouse force's marker.
     /// Empty: none.
     void setMarker(std::span<const glm::vec3> segments, glm::vec3 colour);
@@ -164,6 +167,7 @@ private:
     std::array<int, 4> waterRect_{0, 0, 0, 0};
     void drawParticles(const FrameView& v, const ParticleStyle& style);
     void drawHighlights(const FrameView& v, const ParticleStyle& style);
+    void drawDiffuse(const FrameView& v, const ParticleStyle& style);
     void drawLines(const glm::mat4& viewProj);
     void bindPositionFormat();
     struct MeshBuffers {
@@ -191,6 +195,9 @@ private:
     };
     std::vector<Range> markerRanges_, highlightRanges_;
     GLuint highlightVao_ = 0, highlightVbo_ = 0;
+    GLuint diffuseVao_ = 0, diffuseVbo_ = 0;
+    std::size_t diffuseCap_ = 0;
+    std::array<std::size_t, 3> diffuseCounts_{0, 0, 0};
     std::size_t highlightCap_ = 0;
     GLuint meshVao_ = 0, meshPositionVbo_ = 0, meshNormalVbo_ = 0, meshIbo_ = 0;
     std::size_t meshVertexCap_ = 0, meshIndexCap_ = 0, meshIndices_ = 0;

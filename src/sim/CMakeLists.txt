@@ -20,6 +20,7 @@ add_library(sphsim STATIC
   step_limits.cpp
   effects/registry.cpp
   effects/gravity.cpp
+  effects/foam.cpp
   effects/viscosity.cpp
   effects/external.cpp
   pressure/pressure_solver.cpp

@@ -46,6 +46,7 @@ Solver::Solver(SolverSetup setup)
     stageMs_.assign(stageCount(), 0.0);
     runs_.assign(stageCount(), false);
     forces_.resize(effectCount());
+    observers_.resize(effectCount());
     const std::size_t n = setup.positions.size();
     state_.position = std::move(setup.positions);
     state_.velocity = std::move(setup.velocities);
@@ -96,7 +97,22 @@ void Solver::resolveStages() {
             forces_[k] = info.create();
             forces_[k]->resize(state_.size());
         }
+        if (info.kind != EffectKind::Observer || !has(e)) observers_[k].reset();  // a stopped one costs nothing
+        else if (!observers_[k]) observers_[k] = info.observe();
     }
+}
+
+void Solver::observeStep(float dt) {
+    for (std::size_t k = 0; k < observers_.size(); ++k) {
+        if (!observers_[k]) continue;
+        ScopedTimer timer(timerOf(stageOf(effectAt(k))));
+        observers_[k]->afterStep(context(), dt);
+    }
+}
+
+const StepObserver* Solver::observer(Effect e) const {
+    const auto k = static_cast<std::size_t>(e);
+    return k < observers_.size() ? observers_[k].get() : nullptr;
 }
 
 void Solver::sizeArrays() {
@@ -308,6 +324,10 @@ void Solver::step(float dt) {
     stepStart_ = time_;
     runStages(dt);
     time_ += dt;
+    if (std::any_of(observers_.begin(), observers_.end(), [](const auto& o) { return o != nullptr; })) {
+        refreshDensity();  // the observers read the new state's neighbours
+        observeStep(dt);
+    }
 }
 
 void Solver::computeForces() {

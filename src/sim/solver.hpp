@@ -132,6 +132,8 @@ public:
     [[nodiscard]] bool runs(Stage s) const { return runs_[stageIndex(s)]; }
     /// Whether effect e runs now (listed by the scene, or, for the external force, given work).
     [[nodiscard]] bool has(Effect e) const { return runs(stageOf(e)); }
+    /// An observer effect's pass while it runs (the foam's diffuse particles: effects/foam.hpp), else null.
+    [[nodiscard]] const StepObserver* observer(Effect e) const;
     /// Wall particles, or nullptr with the clamp boundary.
     [[nodiscard]] const WallSamples* boundary() const { return boundary_.get(); }
     [[nodiscard]] float support() const { return support_; }
@@ -234,6 +236,8 @@ private:
     void probeStart();
     void probeForces();
     void probeAfterStep(float dt);
+    /// The observer effects' passes after a good step (their own stages, timed).
+    void observeStep(float dt);
     [[nodiscard]] std::size_t indexOfId(std::uint32_t id) const;
     /// stages_ from the effects and from what the scene elements and the player need now.
     void resolveStages();
@@ -300,6 +304,7 @@ private:
     /// Per registered effect, its pass while it runs (force effects; null otherwise: a disabled effect
     /// keeps no arrays).
     std::vector<std::unique_ptr<ForceEffect>> forces_;
+    std::vector<std::unique_ptr<StepObserver>> observers_;  ///< the running observer effects' passes (foam)
     ParticleState state_;
     SpatialHash grid_;
     NeighborForm form_ = NeighborForm::Lists;

@@ -234,6 +234,7 @@ int Solver::advance(double seconds, const std::atomic<bool>* interrupt) {
             ++steps_;
             ++timedSteps_;
             probeAfterStep(dt);
+            observeStep(dt);
         } else {
             restoreState();
             ++retries_;

@@ -246,6 +246,13 @@ private:
                 error_ = err;
                 return false;
             }
+            // the foam's diffuse particles in their own file, while the effect runs
+            if (solver_->observer(Effect::Foam)) {
+                if (const std::string err = writeDiffusePly(dir_ / numbered("diffuse", frame), *solver_); !err.empty()) {
+                    error_ = err;
+                    return false;
+                }
+            }
             ++exports_;
         }
         if (inspectFile_.get() && !writeInspectRow(inspectFile_.get(), frame, *solver_)) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sim/effects/foam.hpp"
+
 namespace sph::app {
 
 namespace {
@@ -33,6 +35,8 @@ StatsCsv::StatsCsv(std::FILE* f, const Solver& solver, bool color, bool surface)
     std::fprintf(f_, ",emitted,drained,solid_contacts,pointer");
     for (const Solid& b : solver.solids())
         if (b.body) std::fprintf(f_, ",body%zu_x_m,body%zu_y_m,body%zu_z_m", bodies_, bodies_, bodies_), ++bodies_;
+    // appended with the foam effect: its diffuse particles at the frame's end, by kind (0 without it)
+    std::fprintf(f_, ",spray,foam,bubbles");
     std::fprintf(f_, "\n");
 }
 void StatsCsv::setSurface(const Snapshot& s) {
@@ -75,6 +79,9 @@ bool StatsCsv::row(int frame, double time, int steps, const Solver& solver, cons
     std::size_t k = 0;
     for (const Solid& b : solver.solids())
         if (b.body && k++ < bodies_) std::fprintf(f_, ",%.5f,%.5f,%.5f", b.position.x, b.position.y, b.position.z);
+    const auto* foam = dynamic_cast<const FoamEffect*>(solver.observer(Effect::Foam));
+    std::fprintf(f_, ",%zu,%zu,%zu", foam ? foam->system().count(DiffuseKind::Spray) : 0u,
+                 foam ? foam->system().count(DiffuseKind::Foam) : 0u, foam ? foam->system().count(DiffuseKind::Bubble) : 0u);
     std::fprintf(f_, "\n");
     lastTime_ = time;
     return std::fflush(f_) == 0 && !std::ferror(f_);

@@ -1,5 +1,7 @@
 #include "app/runtime/frame_snapshot.hpp"
 
+#include "sim/effects/foam.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -90,6 +92,17 @@ void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, s
     out.frame = frame;
     out.time_s = solver.time();
     out.positions.assign(s.position.begin(), s.position.end());
+    out.diffuse.clear();
+    out.diffuseCounts = {0, 0, 0};
+    if (const auto* foam = dynamic_cast<const FoamEffect*>(solver.observer(Effect::Foam))) {
+        const FoamSystem& d = foam->system();
+        for (int kind = 0; kind < 3; ++kind)
+            for (std::size_t k = 0; k < d.size(); ++k)
+                if (static_cast<int>(d.kinds()[k]) == kind) {
+                    out.diffuse.push_back(d.positions()[k]);
+                    ++out.diffuseCounts[static_cast<std::size_t>(kind)];
+                }
+    }
     // A scene without density (gravity only) has nothing to show for density or pressure: speed instead.
     if ((q == ColorQuantity::Density && s.density.empty()) || (q == ColorQuantity::Pressure && s.pressure.empty())) {
         q = ColorQuantity::Speed;

@@ -63,6 +63,9 @@ struct Snapshot {
     int frame = 0;                 ///< simulated frames since the (re)start; frame 0 = initial state
     double time_s = 0.0;
     std::vector<glm::vec3> positions;  ///< m
+    /// The foam effect's diffuse particles (empty without it), grouped by kind: spray, foam, bubbles.
+    std::vector<glm::vec3> diffuse;
+    std::array<std::size_t, 3> diffuseCounts{0, 0, 0};
     std::vector<std::uint32_t> ids;    ///< each particle's id (ParticleState::id), for picking
     Box domain;                        ///< of the solver that made the frame
     std::vector<float> scalar;         ///< the colour quantity per particle (empty for water)

@@ -90,6 +90,7 @@ void uploadMarker(const Snapshot& s, std::vector<render::Renderer::LineGroup>& l
 double uploadSnapshot(render::Renderer& r, const Snapshot& s, const ViewSettings& view) {
     r.setPositionFormat(view.positions);
     r.uploadParticles(s.positions, s.scalar);
+    r.uploadDiffuse(s.diffuse, s.diffuseCounts);
     uploadSolids(r, s);
     std::vector<render::Renderer::LineGroup> lines;
     uploadMarker(s, lines);

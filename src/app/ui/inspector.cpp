@@ -63,10 +63,14 @@ std::vector<glm::vec3> arrowSegments(glm::vec3 from, glm::vec3 a, float spacing_
 }
 
 std::vector<Stage> walkStages(const std::vector<Stage>& stages) {
-    // the stages that act on a particle before it moves, then its move (not the clamp, solids or sources)
+    // the stages that act on a particle before it moves, then its move (not the clamp, solids or
+    // sources, nor the one-way effects that only read the finished step: the foam)
     std::vector<Stage> w;
-    for (Stage s : stages)
-        if (s == Stage::Neighbors || s == Stage::Density || s == Stage::Integrate || effectOfStage(s)) w.push_back(s);
+    for (Stage s : stages) {
+        const std::optional<Effect> e = effectOfStage(s);
+        if (s == Stage::Neighbors || s == Stage::Density || s == Stage::Integrate || (e && effectInfo(*e).kind != EffectKind::Observer))
+            w.push_back(s);
+    }
     return w;
 }
 

@@ -395,6 +395,8 @@ void drawFrameWindow(const PanelInput& in) {
         ImGui::TextDisabled("density error %.3f %% avg, %.3f %% max", *s.stats.densityErrAvgPct, *s.stats.densityErrMaxPct);
     }
     ImGui::Text("max speed %.3f m/s   KE %.4g J", s.stats.maxSpeedMps, s.stats.kineticEnergyJ);
+    if (has(s.effects, Effect::Foam))
+        ImGui::Text("diffuse: %zu spray, %zu foam, %zu bubbles", s.diffuseCounts[0], s.diffuseCounts[1], s.diffuseCounts[2]);
     if (s.hasSurface) {
         ImGui::Text("surface %zu triangles (step %.1f mm)", s.mesh.triangleCount(), 1e3 * s.surfaceStep_m);
         ImGui::TextDisabled("field %.2f ms  mesh %.2f ms  upload %.2f ms", s.surfaceTimings.fieldMs, s.surfaceTimings.meshMs, in.surfaceUploadMs);

@@ -41,7 +41,7 @@ struct Context;
 
 /// An effect by its place in the registry. The built-in ones are registered first, in the order a step
 /// runs them; effects registered later (registerEffect) take the next values.
-enum class Effect : std::uint16_t { Pressure = 0, Viscosity = 1, Gravity = 2, External = 3 };
+enum class Effect : std::uint16_t { Pressure = 0, Viscosity = 1, Gravity = 2, External = 3, Foam = 4 };
 
 /// A solver stage: the fixed ones, then one per registered effect (stageOf).
 /// `Boundary` is the domain clamp (the lecture's "keep the particles in the domain"; its stats.csv column
@@ -130,10 +130,22 @@ public:
     [[nodiscard]] virtual PairTerm pairTerm() const { return PairTerm::None; }
 };
 
+/// A one-way effect's pass: it reads the fluid after each good step (its state final: clamped, sorted,
+/// its neighbours and density those of the new positions) and keeps its own state; it never writes the
+/// fluid's (the foam's diffuse particles).
+class StepObserver {
+public:
+    virtual ~StepObserver() = default;
+    virtual void afterStep(const stages::Context& c, float dt) = 0;
+    /// Forgets its state (a reset).
+    virtual void clear() {}
+};
+
 /// How an effect is computed.
 enum class EffectKind {
     Pressure,  ///< behind the PressureSolver seam (pressure/pressure_solver.hpp)
     Force,     ///< a ForceEffect
+    Observer,  ///< a StepObserver: its stage runs after the step's last one
 };
 
 /// When an effect runs.
@@ -154,6 +166,7 @@ struct EffectInfo {
     std::function<std::string(const SolverParams&)> describe;
     glm::vec3 colour{1.0f};    ///< the inspector's row and arrow (RGB, 0..1)
     std::function<std::unique_ptr<ForceEffect>()> create;  ///< EffectKind::Force
+    std::function<std::unique_ptr<StepObserver>()> observe;  ///< EffectKind::Observer
 };
 
 /// The registered effects, in the order a step runs them (Effect is the index).
@@ -192,8 +205,9 @@ struct PlayStages {
 [[nodiscard]] EffectNeeds needsOf(const std::vector<Effect>& running);
 /// The effects that run: the listed ones, in registry order, and those the play inputs trigger.
 [[nodiscard]] std::vector<Effect> runningEffects(const std::vector<Effect>& listed, PlayStages play);
-/// The stages a step runs, in order: neighbours and density when an effect needs them, the effects'
-/// stages (registry order), integrate, solids, boundary, sources. The solver and --check both use it.
+/// The stages a step runs, in order: neighbours and density when an effect needs them, the force
+/// effects' stages (registry order), integrate, solids, boundary, sources, then the observers' stages.
+/// The solver and --check both use it.
 [[nodiscard]] std::vector<Stage> stagesFor(const std::vector<Effect>& listed, PlayStages play = {});
 
 }  // namespace sph

@@ -14,7 +14,8 @@ namespace effects {
     X(pressureEffect)      \
     X(viscosityEffect)     \
     X(gravityEffect)       \
-    X(externalEffect)
+    X(externalEffect)      \
+    X(foamEffect)
 
 #define SPHDEMO_DECLARE(f) EffectInfo f();
 SPHDEMO_EFFECTS(SPHDEMO_DECLARE)
@@ -163,11 +164,14 @@ std::vector<Stage> stagesFor(const std::vector<Effect>& listed, PlayStages play)
         stages.push_back(Stage::Neighbors);
         stages.push_back(Stage::Density);
     }
-    for (Effect e : running) stages.push_back(stageOf(e));
+    for (Effect e : running)
+        if (effectInfo(e).kind != EffectKind::Observer) stages.push_back(stageOf(e));
     stages.push_back(Stage::Integrate);
     if (play.solids) stages.push_back(Stage::Solids);
     stages.push_back(Stage::Boundary);
     if (play.sources) stages.push_back(Stage::Sources);
+    for (Effect e : running)
+        if (effectInfo(e).kind == EffectKind::Observer) stages.push_back(stageOf(e));
     return stages;
 }
 

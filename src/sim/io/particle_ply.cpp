@@ -1,6 +1,7 @@
 #include "sim/io/particle_ply.hpp"
 
 #include "sim/io/atomic_file.hpp"
+#include "sim/effects/foam.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -49,6 +50,31 @@ std::string writeParticlesPly(const std::filesystem::path& file, const Solver& s
     return writeFileAtomically(file, [&](std::FILE* f) {
         return std::fwrite(header, 1, static_cast<std::size_t>(len), f) == static_cast<std::size_t>(len) &&
                std::fwrite(rows.data(), sizeof(float), rows.size(), f) == rows.size();
+    });
+}
+
+std::string writeDiffusePly(const std::filesystem::path& file, const Solver& solver) {
+    const auto* foam = dynamic_cast<const FoamEffect*>(solver.observer(Effect::Foam));
+    const std::size_t n = foam ? foam->system().size() : 0;
+    constexpr std::size_t kRow = 7 * sizeof(float) + 1;
+    std::vector<unsigned char> rows(n * kRow);
+    for (std::size_t k = 0; k < n; ++k) {
+        const FoamSystem& d = foam->system();
+        const float r[7] = {d.positions()[k].x,  d.positions()[k].y,  d.positions()[k].z, d.velocities()[k].x,
+                            d.velocities()[k].y, d.velocities()[k].z, d.lifetimes()[k]};
+        std::memcpy(&rows[k * kRow], r, sizeof r);
+        rows[k * kRow + sizeof r] = static_cast<unsigned char>(d.kinds()[k]);
+    }
+    char header[512];
+    const int len = std::snprintf(header, sizeof header,
+                                  "ply\nformat binary_little_endian 1.0\ncomment sphdemo diffuse particles (foam effect)\n"
+                                  "comment time_s %.9g\nelement vertex %zu\nproperty float x\nproperty float y\nproperty float z\n"
+                                  "property float vx\nproperty float vy\nproperty float vz\nproperty float lifetime\n"
+                                  "property uchar kind\nend_header\n",
+                                  solver.time(), n);
+    return writeFileAtomically(file, [&](std::FILE* f) {
+        return std::fwrite(header, 1, static_cast<std::size_t>(len), f) == static_cast<std::size_t>(len) &&
+               std::fwrite(rows.data(), 1, rows.size(), f) == rows.size();
     });
 }
 

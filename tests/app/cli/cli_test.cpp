@@ -124,8 +124,9 @@ TEST(Cli, StatsCsvAppendsCompressionAndTheSolversIterations) {
     std::getline(csv, header);
     EXPECT_THAT(header, HasSubstr(",retries,compression_avg_pct,compression_max_pct,method,solver_iterations,"
                                   "divergence_iterations,divergence_err_pct,solver_capped_steps,"));
-    // (play's columns follow: emitted, drained, solid_contacts, pointer; no bodies in this scene)
-    EXPECT_THAT(header, ::testing::EndsWith(",solver_capped_steps,emitted,drained,solid_contacts,pointer"));
+    // (play's columns follow: emitted, drained, solid_contacts, pointer; no bodies in this scene; then
+    // the foam's spray, foam, bubbles)
+    EXPECT_THAT(header, ::testing::EndsWith(",solver_capped_steps,emitted,drained,solid_contacts,pointer,spray,foam,bubbles"));
     while (std::getline(csv, line)) last = line;
     // the last row: the method, at least the two density iterations DFSPH always takes, no cap hit
     std::vector<std::string> cells;
@@ -136,7 +137,7 @@ TEST(Cli, StatsCsvAppendsCompressionAndTheSolversIterations) {
         b = e + 1;
     }
     ASSERT_GE(cells.size(), 11u);
-    const std::size_t n = cells.size() - 4;  // before play's four
+    const std::size_t n = cells.size() - 7;  // before play's four and the foam's three
     EXPECT_EQ(cells[n - 5], "dfsph");
     EXPECT_GE(std::stod(cells[n - 4]), 2.0);
     EXPECT_GE(std::stod(cells[n - 3]), 1.0);

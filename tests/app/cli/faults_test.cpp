@@ -45,7 +45,11 @@ bool completePly(const fs::path& p) {
     const auto v = b.find("element vertex ");
     if (end == std::string::npos || v == std::string::npos) return false;
     const std::size_t n = std::stoul(b.substr(v + 15));
-    return b.size() == end + 11 + n * 8 * sizeof(float);
+    // the row's size from the header (particles: 8 floats; the foam's diffuse particles: 7 floats, a uchar)
+    std::size_t row = 0;
+    for (std::size_t at = b.find("property "); at != std::string::npos && at < end; at = b.find("property ", at + 1))
+        row += b.compare(at, 15, "property float ") == 0 ? 4 : b.compare(at, 15, "property uchar ") == 0 ? 1 : 0;
+    return b.size() == end + 11 + n * row;
 }
 
 std::vector<fs::path> partFiles(const fs::path& dir) {

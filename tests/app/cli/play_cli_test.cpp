@@ -145,7 +145,8 @@ method = "particles"
     const fs::path screen = writeFile(dir, "screen.toml", "[[event]]\ntime = 0\npointer = \"pull\"\nscreen = [0.5, 0.5]\n");
     const Result c = run("--headless splash --frames 5 --script " + screen.string() + " --out " + (dir / "c").string());
     EXPECT_EQ(c.code, 0) << c.output;
-    EXPECT_EQ(readCsv(dir / "c" / "stats.csv").rows[3][ptr], "pull");
+    const Table tc = readCsv(dir / "c" / "stats.csv");  // another scene: its stage columns differ, the names do not
+    EXPECT_EQ(tc.rows[3][tc.col("pointer")], "pull");
     fs::remove_all(dir);
 }
 

@@ -13,7 +13,7 @@ using namespace sph;
 using ::testing::HasSubstr;
 
 TEST(Registry, BuiltInEffectsAreRegisteredInTheOrderAStepRunsThem) {
-    ASSERT_GE(effectCount(), 4u);
+    ASSERT_GE(effectCount(), 5u);
     EXPECT_EQ(effectName(Effect::Pressure), "pressure");
     EXPECT_EQ(effectName(Effect::Viscosity), "viscosity");
     EXPECT_EQ(effectName(Effect::Gravity), "gravity");
@@ -21,7 +21,9 @@ TEST(Registry, BuiltInEffectsAreRegisteredInTheOrderAStepRunsThem) {
     EXPECT_EQ(effectInfo(Effect::Pressure).kind, EffectKind::Pressure);
     EXPECT_EQ(effectInfo(Effect::External).trigger, EffectTrigger::PlayInput);
     // what scenes may list, sorted by name; the external force is not among them
-    EXPECT_EQ(knownEffectNames(), "gravity, pressure, viscosity");
+    EXPECT_EQ(knownEffectNames(), "foam, gravity, pressure, viscosity");
+    EXPECT_EQ(effectName(Effect::Foam), "foam");
+    EXPECT_EQ(effectInfo(Effect::Foam).kind, EffectKind::Observer);  // one-way: after the step's stages
     EXPECT_FALSE(effectFromName("external"));
     EXPECT_EQ(effectFromName("viscosity"), Effect::Viscosity);
     EXPECT_EQ(stageCount(), stageIndex(Stage::FirstEffect) + effectCount());
@@ -87,7 +89,7 @@ TEST(Registry, ANameOrAKeyIsRegisteredOnlyOnce) {
     EffectInfo stage;
     stage.name = "density";
     EXPECT_THROW(registerEffect(stage), std::invalid_argument) << "a fixed stage's name";
-    EXPECT_EQ(effectCount(), 4u) << "a refused effect is not registered";
+    EXPECT_EQ(effectCount(), 5u) << "a refused effect is not registered";
 }
 
 TEST(Registry, EffectValuesLeftAtTheirDefaultsCompareEqual) {

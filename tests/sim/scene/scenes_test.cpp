@@ -109,7 +109,7 @@ TEST(Scenes, OutOfRangeValueGivesTheAllowedRangeAndUnit) {
 
 TEST(Scenes, UnknownEffectListsTheKnownEffects) {
     const std::string e = errorOf(R"(effects = ["gravity", "surface_tension"])" "\n[domain]\nmin=[0,0,0]\nmax=[1,1,1]\n");
-    EXPECT_THAT(e, HasSubstr("unknown effect 'surface_tension'; known: gravity, pressure, viscosity"));
+    EXPECT_THAT(e, HasSubstr("unknown effect 'surface_tension'; known: foam, gravity, pressure, viscosity"));
 }
 
 TEST(Scenes, UnknownKernelListsTheKernels) {
