@@ -11,6 +11,6 @@ add_custom_command(
   COMMENT "Embedding shaders")
 
 add_library(sphrender STATIC
-  camera.cpp colormap.cpp gl_program.cpp half_float.cpp renderer.cpp renderer_water.cpp water_targets.cpp "${EMBEDDED}")
+  camera.cpp colormap.cpp gl_program.cpp half_float.cpp renderer.cpp renderer_uploads.cpp renderer_water.cpp water_targets.cpp "${EMBEDDED}")
 target_include_directories(sphrender PUBLIC "${CMAKE_SOURCE_DIR}/src" PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(sphrender PUBLIC glad glm::glm)
