@@ -124,11 +124,23 @@ public:
     CompareRun(const CompareOptions& o, CompareScenes scenes) : o_(o), scenes_(std::move(scenes)), camera_(sceneCamera(scenes_.left)) {
         view_.quantity = colorQuantityFromName(o.color).value_or(ColorQuantity::Speed);
         view_.mode = renderModeFromName(o.render).value_or(RenderMode::Points);
-        surface_ = {showsSurface(view_.mode), 0.0f, 0.5f, 0.0f};
+        for (int k = 0; k < 2; ++k) {
+            views_[k] = view_;
+            const std::string& own = k == 0 ? o.leftRender : o.rightRender;
+            if (!own.empty()) views_[k].mode = renderModeFromName(own).value_or(view_.mode);
+        }
+        surface_ = {showsSurface(views_[0].mode) || showsSurface(views_[1].mode), 0.0f, 0.5f, 0.0f};
         sides_[0].scene = &scenes_.left;
         sides_[1].scene = &scenes_.right;
-        sides_[0].settings = settingsText(o.left);
-        sides_[1].settings = settingsText(o.right);
+        const auto label = [](const std::vector<std::string>& sets, const std::string& render) {
+            return settingsText(render.empty() ? sets : [&] {
+                std::vector<std::string> v = sets;
+                v.push_back("render=" + render);
+                return v;
+            }());
+        };
+        sides_[0].settings = label(o.left, o.leftRender);
+        sides_[1].settings = label(o.right, o.rightRender);
         sides_[0].width = o.width / 2;
         sides_[1].width = o.width - o.width / 2;
         dir_ = o.out.empty() ? fs::path("out") / (scenes_.left.folderName() + "-compare") : fs::path(o.out);
@@ -215,7 +227,7 @@ private:
             steps = s.solver->advance(1.0 / o_.fps);
             if (s.solver->failed()) return false;
         }
-        if (surface_.enabled) computeSurface(*s.solver, surface_, grid_, s.snap);
+        if (surface_.enabled && showsSurface(views_[&s == &sides_[0] ? 0 : 1].mode)) computeSurface(*s.solver, surface_, grid_, s.snap);
         fillSnapshot(*s.solver, view_.quantity, f, steps, 1, s.snap);
         s.cost.push(s.snap);
         return true;
@@ -225,8 +237,8 @@ private:
     void draw(int k, int f) {
         Side& s = sides_[k];
         s.target->bind();
-        uploadSnapshot(*s.renderer, s.snap, view_);
-        drawSnapshot(*s.renderer, camera_, s.snap, view_, s.scene->params.spacing, s.width, o_.height);
+        uploadSnapshot(*s.renderer, s.snap, views_[k]);
+        drawSnapshot(*s.renderer, camera_, s.snap, views_[k], s.scene->params.spacing, s.width, o_.height);
         const std::vector<std::string> label = compareLabel(s.settings, s.snap, s.cost.msPerStep());
         session_.imguiFrame(s.width, o_.height, 1.0 / o_.fps, f == 0, [&] { drawCompareLabel(label, 8.0f, 8.0f, k == 0 ? "left" : "right"); });
         render::readPixelsUpright(s.width, o_.height, s.rgb);
@@ -286,6 +298,7 @@ private:
     CompareScenes scenes_;
     const render::OrbitCamera camera_;  // both halves: the same camera
     ViewSettings view_;
+    ViewSettings views_[2];  ///< each side's: view_ with its own render=MODE
     SurfaceSettings surface_;
     fs::path dir_;
     OffscreenSession session_;

@@ -215,6 +215,22 @@ void checkCompare(CompareParse& c) {
         for (const std::string& kv : *list)
             if (kv.find('=') == std::string::npos || kv.front() == '=')
                 throw CLI::ValidationError("--left/--right/--set", "'" + kv + "' is not KEY=VALUE (e.g. solver.B=3000)");
+    // render=MODE on a side is its drawing, not a scene key: "mesh vs screen space" side by side
+    const auto takeRender = [&](std::vector<std::string>& side, std::string& into, const char* name) {
+        for (auto it = side.begin(); it != side.end();) {
+            if (it->rfind("render=", 0) != 0) {
+                ++it;
+                continue;
+            }
+            into = it->substr(7);
+            if (into != "points" && into != "surface" && into != "points+surface" && into != "water")
+                throw CLI::ValidationError(name, "render=" + into + ": allowed: points, surface, points+surface, water");
+            if (o.window) throw CLI::ValidationError(name, "render=" + into + ": a drawing per side is for the headless compare (the window draws both alike)");
+            it = side.erase(it);
+        }
+    };
+    takeRender(o.left, o.leftRender, "--left");
+    takeRender(o.right, o.rightRender, "--right");
     checkOut(o.out);
 }
 

@@ -48,6 +48,8 @@ struct CompareOptions {
     std::string scene;
     std::vector<std::string> sets;         ///< --set: both sides
     std::vector<std::string> left, right;  ///< --left, --right: one side each (after --set)
+    /// `render=MODE` in --left or --right (taken out of those lists): that side's drawing, "" for --render's
+    std::string leftRender, rightRender;
     int frames = 300;
     double fps = 60.0;
     int width = 1280, height = 720;        ///< the whole frame; each half is width/2 x height

@@ -121,10 +121,28 @@ TEST(TeachCli, CompareRefusesBadSettingsBeforeWritingAnything) {
     EXPECT_THAT(r.output, HasSubstr("is not KEY=VALUE"));
     r = run("compare splash --left kernel=muller --size 10x10 --out " + out.string());
     EXPECT_EQ(r.code, 2);
+    r = run("compare splash --left render=mesh --right render=water --frames 1 --out " + out.string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.output, HasSubstr("render=mesh: allowed: points, surface, points+surface, water"));
     EXPECT_FALSE(fs::exists(out));
     const Result h = run("compare --help");
     EXPECT_EQ(h.code, 0);
     EXPECT_THAT(h.output, HasSubstr("--left"));
+}
+
+// Mesh vs screen space side by side (issue 22): render=MODE on a side is that side's drawing, named in
+// its label and its summary line, not a scene key; the two halves differ although their runs are the same.
+TEST(TeachCli, CompareDrawsEachSideInItsOwnMode) {
+    const fs::path out = tempDir("compare-render");
+    fs::remove_all(out);
+    const Result r = run("compare splash --left render=surface --right render=water --color water --frames 2 --size 320x120 --out " +
+                         out.string());
+    if (r.output.find("cannot render headless") != std::string::npos) GTEST_SKIP() << r.output;
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("left  render=surface"));
+    EXPECT_THAT(r.output, HasSubstr("right render=water"));
+    EXPECT_TRUE(fs::exists(out / "frame_00002.png"));
+    fs::remove_all(out);
 }
 
 // A script can pin and unpin (a replayable lesson): inspect.csv follows the events.
