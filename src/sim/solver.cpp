@@ -71,8 +71,12 @@ Solver::Solver(Solver&&) noexcept = default;
 Solver& Solver::operator=(Solver&&) noexcept = default;
 
 void Solver::setEffects(std::vector<Effect> effects) {
+    const bool pressureBefore = has(Effect::Pressure);
     effects_ = std::move(effects);
     resolveStages();
+    // pressure turned back on: the fluid it left has piled up without it (8 rho0 after a quarter of a
+    // second in the slosh tank), which the first step would fling; relax it toward rest first
+    if (!pressureBefore && has(Effect::Pressure) && relaxFrom_ == 0.0f && steps_ > 0) relaxFrom_ = 1.0f;
     sizeArrays();
     if (has(Effect::Pressure)) {
         if (!pressure_ || pressure_->name() != methodName(params_.method)) pressure_ = stages::makePressureSolver(params_.method);

@@ -1,4 +1,5 @@
 // Live parameter changes: h rebuilds the grid and B takes effect at the next step, without a reset.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -64,5 +65,34 @@ TEST(LiveParameters, AJumpOfTheSupportRelaxesTheFluidPackedForTheOldOneInsteadOf
                 EXPECT_LT(measure(s).maxSpeedMps, 4.0) << "frame " << f + 1 << " after the change";
             }
         }
+    }
+}
+
+// The pressure effect off for a quarter of a second and on again (the panel's checkbox; the soak's
+// seed 1 found it): the fluid piles up without pressure to 8-9 rho0, and the first steps with it flung
+// that pile at 18-49 m/s or ran out of halvings with every method. Turning pressure on now relaxes the
+// pile toward rest before the next step: 1.3-1.8 m/s afterwards, the splash's own speed.
+TEST(LiveParameters, TurningPressureBackOnRelaxesThePileItLeft) {
+    for (const char* method : {"wcsph", "dfsph", "pbf"}) {
+        SCOPED_TRACE(method);
+        Solver s(sph::test::shippedScene("splash", {std::string("method=") + method}).setup());
+        s.prime();
+        const std::vector<Effect> all = s.effects();
+        std::vector<Effect> off;
+        for (Effect e : all)
+            if (e != Effect::Pressure) off.push_back(e);
+        double fastest = 0.0;
+        for (int f = 0; f < 30; ++f) {
+            if (f == 5) s.setEffects(off);
+            if (f == 20) {
+                EXPECT_GT(s.maxDensity(), 3.0f * 1000.0f) << "the pile must be there to relax";
+                s.setEffects(all);
+            }
+            s.advance(1.0 / 60.0);
+            ASSERT_FALSE(s.failed()) << "frame " << f << ": " << s.failure();
+            if (f >= 20) fastest = std::max(fastest, measure(s).maxSpeedMps);
+        }
+        std::printf("%s: pressure back on after 15 frames off: fastest %.2f m/s\n", method, fastest);
+        EXPECT_LT(fastest, 4.0);
     }
 }
