@@ -85,6 +85,25 @@ render::Colormap colormapFor(ColorQuantity q) {
     return q == ColorQuantity::Density ? render::Colormap::CoolWarm : render::Colormap::Viridis;
 }
 
+namespace {
+
+/// The foam's diffuse particles, grouped by kind (spray, foam, bubbles), while the effect runs.
+void fillDiffuse(const Solver& solver, Snapshot& out) {
+    out.diffuse.clear();
+    out.diffuseCounts = {0, 0, 0};
+    const auto* foam = dynamic_cast<const FoamEffect*>(solver.observer(Effect::Foam));
+    if (!foam) return;
+    const FoamSystem& d = foam->system();
+    for (int kind = 0; kind < 3; ++kind)
+        for (std::size_t k = 0; k < d.size(); ++k)
+            if (static_cast<int>(d.kinds()[k]) == kind) {
+                out.diffuse.push_back(d.positions()[k]);
+                ++out.diffuseCounts[static_cast<std::size_t>(kind)];
+            }
+}
+
+}  // namespace
+
 void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, std::uint64_t generation, Snapshot& out) {
     const ParticleState& s = solver.state();
     const std::size_t n = s.size();
@@ -92,17 +111,7 @@ void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, s
     out.frame = frame;
     out.time_s = solver.time();
     out.positions.assign(s.position.begin(), s.position.end());
-    out.diffuse.clear();
-    out.diffuseCounts = {0, 0, 0};
-    if (const auto* foam = dynamic_cast<const FoamEffect*>(solver.observer(Effect::Foam))) {
-        const FoamSystem& d = foam->system();
-        for (int kind = 0; kind < 3; ++kind)
-            for (std::size_t k = 0; k < d.size(); ++k)
-                if (static_cast<int>(d.kinds()[k]) == kind) {
-                    out.diffuse.push_back(d.positions()[k]);
-                    ++out.diffuseCounts[static_cast<std::size_t>(kind)];
-                }
-    }
+    fillDiffuse(solver, out);
     // A scene without density (gravity only) has nothing to show for density or pressure: speed instead.
     if ((q == ColorQuantity::Density && s.density.empty()) || (q == ColorQuantity::Pressure && s.pressure.empty())) {
         q = ColorQuantity::Speed;
