@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <glad/gl.h>
@@ -157,6 +158,9 @@ private:
     void drawWaterScene(const FrameView& v, int w, int h);
     void drawWaterSplats(const FrameView& v, const ParticleStyle& style, int pass);
     void drawWaterMesh(const FrameView& v, int pass);
+    /// Binds and clears pass 0's depth target (with the mesh's normals as a second attachment when
+    /// `normals`) or pass 1's thickness target (additive); returns its size.
+    std::pair<int, int> beginWaterPass(int pass, bool normals);
     void filterWater(const FrameView& v, const ParticleStyle& style);
     void blurThickness();
     void shadeWater(const FrameView& v, const ParticleStyle& style, GLuint target, int left, bool mesh);

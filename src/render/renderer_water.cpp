@@ -148,12 +148,14 @@ void Renderer::drawWaterScene(const FrameView& v, int w, int h) {
     drawSolids(v);
 }
 
-void Renderer::drawWaterSplats(const FrameView& v, const ParticleStyle& style, int pass) {
+std::pair<int, int> Renderer::beginWaterPass(int pass, bool normals) {
     const int rw = pass == 0 ? water_->reducedWidth() : water_->thickWidth();
     const int rh = pass == 0 ? water_->reducedHeight() : water_->thickHeight();
     glViewport(0, 0, rw, rh);
     if (pass == 0) {
         glBindFramebuffer(GL_FRAMEBUFFER, water_->depthFbo);
+        const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        if (normals) glDrawBuffers(2, both);
         glClearColor(kFar, 0.0f, 0.0f, 1.0f);
         glClearDepth(1.0);
         glEnable(GL_DEPTH_TEST);
@@ -167,8 +169,13 @@ void Renderer::drawWaterSplats(const FrameView& v, const ParticleStyle& style, i
         glClear(GL_COLOR_BUFFER_BIT);
         glDisable(GL_DEPTH_TEST);
         glEnable(GL_BLEND);
-        glBlendFunc(GL_ONE, GL_ONE);
+        glBlendFunc(GL_ONE, GL_ONE);  // the chords add up
     }
+    return {rw, rh};
+}
+
+void Renderer::drawWaterSplats(const FrameView& v, const ParticleStyle& style, int pass) {
+    const auto [rw, rh] = beginWaterPass(pass, false);
     const float r = std::max(style.look.splatRadius_m(), 1e-6f), a = style.look.spacing_m;
     setSpriteUniforms(waterSplat_, v, r, rh, style);
     glUniform1i(waterSplat_.uniform("uPass"), pass);
@@ -183,29 +190,8 @@ void Renderer::drawWaterSplats(const FrameView& v, const ParticleStyle& style, i
 
 /// The depth and thickness passes for the surface mesh (water_mesh.frag).
 void Renderer::drawWaterMesh(const FrameView& v, int pass) {
-    const int rw = pass == 0 ? water_->reducedWidth() : water_->thickWidth();
-    const int rh = pass == 0 ? water_->reducedHeight() : water_->thickHeight();
-    glViewport(0, 0, rw, rh);
     glDisable(GL_CULL_FACE);
-    if (pass == 0) {
-        glBindFramebuffer(GL_FRAMEBUFFER, water_->depthFbo);
-        const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-        glDrawBuffers(2, both);
-        glClearColor(kFar, 0.0f, 0.0f, 1.0f);
-        glClearDepth(1.0);
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-        glDepthMask(GL_TRUE);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        glDisable(GL_BLEND);
-    } else {
-        glBindFramebuffer(GL_FRAMEBUFFER, water_->thickFbo[0]);
-        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        glDisable(GL_DEPTH_TEST);
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_ONE, GL_ONE);
-    }
+    const auto [rw, rh] = beginWaterPass(pass, true);
     glUseProgram(waterMesh_.id());
     glUniformMatrix4fv(waterMesh_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
     glUniformMatrix4fv(waterMesh_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
