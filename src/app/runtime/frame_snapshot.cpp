@@ -89,17 +89,22 @@ namespace {
 
 /// The foam's diffuse particles, grouped by kind (spray, foam, bubbles), while the effect runs.
 void fillDiffuse(const Solver& solver, Snapshot& out) {
-    out.diffuse.clear();
     out.diffuseCounts = {0, 0, 0};
     const auto* foam = dynamic_cast<const FoamEffect*>(solver.observer(Effect::Foam));
-    if (!foam) return;
-    const FoamSystem& d = foam->system();
-    for (int kind = 0; kind < 3; ++kind)
-        for (std::size_t k = 0; k < d.size(); ++k)
-            if (static_cast<int>(d.kinds()[k]) == kind) {
-                out.diffuse.push_back(d.positions()[k]);
-                ++out.diffuseCounts[static_cast<std::size_t>(kind)];
-            }
+    // sized to this frame's count, not kept at the largest a run reached: a budget raised to 100,000
+    // and back held 1.2 MB in each snapshot buffer (the soak's seed 12 saw it at home)
+    std::vector<glm::vec3> diffuse;
+    if (foam) {
+        const FoamSystem& d = foam->system();
+        diffuse.reserve(d.size());
+        for (int kind = 0; kind < 3; ++kind)
+            for (std::size_t k = 0; k < d.size(); ++k)
+                if (static_cast<int>(d.kinds()[k]) == kind) {
+                    diffuse.push_back(d.positions()[k]);
+                    ++out.diffuseCounts[static_cast<std::size_t>(kind)];
+                }
+    }
+    out.diffuse.swap(diffuse);
 }
 
 }  // namespace
