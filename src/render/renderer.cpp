@@ -171,12 +171,7 @@ void Renderer::setDomain(glm::vec3 lo, glm::vec3 hi) {
 void Renderer::uploadParticles(std::span<const glm::vec3> positions, std::span<const float> scalars) {
     reserve(positions.size());
     count_ = positions.size();
-    fluidMin_ = glm::vec3(std::numeric_limits<float>::max());
-    fluidMax_ = glm::vec3(std::numeric_limits<float>::lowest());
-    for (const glm::vec3& p : positions) {
-        fluidMin_ = glm::min(fluidMin_, p);
-        fluidMax_ = glm::max(fluidMax_, p);
-    }
+    boundsOf(positions, fluidMin_, fluidMax_);
     bindPositionFormat();
     glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
     if (format_ == PositionFormat::Float32) {
@@ -366,6 +361,15 @@ void Renderer::draw(const FrameView& v, const ParticleStyle& style, const FrameC
     glBindVertexArray(0);
     glUseProgram(0);
     glDisable(GL_SCISSOR_TEST);
+}
+
+void boundsOf(std::span<const glm::vec3> points, glm::vec3& lo, glm::vec3& hi) {
+    lo = glm::vec3(std::numeric_limits<float>::max());
+    hi = glm::vec3(std::numeric_limits<float>::lowest());
+    for (const glm::vec3& p : points) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
 }
 
 void readPixelsUpright(int width, int height, std::vector<std::uint8_t>& rgb) {

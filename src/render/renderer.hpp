@@ -218,6 +218,9 @@ private:
     std::vector<std::uint16_t> halfScratch_;
 };
 
+/// The bounding box of `points` (lo > hi for none): what the water's passes are scissored to.
+void boundsOf(std::span<const glm::vec3> points, glm::vec3& lo, glm::vec3& hi);
+
 /// Reads the bound framebuffer's colour (RGB, 8 bits) into `rgb`, rows top to bottom (upright image).
 void readPixelsUpright(int width, int height, std::vector<std::uint8_t>& rgb);
 

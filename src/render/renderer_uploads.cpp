@@ -36,12 +36,7 @@ void Renderer::uploadMesh(std::span<const glm::vec3> positions, std::span<const 
     glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(indices.size_bytes()), indices.data());
     glBindVertexArray(0);
     meshIndices_ = indices.size();
-    meshMin_ = glm::vec3(std::numeric_limits<float>::max());
-    meshMax_ = glm::vec3(std::numeric_limits<float>::lowest());
-    for (const glm::vec3& p : positions) {
-        meshMin_ = glm::min(meshMin_, p);
-        meshMax_ = glm::max(meshMax_, p);
-    }
+    boundsOf(positions, meshMin_, meshMax_);
 }
 
 void Renderer::createMesh(MeshBuffers& m) {
