@@ -52,8 +52,7 @@ std::string writeMeshPly(const std::filesystem::path& file, const Mesh& m, doubl
                      "property float nx\nproperty float ny\nproperty float nz\nelement face %zu\n"
                      "property list uchar uint vertex_indices\nend_header\n",
                      time_s, m.positions.size(), m.triangleCount());
-        return std::fwrite(rows.data(), sizeof(float), rows.size(), f) == rows.size() &&
-               std::fwrite(faces.data(), 1, faces.size(), f) == faces.size();
+        return writeBytes(f, rows.data(), rows.size() * sizeof(float)) && writeBytes(f, faces.data(), faces.size());
     });
 }
 

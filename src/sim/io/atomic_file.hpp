@@ -13,6 +13,12 @@ namespace sph {
 /// Returns "" or "cannot write FILE: <reason>".
 [[nodiscard]] std::string writeFileAtomically(const std::filesystem::path& file, const std::function<bool(std::FILE*)>& body);
 
+/// Writes `bytes` bytes from `data` (which may be null when there are none: an empty vector's data(),
+/// which fwrite must not be given); true when all went out.
+[[nodiscard]] inline bool writeBytes(std::FILE* f, const void* data, std::size_t bytes) {
+    return bytes == 0 || std::fwrite(data, 1, bytes, f) == bytes;
+}
+
 /// A file written bit by bit over a run (stats.csv, one row a frame) that appears under its name only
 /// when the run closes it: FILE.part until commit() renames it. discard() (and the destructor, if
 /// neither was called) removes the part file; a process killed in between leaves FILE.part, never a

@@ -49,7 +49,7 @@ std::string writeParticlesPly(const std::filesystem::path& file, const Solver& s
 
     return writeFileAtomically(file, [&](std::FILE* f) {
         return std::fwrite(header, 1, static_cast<std::size_t>(len), f) == static_cast<std::size_t>(len) &&
-               std::fwrite(rows.data(), sizeof(float), rows.size(), f) == rows.size();
+               writeBytes(f, rows.data(), rows.size() * sizeof(float));
     });
 }
 
@@ -74,7 +74,7 @@ std::string writeDiffusePly(const std::filesystem::path& file, const Solver& sol
                                   solver.time(), n);
     return writeFileAtomically(file, [&](std::FILE* f) {
         return std::fwrite(header, 1, static_cast<std::size_t>(len), f) == static_cast<std::size_t>(len) &&
-               std::fwrite(rows.data(), 1, rows.size(), f) == rows.size();
+               writeBytes(f, rows.data(), rows.size());  // no foam yet: the header alone
     });
 }
 

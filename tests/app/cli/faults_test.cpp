@@ -140,12 +140,14 @@ TEST(Faults, AVideoPastTheLimitLeavesNoMp4) {
 TEST(Faults, KillNineMidRecordingLeavesOnlyWholeFiles) {
     const fs::path out = tempDir("kill9");
     fs::create_directories(out);
+    // sphdemo's own words go to a log beside the folder: if it stopped before the kill, they say why
+    const fs::path log = out.string() + ".log";
     const std::string cmd = std::string(SPHDEMO_BIN) + " --headless splash --render points --size 320x240 --frames 2000 --export-every 1 --out " +
-                            out.string() + " > /dev/null 2>&1 & pid=$!; n=0; while [ $n -lt 8 ]; do sleep 0.05; n=$(ls " + out.string() +
+                            out.string() + " > " + log.string() + " 2>&1 & pid=$!; n=0; while [ $n -lt 8 ]; do sleep 0.05; n=$(ls " + out.string() +
                             " | grep -c '^frame_.*png$'); kill -0 $pid 2>/dev/null || break; done; kill -9 $pid; wait $pid; echo killed $?";
     const Result r = sph::test::runCommand(cmd);
     if (!fs::exists(out / "frame_00000.png") && !fs::exists(out / "stats.csv.part")) GTEST_SKIP() << "no EGL here: " << r.output;
-    EXPECT_THAT(r.output, HasSubstr("killed 137"));  // 128 + SIGKILL: it was still running
+    EXPECT_THAT(r.output, HasSubstr("killed 137")) << "sphdemo stopped before the kill, saying: " << slurp(log);  // 128 + SIGKILL: it was still running
     int frames = 0, plys = 0;
     for (const auto& e : fs::directory_iterator(out)) {
         const std::string name = e.path().filename().string();

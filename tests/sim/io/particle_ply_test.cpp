@@ -55,3 +55,22 @@ TEST(ParticlePly, RowsAreTheParticlesInIdOrderUnderTheAgreedHeader) {
     EXPECT_FALSE(fs::exists(dir / "p.ply.part"));
     fs::remove_all(dir);
 }
+
+// Before the first splash the foam effect has no diffuse particles: the export is the header alone
+// (element vertex 0), not an error (the ASan + UBSan build once stopped here: fwrite was given an empty
+// vector's null data()).
+TEST(ParticlePly, ADiffuseExportWithNoFoamYetIsTheHeaderAlone) {
+    const fs::path dir = test::freshTempDir("ply", "diffuse-empty");
+    fs::create_directories(dir);
+    Solver s(test::shippedScene("splash").setup());
+    ASSERT_NE(s.observer(Effect::Foam), nullptr) << "splash lists foam";
+    ASSERT_EQ(writeDiffusePly(dir / "d.ply", s), "");
+    std::ifstream in(dir / "d.ply", std::ios::binary);
+    std::stringstream all;
+    all << in.rdbuf();
+    const std::string bytes = all.str();
+    EXPECT_THAT(bytes, HasSubstr("element vertex 0\n"));
+    EXPECT_EQ(bytes.size(), bytes.find("end_header\n") + 11) << "nothing after the header";
+    EXPECT_FALSE(fs::exists(dir / "d.ply.part"));
+    fs::remove_all(dir);
+}
