@@ -23,6 +23,7 @@ add_library(sphsim STATIC
   effects/foam.cpp
   effects/viscosity.cpp
   effects/external.cpp
+  effects/surface_tension.cpp
   pressure/pressure_solver.cpp
   pressure/wcsph.cpp
   pressure/dfsph.cpp

@@ -40,6 +40,8 @@ float Solver::speedBound() const {
         }
     }
     play += motion_.peakSpeed() + (shake_ ? shake_->peakSpeed() : 0.0f) + (pointer_ ? pointerSpeed(*pointer_) : 0.0f);
+    for (Effect e : effects_)  // the listed effects' own speeds (surface tension's capillary waves)
+        if (const auto& speed = effectInfo(e).speedScale) play += speed(p);
     return 2.0f * (std::sqrt(2.0f * glm::length(p.gravity) * H) + initialMaxSpeed_ + std::sqrt(2.0f * pmax / p.rho0) + play) +
            soundSpeed(p) + 1.0f;
 }

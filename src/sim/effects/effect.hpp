@@ -162,6 +162,9 @@ struct EffectInfo {
     EffectNeeds needs;
     std::vector<ParamSpec> params;
     std::optional<StepLimitSpec> stepLimit;
+    /// The speed its forces can give a particle, m/s (the blow-up guard's speed bound adds it twice, as
+    /// it does the play inputs'); null for an effect that only damps or pushes as gravity does.
+    std::function<float(const SolverParams&)> speedScale;
     /// --check's line for it (after its name), "" for none.
     std::function<std::string(const SolverParams&)> describe;
     glm::vec3 colour{1.0f};    ///< the inspector's row and arrow (RGB, 0..1)

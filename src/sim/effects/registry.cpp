@@ -15,7 +15,8 @@ namespace effects {
     X(viscosityEffect)     \
     X(gravityEffect)       \
     X(externalEffect)      \
-    X(foamEffect)
+    X(foamEffect)          \
+    X(surfaceTensionEffect)
 
 #define SPHDEMO_DECLARE(f) EffectInfo f();
 SPHDEMO_EFFECTS(SPHDEMO_DECLARE)

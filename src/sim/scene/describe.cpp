@@ -46,10 +46,12 @@ void describeMethod(std::ostream& o, const SolverParams& p) {
       << "\n";
 }
 
-/// One line per registered effect that says something of itself (viscosity, gravity, ...).
-void describeEffects(std::ostream& o, const SolverParams& p) {
-    for (const EffectInfo& e : effectRegistry()) {
-        if (!e.describe) continue;
+/// One line per listed effect that says something of itself (viscosity, gravity, ...): an effect the
+/// scene does not list does not run, and its settings would only mislead.
+void describeEffects(std::ostream& o, const SolverParams& p, const std::vector<Effect>& listed) {
+    for (std::size_t k = 0; k < effectRegistry().size(); ++k) {
+        const EffectInfo& e = effectRegistry()[k];
+        if (!e.describe || !contains(listed, effectAt(k))) continue;
         std::string label(e.name);
         label.resize(std::max<std::size_t>(label.size() + 1, 12), ' ');
         o << label << e.describe(p) << "\n";
@@ -164,7 +166,7 @@ std::string Scene::describe() const {
       << " neighbours in the lattice\n";
     describeNeighbours(o, p);
     describeMethod(o, p);
-    describeEffects(o, p);
+    describeEffects(o, p, effects);
     describeTimeStep(o, p, effects);
     describeBoundary(o, p, camera);
     describeBlocks(o, *this);

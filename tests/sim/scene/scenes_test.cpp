@@ -108,8 +108,8 @@ TEST(Scenes, OutOfRangeValueGivesTheAllowedRangeAndUnit) {
 }
 
 TEST(Scenes, UnknownEffectListsTheKnownEffects) {
-    const std::string e = errorOf(R"(effects = ["gravity", "surface_tension"])" "\n[domain]\nmin=[0,0,0]\nmax=[1,1,1]\n");
-    EXPECT_THAT(e, HasSubstr("unknown effect 'surface_tension'; known: foam, gravity, pressure, viscosity"));
+    const std::string e = errorOf(R"(effects = ["gravity", "surface_tention"])" "\n[domain]\nmin=[0,0,0]\nmax=[1,1,1]\n");
+    EXPECT_THAT(e, HasSubstr("unknown effect 'surface_tention'; known: foam, gravity, pressure, surface_tension, viscosity"));
 }
 
 TEST(Scenes, UnknownKernelListsTheKernels) {

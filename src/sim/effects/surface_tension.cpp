@@ -1,0 +1,171 @@
+// Surface tension and adhesion: Akinci, Akinci & Teschner 2013, "Versatile surface tension and adhesion
+// for SPH fluids" (ACM TOG 32(6)).
+//   cohesion   a_i -= gamma sum_j K_ij m_j C(r) x_ij / r    (C: repulsive below 0.27 H, attractive above)
+//   curvature  a_i -= gamma sum_j K_ij (n_i - n_j),  n_i = H sum_j V_j grad W_ij  (zero inside, ~1 at the surface)
+//   K_ij = 2 rho0 / (rho_i + rho_j)                          (corrects the surface's particle deficiency)
+//   adhesion   a_i -= beta sum_k Psi_k A(r) x_ik / r        (the wall samples: walls, obstacles, bodies)
+// with H the kernel support. The paper's gamma is a model coefficient, not sigma: a scene states sigma in
+// N/m and gamma = sigma / (kSigmaPerGamma rho0^2 H^2). The pair forces' surface stress scales as
+// gamma rho0^2 H^2 (Kirkwood-Buff: sigma = pi/8 n^2 int f(r) r^4 dr for a pair force f, here
+// gamma m^2 C); kSigmaPerGamma was measured from the Young-Laplace jump of resting zero-g drops
+// (docs/effects.md: two radii, DFSPH, the interior pressure averaged over a second) and is checked by
+// tests/sim/effects/surface_tension_test.cpp. The cohesion and curvature terms are antisymmetric in
+// i, j (K_ij and C are symmetric), so they conserve momentum; adhesion pulls the fluid toward the
+// solids (its reaction on bodies is left out: one-way, as the solids' other forces on the fluid).
+#include "sim/effects/effect.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "sim/effects/pair_visit.hpp"
+#include "sim/stages/context.hpp"
+
+namespace sph::effects {
+
+namespace {
+
+using stages::Context;
+
+/// sigma (N/m) per unit of the paper's gamma rho0^2 H^2 (measured: see the file's head).
+constexpr float kSigmaPerGamma = 0.0118f;
+
+/// Akinci's cohesion spline C(r) and adhesion spline A(r) for support H, their constants computed once.
+struct Splines {
+    float H, c, h6, a;
+    explicit Splines(float support)
+        : H(support), c(32.0f / (std::numbers::pi_v<float> * std::pow(support, 9.0f))), h6(std::pow(support, 6.0f) / 64.0f),
+          a(0.007f / std::pow(support, 3.25f)) {}
+    [[nodiscard]] float cohesion(float r) const {
+        const float t = (H - r) * r;
+        const float t3 = t * t * t;
+        if (r > H) return 0.0f;
+        return 2.0f * r > H ? c * t3 : c * (2.0f * t3 - h6);
+    }
+    [[nodiscard]] float adhesion(float r) const {
+        if (2.0f * r <= H || r > H) return 0.0f;
+        return a * std::sqrt(std::sqrt(std::max(-4.0f * r * r / H + 6.0f * r - 2.0f * H, 0.0f)));
+    }
+};
+
+struct Coefficients {
+    float gamma = 0.0f, beta = 0.0f;
+};
+
+class SurfaceTension final : public ForceEffect {
+public:
+    explicit SurfaceTension(const ParamSpec* sigma, const ParamSpec* adhesion) : sigma_(sigma), adhesion_(adhesion) {}
+
+    void resize(std::size_t n) override { normal_.resize(n); }
+
+    void addForces(Context& c) override {
+        const std::size_t n = c.size();
+        normal_.resize(n);
+        withKernelNormals(c);
+        glm::vec3* acc = c.state.acceleration.data();
+        const Coefficients k = coefficients(c);
+#pragma omp parallel for schedule(dynamic, 256)
+        for (std::size_t i = 0; i < n; ++i) acc[i] += sum(c, k, i);
+    }
+
+    [[nodiscard]] glm::vec3 termOf(const Context& c, std::size_t i) const override {
+        if (normal_.size() != c.size()) return glm::vec3(0.0f);
+        return sum(c, coefficients(c), i);
+    }
+
+private:
+    [[nodiscard]] Coefficients coefficients(const Context& c) const {
+        const float H = c.support;
+        const float sigma = paramValue(c.params, *sigma_);
+        return {sigma / (kSigmaPerGamma * c.params.rho0 * c.params.rho0 * H * H), paramValue(c.params, *adhesion_)};
+    }
+
+    /// n_i = H sum_j V_j grad W_ij for every particle.
+    void withKernelNormals(const Context& c) {
+        stages::withKernel(c.params.kernel, c.params.h, [&](const auto& kernel) {
+            const std::size_t n = c.size();
+            const float* vol = c.work.vol.data();
+            const float H = c.support;
+#pragma omp parallel for schedule(dynamic, 256)
+            for (std::size_t i = 0; i < n; ++i) {
+                glm::vec3 s(0.0f);
+                stages::forFluidPairs(c, i, [&](std::size_t j, float dx, float dy, float dz, float r) {
+                    s += (vol[j] * kernel.gradient(r) / r) * glm::vec3(dx, dy, dz);
+                });
+                normal_[i] = H * s;
+            }
+        });
+    }
+
+    /// Particle i's acceleration from cohesion, curvature and adhesion.
+    [[nodiscard]] glm::vec3 sum(const Context& c, const Coefficients& k, std::size_t i) const {
+        const Splines sp(c.support);
+        const float m = c.particleMass;
+        const float rho0 = c.params.rho0;
+        const float* rho = c.state.density.data();
+        const glm::vec3 ni = normal_[i];
+        glm::vec3 st(0.0f);
+        stages::forFluidPairs(c, i, [&](std::size_t j, float dx, float dy, float dz, float r) {
+            const float kij = 2.0f * rho0 / (rho[i] + rho[j]);
+            st += kij * ((m * sp.cohesion(r) / r) * glm::vec3(dx, dy, dz) + (ni - normal_[j]));
+        });
+        glm::vec3 adh(0.0f);
+        if (k.beta > 0.0f) {
+            stages::forWallPairs(c, i, [&](std::size_t, float dx, float dy, float dz, float r, float psi) {
+                adh += (psi * sp.adhesion(r) / r) * glm::vec3(dx, dy, dz);
+            });
+        }
+        return -k.gamma * st - k.beta * adh;
+    }
+
+    const ParamSpec* sigma_;
+    const ParamSpec* adhesion_;
+    std::vector<glm::vec3> normal_;  ///< n_i of the step (sorted order)
+};
+
+ParamSpec stParam(std::string_view key, std::string_view unit, std::string_view help, double hi, double def, PanelSlider panel) {
+    ParamSpec s;
+    s.table = "surface_tension";
+    s.key = key;
+    s.unit = unit;
+    s.help = help;
+    s.min = 0.0;
+    s.max = hi;
+    s.def = def;
+    s.panel = panel;
+    return s;
+}
+
+}  // namespace
+
+EffectInfo surfaceTensionEffect() {
+    EffectInfo e;
+    e.name = "surface_tension";
+    e.summary = "cohesion, curvature and adhesion to the solids (Akinci, Akinci & Teschner 2013)";
+    e.needs = {.neighbors = true, .density = true, .velocities = false, .volumes = true};
+    e.params = {stParam("sigma", "N/m", "the surface tension coefficient (water 0.0728; a centimetre-spaced demo needs 1-100: exaggerated)",
+                        1e4, 1.0, {.shown = true, .min = 0.0f, .max = 200.0f, .logarithmic = true, .format = "%.3g N/m"}),
+                stParam("adhesion", "", "Akinci's beta: how strongly the fluid clings to walls, obstacles and bodies (0: not at all)", 1e4,
+                        0.0, {.shown = true, .min = 0.0f, .max = 200.0f, .logarithmic = true, .format = "%.3g"})};
+    // capillary waves at the shortest wavelength the particles resolve (two spacings): sqrt(2 pi sigma / (rho0 lambda))
+    e.speedScale = [](const SolverParams& p) {
+        const float sigma = paramValue(p, effectInfo(*effectFromName("surface_tension")).params[0]);
+        return std::sqrt(2.0f * std::numbers::pi_v<float> * sigma / (p.rho0 * 2.0f * p.spacing));
+    };
+    e.describe = [](const SolverParams& p) {
+        const auto& params = effectInfo(*effectFromName("surface_tension")).params;
+        char b[160];
+        std::snprintf(b, sizeof b, "sigma = %g N/m, adhesion beta = %g", static_cast<double>(paramValue(p, params[0])),
+                      static_cast<double>(paramValue(p, params[1])));
+        return std::string(b);
+    };
+    e.colour = {1.00f, 0.55f, 0.75f};
+    e.create = [] {
+        const auto& params = effectInfo(*effectFromName("surface_tension")).params;
+        return std::make_unique<SurfaceTension>(&params[0], &params[1]);
+    };
+    return e;
+}
+
+}  // namespace sph::effects

@@ -1,0 +1,277 @@
+// Surface tension and adhesion (Akinci, Akinci & Teschner 2013): a drop oscillates at Rayleigh's
+// frequency for the sigma the scene states (the calibration), its oscillation dies at the order of
+// Lamb's viscous rate, an elongated block becomes a sphere without compressing, with every pressure
+// solver, and adhesion spreads a drop on the floor.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sim/scene/scene.hpp"
+#include "sim/solver.hpp"
+
+using namespace sph;
+
+namespace {
+
+/// Zero gravity, clamp walls far from the fluid, a block of fluid at the centre.
+std::string zeroGravityBlock(const std::string& method, float spacing, glm::vec3 half, float sigma, float mu) {
+    char b[1024];
+    std::snprintf(b, sizeof b, R"(
+effects = ["pressure", "viscosity", "surface_tension"]
+[domain]
+min = [-0.5, -0.5, 0.0]
+max = [0.5, 0.5, 1.0]
+[particles]
+spacing = %g
+[[fluid]]
+min = [%g, %g, %g]
+max = [%g, %g, %g]
+[solver]
+method = "%s"
+h = %g
+B = 5000.0
+mu = %g
+kernel = "cubic_spline"
+gravity = [0.0, 0.0, 0.0]
+[surface_tension]
+sigma = %g
+[boundary]
+method = "clamp"
+)",
+                  spacing, -half.x, -half.y, 0.5 - half.z, half.x, half.y, 0.5 + half.z, method.c_str(), 1.2 * spacing, mu, sigma);
+    return b;
+}
+
+/// Smallest over largest eigenvalue of the cloud's inertia tensor (1 for a sphere and for a cube).
+double inertiaRatio(const ParticleState& st) {
+    glm::dvec3 c(0.0);
+    for (const glm::vec3& x : st.position) c += glm::dvec3(x);
+    c /= static_cast<double>(st.size());
+    double I[3][3] = {};
+    for (const glm::vec3& x : st.position) {
+        const glm::dvec3 d = glm::dvec3(x) - c;
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) I[a][b] += (a == b ? glm::dot(d, d) : 0.0) - d[a] * d[b];
+    }
+    // the eigenvalues of a symmetric 3x3 matrix in closed form (Smith 1961)
+    const double q = (I[0][0] + I[1][1] + I[2][2]) / 3.0;
+    const double p1 = I[0][1] * I[0][1] + I[0][2] * I[0][2] + I[1][2] * I[1][2];
+    const double p2 = (I[0][0] - q) * (I[0][0] - q) + (I[1][1] - q) * (I[1][1] - q) + (I[2][2] - q) * (I[2][2] - q) + 2.0 * p1;
+    const double p = std::sqrt(p2 / 6.0);
+    if (p < 1e-15) return 1.0;
+    double B[3][3];
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) B[a][b] = (I[a][b] - (a == b ? q : 0.0)) / p;
+    const double det = B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) - B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
+                       B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0]);
+    const double phi = std::acos(std::clamp(det / 2.0, -1.0, 1.0)) / 3.0;
+    return (q + 2.0 * p * std::cos(phi + 2.0 * std::numbers::pi / 3.0)) / (q + 2.0 * p * std::cos(phi));
+}
+
+/// The mean density of the particles within half the equivalent radius of the centre.
+double interiorDensity(const ParticleState& st) {
+    glm::dvec3 c(0.0);
+    for (const glm::vec3& x : st.position) c += glm::dvec3(x);
+    c /= static_cast<double>(st.size());
+    double r2 = 0.0;
+    for (const glm::vec3& x : st.position) r2 += glm::dot(glm::dvec3(x) - c, glm::dvec3(x) - c);
+    const double radius = std::sqrt(r2 / static_cast<double>(st.size()) * 5.0 / 3.0);  // a uniform ball's
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < st.size(); ++i)
+        if (glm::length(glm::dvec3(st.position[i]) - c) < 0.5 * radius) {
+            sum += st.density[i];
+            ++n;
+        }
+    return n > 0 ? sum / n : 0.0;
+}
+
+struct Oscillation {
+    double omega = 0.0;      ///< rad/s, from the zero crossings of the deformation
+    double decayRate = 0.0;  ///< 1/s, from the first and last peaks' amplitudes
+    int crossings = 0;
+};
+
+/// A sphere of radius R stretched 8 % along x (volume kept), released at rest; the deformation
+/// (<x^2> - <y^2 + z^2>/2) / (<x^2> + <y^2 + z^2>/2) is sampled at 240 Hz for `seconds`.
+Oscillation rayleighRun(float sigma, float mu, float R, float spacing, double seconds) {
+    Scene scene = parseScene(zeroGravityBlock("pbf", spacing, glm::vec3(R + spacing), sigma, mu), "rayleigh drop");
+    SolverSetup su = scene.setup();
+    const glm::vec3 c(0.0f, 0.0f, 0.5f);
+    const float a = 0.08f;
+    std::vector<glm::vec3> drop;
+    for (const glm::vec3& x : su.positions) {
+        const glm::vec3 d = x - c;
+        if (glm::length(d) < R) drop.push_back(c + glm::vec3(d.x * (1.0f + a), d.y / std::sqrt(1.0f + a), d.z / std::sqrt(1.0f + a)));
+    }
+    su.positions = drop;
+    su.velocities.assign(drop.size(), glm::vec3(0.0f));
+    Solver s(su);
+    s.prime();
+    std::vector<double> t, y;
+    const double fps = 240.0;
+    for (int k = 0; k < static_cast<int>(seconds * fps); ++k) {
+        s.advance(1.0 / fps);
+        EXPECT_FALSE(s.failed()) << s.failure();
+        if (s.failed()) return {};
+        glm::dvec3 cm(0.0);
+        for (const glm::vec3& x : s.state().position) cm += glm::dvec3(x);
+        cm /= static_cast<double>(s.state().size());
+        double xx = 0.0, yy = 0.0;
+        for (const glm::vec3& x : s.state().position) {
+            const glm::dvec3 d = glm::dvec3(x) - cm;
+            xx += d.x * d.x;
+            yy += 0.5 * (d.y * d.y + d.z * d.z);
+        }
+        t.push_back(s.time());
+        y.push_back((xx - yy) / (xx + yy));
+    }
+    double mean = 0.0;
+    for (double v : y) mean += v;
+    mean /= static_cast<double>(y.size());
+    std::vector<double> zc, peaks, peakTimes;
+    double peak = 0.0, peakTime = 0.0;
+    for (std::size_t k = 1; k < y.size(); ++k) {
+        const double u = y[k - 1] - mean, v = y[k] - mean;
+        if (std::abs(v) > std::abs(peak)) {
+            peak = v;
+            peakTime = t[k];
+        }
+        if (u * v < 0.0) {
+            zc.push_back(t[k - 1] + (t[k] - t[k - 1]) * u / (u - v));
+            if (peak != 0.0) {
+                peaks.push_back(std::abs(peak));
+                peakTimes.push_back(peakTime);
+            }
+            peak = 0.0;
+        }
+    }
+    Oscillation o;
+    o.crossings = static_cast<int>(zc.size());
+    if (zc.size() >= 3) o.omega = std::numbers::pi * static_cast<double>(zc.size() - 1) / (zc.back() - zc.front());
+    if (peaks.size() >= 3) o.decayRate = std::log(peaks.front() / peaks.back()) / (peakTimes.back() - peakTimes.front());
+    return o;
+}
+
+}  // namespace
+
+// Rayleigh (1879): a free drop's mode 2 oscillates at omega^2 = 8 sigma / (rho R^3). At two values of
+// sigma (so the dependence is right, not one point) the measured frequency is within 15 % (the
+// tolerance: the drop is 10 spacings across, and PBF's and the calibration's own spread, 4 % between
+// PBF and WCSPH and 6 % between spacings 0.01 and 0.0133 when kSigmaPerGamma was measured).
+// The damping: PBF's own dissipation (0.1-0.8 /s here) outweighs Lamb's 5 nu / R^2 = 0.025 /s at
+// mu = 0.05 Pa s, so the check is on the viscosity's share: raising mu to 0.5 Pa s adds a decay rate
+// within a factor of two of Lamb's 0.225 /s ("of the right order"; measured 0.33 /s).
+TEST(SurfaceTension, ADropOscillatesAtRayleighsFrequencyAndDampsAtLambsRate) {
+    const float R = 0.1f, rho = 1000.0f;
+    std::vector<Oscillation> runs;
+    for (const auto& [sigma, mu] : {std::pair{2.0f, 0.05f}, std::pair{6.0f, 0.05f}, std::pair{6.0f, 0.5f}}) {
+        const Oscillation o = rayleighRun(sigma, mu, R, 0.01f, 2.5);
+        const double theory = std::sqrt(8.0 * sigma / (rho * R * R * R));
+        std::printf("sigma %g N/m, mu %g Pa s: omega %.3f rad/s (Rayleigh %.3f: %+.1f %%), decay %.3f /s (Lamb %.3f), %d crossings\n",
+                    static_cast<double>(sigma), static_cast<double>(mu), o.omega, theory, 100.0 * (o.omega / theory - 1.0), o.decayRate,
+                    5.0 * mu / rho / (R * R), o.crossings);
+        ASSERT_GE(o.crossings, 3);
+        if (mu < 0.1f) EXPECT_NEAR(o.omega / theory, 1.0, 0.15) << "sigma " << sigma;
+        runs.push_back(o);
+    }
+    // the viscous share of the damping: mu from 0.05 to 0.5 Pa s adds Lamb's 5 (nu2 - nu1) / R^2
+    const double lamb = 5.0 * (0.5 - 0.05) / rho / (R * R);
+    const double added = runs[2].decayRate - runs[1].decayRate;
+    std::printf("the viscosity added %.3f /s of damping; Lamb: %.3f /s\n", added, lamb);
+    EXPECT_GT(added, 0.5 * lamb);
+    EXPECT_LT(added, 2.0 * lamb);
+}
+
+// A 2:1:1 block at zero gravity pulls itself into a sphere (inertia eigenvalue ratio from 0.40 to at
+// least 0.95 after 3 s) and keeps its volume: its interior density stays within 2 % of rho0 (the
+// surface force compresses the interior by the Laplace pressure over the stiffness only). With every
+// pressure solver.
+TEST(SurfaceTension, ABlockAtZeroGravityBecomesASphereKeepingItsVolumeWithEverySolver) {
+    for (const std::string method : {"wcsph", "dfsph", "pbf"}) {
+        Solver s(parseScene(zeroGravityBlock(method, 0.0125f, glm::vec3(0.1f, 0.05f, 0.05f), 2.0f, 3.0f), "block").setup());
+        s.prime();
+        const double before = inertiaRatio(s.state());
+        s.advance(3.0);
+        ASSERT_FALSE(s.failed()) << method << ": " << s.failure();
+        const double after = inertiaRatio(s.state());
+        const double rho = interiorDensity(s.state());
+        std::printf("%s: inertia ratio %.3f -> %.3f, interior density %.1f kg/m^3\n", method.c_str(), before, after, rho);
+        EXPECT_LT(before, 0.45) << method;
+        EXPECT_GE(after, 0.95) << method;
+        EXPECT_NEAR(rho, 1000.0, 20.0) << method;
+    }
+}
+
+// Adhesion (beta) to the wall samples: a drop (sigma = 20 N/m, capillary length 4.5 cm, so it stays a
+// drop) on the floor wets more of it with beta = 40 than without: at least 1.5 times the particles within
+// 2 cm of the floor after 3 s (measured: 241 without, 460 with), and it is flatter.
+TEST(SurfaceTension, AdhesionSpreadsADropOnTheFloor) {
+    const auto run = [](float beta) {
+        char b[1024];
+        std::snprintf(b, sizeof b, R"(
+effects = ["pressure", "viscosity", "gravity", "surface_tension"]
+[domain]
+min = [-0.25, -0.25, 0.0]
+max = [0.25, 0.25, 0.3]
+[particles]
+spacing = 0.0125
+[[fluid]]
+min = [-0.05, -0.05, 0.0]
+max = [0.05, 0.05, 0.1]
+[solver]
+method = "pbf"
+h = 0.015
+mu = 3.0
+kernel = "cubic_spline"
+[surface_tension]
+sigma = 20.0
+adhesion = %g
+[boundary]
+method = "particles"
+)",
+                      static_cast<double>(beta));
+        Solver s(parseScene(b, "drop on the floor").setup());
+        s.prime();
+        for (int frame = 0; frame < 180; ++frame) s.advance(1.0 / 60.0);
+        EXPECT_FALSE(s.failed()) << s.failure();
+            int touching = 0;
+        float top = 0.0f;
+        for (const glm::vec3& x : s.state().position) {
+            touching += x.z < 0.02f ? 1 : 0;
+            top = std::max(top, x.z);
+        }
+        return std::pair{touching, top};
+    };
+    const auto [dry, dryTop] = run(0.0f);
+    const auto [wet, wetTop] = run(40.0f);
+    std::printf("on the floor: %d particles (top %.4f m) without adhesion, %d (top %.4f m) with beta = 40\n", dry, dryTop, wet, wetTop);
+    EXPECT_GT(wet, 1.5 * dry);
+    EXPECT_LT(wetTop, dryTop) << "a wetting drop is flatter";
+}
+
+// Not listed, not run: a scene without surface_tension has no such stage.
+TEST(SurfaceTension, ASceneThatDoesNotListItHasNoStage) {
+    Solver s(parseScene(zeroGravityBlock("pbf", 0.02f, glm::vec3(0.05f), 1.0f, 1.0f), "block").setup());
+    const auto stages = s.stages();
+    EXPECT_TRUE(std::any_of(stages.begin(), stages.end(), [](Stage st) { return stageName(st) == "surface_tension"; }));
+    Scene plain = parseScene(R"(
+effects = ["pressure", "viscosity"]
+[domain]
+min = [0.0, 0.0, 0.0]
+max = [1.0, 1.0, 1.0]
+[particles]
+spacing = 0.05
+[[fluid]]
+min = [0.2, 0.2, 0.0]
+max = [0.4, 0.4, 0.2]
+)",
+                             "plain");
+    Solver p(plain.setup());
+    for (Stage st : p.stages()) EXPECT_NE(stageName(st), "surface_tension");
+}
