@@ -24,6 +24,7 @@ add_library(sphsim STATIC
   effects/viscosity.cpp
   effects/external.cpp
   effects/surface_tension.cpp
+  effects/vorticity.cpp
   pressure/pressure_solver.cpp
   pressure/wcsph.cpp
   pressure/dfsph.cpp

@@ -16,7 +16,8 @@ namespace effects {
     X(gravityEffect)       \
     X(externalEffect)      \
     X(foamEffect)          \
-    X(surfaceTensionEffect)
+    X(surfaceTensionEffect) \
+    X(vorticityEffect)
 
 #define SPHDEMO_DECLARE(f) EffectInfo f();
 SPHDEMO_EFFECTS(SPHDEMO_DECLARE)

@@ -159,8 +159,11 @@ TEST(EffectSeam, StatsAndInspectCsvHaveItsColumnsAndKeepEveryOtherInPlace) {
     ASSERT_TRUE(app::writeInspectRow(g, 1, solver));
     std::fclose(g);
     const std::string inspect = text(dir / "inspect.csv");
-    // appended after pressure_from_solve: the columns before it keep their places
-    EXPECT_THAT(inspect, HasSubstr("a_external_z,a_sum_x,a_sum_y,a_sum_z,a_solver_x,a_solver_y,a_solver_z,pressure_from_solve,a_drag_x,a_drag_y,a_drag_z\n"));
+    // appended after pressure_from_solve (the built-in effects registered later first: surface tension,
+    // vorticity): the columns before it keep their places
+    EXPECT_THAT(inspect, HasSubstr("a_external_z,a_sum_x,a_sum_y,a_sum_z,a_solver_x,a_solver_y,a_solver_z,pressure_from_solve,"
+                                   "a_surface_tension_x,a_surface_tension_y,a_surface_tension_z,a_vorticity_x,a_vorticity_y,a_vorticity_z,"
+                                   "a_drag_x,a_drag_y,a_drag_z\n"));
     std::istringstream rows(inspect);
     std::string header, row;
     std::getline(rows, header);

@@ -21,7 +21,7 @@ TEST(Registry, BuiltInEffectsAreRegisteredInTheOrderAStepRunsThem) {
     EXPECT_EQ(effectInfo(Effect::Pressure).kind, EffectKind::Pressure);
     EXPECT_EQ(effectInfo(Effect::External).trigger, EffectTrigger::PlayInput);
     // what scenes may list, sorted by name; the external force is not among them
-    EXPECT_EQ(knownEffectNames(), "foam, gravity, pressure, viscosity");
+    EXPECT_EQ(knownEffectNames(), "foam, gravity, pressure, surface_tension, viscosity, vorticity");
     EXPECT_EQ(effectName(Effect::Foam), "foam");
     EXPECT_EQ(effectInfo(Effect::Foam).kind, EffectKind::Observer);  // one-way: after the step's stages
     EXPECT_FALSE(effectFromName("external"));
@@ -89,7 +89,7 @@ TEST(Registry, ANameOrAKeyIsRegisteredOnlyOnce) {
     EffectInfo stage;
     stage.name = "density";
     EXPECT_THROW(registerEffect(stage), std::invalid_argument) << "a fixed stage's name";
-    EXPECT_EQ(effectCount(), 5u) << "a refused effect is not registered";
+    EXPECT_EQ(effectCount(), 7u) << "a refused effect is not registered";
 }
 
 TEST(Registry, EffectValuesLeftAtTheirDefaultsCompareEqual) {
