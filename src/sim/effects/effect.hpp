@@ -41,7 +41,7 @@ struct Context;
 
 /// An effect by its place in the registry. The built-in ones are registered first, in the order a step
 /// runs them; effects registered later (registerEffect) take the next values.
-enum class Effect : std::uint16_t { Pressure = 0, Viscosity = 1, Gravity = 2, External = 3, Foam = 4 };
+enum class Effect : std::uint16_t { Pressure = 0, Viscosity = 1, Gravity = 2, External = 3, Foam = 4, SurfaceTension = 5, Vorticity = 6 };
 
 /// A solver stage: the fixed ones, then one per registered effect (stageOf).
 /// `Boundary` is the domain clamp (the lecture's "keep the particles in the domain"; its stats.csv column
@@ -91,6 +91,9 @@ struct ParamSpec {
 };
 [[nodiscard]] float paramValue(const SolverParams& p, const ParamSpec& s);
 void setParamValue(SolverParams& p, const ParamSpec& s, float v);
+/// A parameter of an effect's own table ([foam], [surface_tension], ...), stored in a slot.
+[[nodiscard]] ParamSpec tableParam(std::string_view table, std::string_view key, std::string_view unit, std::string_view help, double lo,
+                                   double hi, double def, PanelSlider panel, ParamKind kind = ParamKind::Number);
 
 /// An effect's limit on the time step (an explicit scheme's stability bound).
 struct StepLimitSpec {
@@ -183,6 +186,8 @@ struct EffectInfo {
 Effect registerEffect(EffectInfo info);
 
 [[nodiscard]] std::string_view effectName(Effect e);
+/// The value of effect e's parameter `key` (0 if it has none of that name).
+[[nodiscard]] float effectParamValue(const SolverParams& p, Effect e, std::string_view key);
 /// A listed effect by its name (nullopt for an unknown one or one that no scene lists).
 [[nodiscard]] std::optional<Effect> effectFromName(std::string_view name);
 /// The effects a scene may list, sorted by name ("gravity, pressure, viscosity"): for messages.

@@ -78,12 +78,7 @@ void forFluidNeighbours(const FluidView& v, std::size_t i, F&& f) {
 }  // namespace
 
 FoamParams foamParams(const SolverParams& p) {
-    const EffectInfo& info = effectInfo(Effect::Foam);
-    const auto value = [&](std::string_view key) {
-        for (const ParamSpec& s : info.params)
-            if (s.key == key) return paramValue(p, s);
-        return 0.0f;
-    };
+    const auto value = [&](std::string_view key) { return effectParamValue(p, Effect::Foam, key); };
     FoamParams f;
     f.maxCount = static_cast<std::size_t>(std::max(0.0f, value("max_count")));
     f.trappedAir = value("trapped_air");
@@ -267,17 +262,7 @@ namespace {
 
 ParamSpec foamParam(std::string_view key, std::string_view unit, std::string_view help, double lo, double hi, double def,
                     PanelSlider panel, ParamKind kind = ParamKind::Number) {
-    ParamSpec s;
-    s.table = "foam";
-    s.key = key;
-    s.unit = unit;
-    s.help = help;
-    s.kind = kind;
-    s.min = lo;
-    s.max = hi;
-    s.def = def;
-    s.panel = panel;
-    return s;
+    return tableParam("foam", key, unit, help, lo, hi, def, panel, kind);
 }
 
 }  // namespace

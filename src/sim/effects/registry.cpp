@@ -131,6 +131,27 @@ float paramValue(const SolverParams& p, const ParamSpec& s) {
     return s.field ? p.*s.field : p.effectValues.get(s.slot, static_cast<float>(s.def));
 }
 
+float effectParamValue(const SolverParams& p, Effect e, std::string_view key) {
+    for (const ParamSpec& s : effectInfo(e).params)
+        if (s.key == key) return paramValue(p, s);
+    return 0.0f;
+}
+
+ParamSpec tableParam(std::string_view table, std::string_view key, std::string_view unit, std::string_view help, double lo, double hi,
+                     double def, PanelSlider panel, ParamKind kind) {
+    ParamSpec s;
+    s.table = table;
+    s.key = key;
+    s.unit = unit;
+    s.help = help;
+    s.kind = kind;
+    s.min = lo;
+    s.max = hi;
+    s.def = def;
+    s.panel = panel;
+    return s;
+}
+
 void setParamValue(SolverParams& p, const ParamSpec& s, float v) {
     if (s.field) p.*s.field = v;
     else p.effectValues.set(s.slot, v);

@@ -55,8 +55,6 @@ struct Coefficients {
 
 class SurfaceTension final : public ForceEffect {
 public:
-    explicit SurfaceTension(const ParamSpec* sigma, const ParamSpec* adhesion) : sigma_(sigma), adhesion_(adhesion) {}
-
     void resize(std::size_t n) override { normal_.resize(n); }
 
     void addForces(Context& c) override {
@@ -77,8 +75,8 @@ public:
 private:
     [[nodiscard]] Coefficients coefficients(const Context& c) const {
         const float H = c.support;
-        const float sigma = paramValue(c.params, *sigma_);
-        return {sigma / (kSigmaPerGamma * c.params.rho0 * c.params.rho0 * H * H), paramValue(c.params, *adhesion_)};
+        const float sigma = effectParamValue(c.params, Effect::SurfaceTension, "sigma");
+        return {sigma / (kSigmaPerGamma * c.params.rho0 * c.params.rho0 * H * H), effectParamValue(c.params, Effect::SurfaceTension, "adhesion")};
     }
 
     /// n_i = H sum_j V_j grad W_ij for every particle.
@@ -119,23 +117,8 @@ private:
         return -k.gamma * st - k.beta * adh;
     }
 
-    const ParamSpec* sigma_;
-    const ParamSpec* adhesion_;
     std::vector<glm::vec3> normal_;  ///< n_i of the step (sorted order)
 };
-
-ParamSpec stParam(std::string_view key, std::string_view unit, std::string_view help, double hi, double def, PanelSlider panel) {
-    ParamSpec s;
-    s.table = "surface_tension";
-    s.key = key;
-    s.unit = unit;
-    s.help = help;
-    s.min = 0.0;
-    s.max = hi;
-    s.def = def;
-    s.panel = panel;
-    return s;
-}
 
 }  // namespace
 
@@ -144,27 +127,23 @@ EffectInfo surfaceTensionEffect() {
     e.name = "surface_tension";
     e.summary = "cohesion, curvature and adhesion to the solids (Akinci, Akinci & Teschner 2013)";
     e.needs = {.neighbors = true, .density = true, .velocities = false, .volumes = true};
-    e.params = {stParam("sigma", "N/m", "the surface tension coefficient (water 0.0728; a centimetre-spaced demo needs 1-100: exaggerated)",
-                        1e4, 1.0, {.shown = true, .min = 0.0f, .max = 200.0f, .logarithmic = true, .format = "%.3g N/m"}),
-                stParam("adhesion", "", "Akinci's beta: how strongly the fluid clings to walls, obstacles and bodies (0: not at all)", 1e4,
-                        0.0, {.shown = true, .min = 0.0f, .max = 200.0f, .logarithmic = true, .format = "%.3g"})};
+    e.params = {tableParam("surface_tension", "sigma", "N/m", "the surface tension coefficient (water 0.0728; a centimetre-spaced demo needs 1-100: exaggerated)",
+                        0.0, 1e4, 1.0, {.shown = true, .min = 0.0f, .max = 200.0f, .logarithmic = true, .format = "%.3g N/m"}),
+                tableParam("surface_tension", "adhesion", "", "Akinci's beta: how strongly the fluid clings to walls, obstacles and bodies (0: not at all)", 0.0,
+                        1e4, 0.0, {.shown = true, .min = 0.0f, .max = 200.0f, .logarithmic = true, .format = "%.3g"})};
     // capillary waves at the shortest wavelength the particles resolve (two spacings): sqrt(2 pi sigma / (rho0 lambda))
     e.speedScale = [](const SolverParams& p) {
-        const float sigma = paramValue(p, effectInfo(*effectFromName("surface_tension")).params[0]);
+        const float sigma = effectParamValue(p, Effect::SurfaceTension, "sigma");
         return std::sqrt(2.0f * std::numbers::pi_v<float> * sigma / (p.rho0 * 2.0f * p.spacing));
     };
     e.describe = [](const SolverParams& p) {
-        const auto& params = effectInfo(*effectFromName("surface_tension")).params;
         char b[160];
-        std::snprintf(b, sizeof b, "sigma = %g N/m, adhesion beta = %g", static_cast<double>(paramValue(p, params[0])),
-                      static_cast<double>(paramValue(p, params[1])));
+        std::snprintf(b, sizeof b, "sigma = %g N/m, adhesion beta = %g", static_cast<double>(effectParamValue(p, Effect::SurfaceTension, "sigma")),
+                      static_cast<double>(effectParamValue(p, Effect::SurfaceTension, "adhesion")));
         return std::string(b);
     };
     e.colour = {1.00f, 0.55f, 0.75f};
-    e.create = [] {
-        const auto& params = effectInfo(*effectFromName("surface_tension")).params;
-        return std::make_unique<SurfaceTension>(&params[0], &params[1]);
-    };
+    e.create = [] { return std::make_unique<SurfaceTension>(); };
     return e;
 }
 

@@ -28,8 +28,6 @@ using stages::Context;
 
 class Vorticity final : public ForceEffect {
 public:
-    explicit Vorticity(const ParamSpec* epsilon) : epsilon_(epsilon) {}
-
     void addForces(Context& c) override {
         compute(c);
         glm::vec3* acc = c.state.acceleration.data();
@@ -48,7 +46,7 @@ private:
         accel_.assign(n, glm::vec3(0.0f));
         power_.resize(n);
         dissipation_.resize(n);
-        const float eps = paramValue(c.params, *epsilon_);
+        const float eps = effectParamValue(c.params, Effect::Vorticity, "epsilon");
         if (!(eps > 0.0f)) return;
         const glm::vec3* v = c.state.velocity.data();
         const float* vol = c.work.vol.data();
@@ -91,7 +89,6 @@ private:
         }
     }
 
-    const ParamSpec* epsilon_;
     std::vector<glm::vec3> omega_, accel_;
     std::vector<float> power_, dissipation_;
 };
@@ -103,24 +100,16 @@ EffectInfo vorticityEffect() {
     e.name = "vorticity";
     e.summary = "vorticity confinement, a = epsilon N x omega, bounded by the viscosity's dissipation (Fedkiw et al. 2001; Macklin & Mueller 2013)";
     e.needs = {.neighbors = true, .density = true, .velocities = false, .volumes = true};
-    ParamSpec eps;
-    eps.table = "vorticity";
-    eps.key = "epsilon";
-    eps.unit = "m/s";
-    eps.help = "confinement strength: how hard the swirl is pushed back into its vortices (0: off)";
-    eps.min = 0.0;
-    eps.max = 100.0;
-    eps.def = 0.05;
-    eps.panel = {.shown = true, .min = 0.0f, .max = 2.0f, .logarithmic = false, .format = "%.3f m/s"};
-    e.params.push_back(eps);
+    e.params = {tableParam("vorticity", "epsilon", "m/s", "confinement strength: how hard the swirl is pushed back into its vortices (0: off)",
+                           0.0, 100.0, 0.05, {.shown = true, .min = 0.0f, .max = 2.0f, .logarithmic = false, .format = "%.3f m/s"})};
     e.describe = [](const SolverParams& p) {
         char b[128];
         std::snprintf(b, sizeof b, "epsilon = %g m/s, at most the viscosity's dissipation",
-                      static_cast<double>(paramValue(p, effectInfo(*effectFromName("vorticity")).params[0])));
+                      static_cast<double>(effectParamValue(p, Effect::Vorticity, "epsilon")));
         return std::string(b);
     };
     e.colour = {0.40f, 0.80f, 1.00f};
-    e.create = [] { return std::make_unique<Vorticity>(&effectInfo(*effectFromName("vorticity")).params[0]); };
+    e.create = [] { return std::make_unique<Vorticity>(); };
     return e;
 }
 

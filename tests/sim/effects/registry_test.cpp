@@ -23,6 +23,8 @@ TEST(Registry, BuiltInEffectsAreRegisteredInTheOrderAStepRunsThem) {
     // what scenes may list, sorted by name; the external force is not among them
     EXPECT_EQ(knownEffectNames(), "foam, gravity, pressure, surface_tension, viscosity, vorticity");
     EXPECT_EQ(effectName(Effect::Foam), "foam");
+    EXPECT_EQ(effectName(Effect::SurfaceTension), "surface_tension");
+    EXPECT_EQ(effectName(Effect::Vorticity), "vorticity");
     EXPECT_EQ(effectInfo(Effect::Foam).kind, EffectKind::Observer);  // one-way: after the step's stages
     EXPECT_FALSE(effectFromName("external"));
     EXPECT_EQ(effectFromName("viscosity"), Effect::Viscosity);
