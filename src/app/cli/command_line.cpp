@@ -83,7 +83,7 @@ void addDisplayOptions(CLI::App& app, RunParse& r) {
     app.add_flag("--ui", o.ui, "Headless: draw the control panel into the frames (documentation screenshots)");
     app.add_option("--video", o.video, "Also write the frames as an H.264 MP4 through ffmpeg")->type_name("FILE.mp4");
     r.color = app.add_option("--color", o.color, "Colour the particles by: water, speed, density or pressure "
-                                                 "(default speed; in the window's water mode, water)")
+                                                 "(default speed; in the water mode, water)")
                   ->check(CLI::IsMember({"water", "speed", "density", "pressure"}))
                   ->capture_default_str();
     app.add_flag("--half-positions", o.halfPositions, "Send positions to the GPU as half floats (8 bytes, not 12)");
@@ -159,7 +159,9 @@ void checkRun(RunParse& r) {
     if (!o.renderGiven && (o.ui || o.sizeGiven || !o.video.empty())) o.render = "points";
     if (!o.headless && o.render == "none") o.render = "points";  // the window always draws something
     if (!o.headless && !o.renderGiven) o.render = "water";       // the window shows water unless asked otherwise
-    if (!o.headless && o.render == "water" && r.color->count() == 0) o.color = "water";  // untinted
+    // the water mode is untinted unless --color asks (headless as in the window: the speed tint read as
+    // purple water in a calm tank)
+    if (o.render == "water" && r.color->count() == 0) o.color = "water";
     if (o.ui && o.render == "none") throw CLI::ValidationError("--ui", "needs --render points (it draws the panel into the frames)");
     if (!o.video.empty() && o.render == "none" && o.headless)
         throw CLI::ValidationError("--video", "needs --render points (there is nothing to film with --render none)");
