@@ -40,6 +40,7 @@ sphdemo_tests(sim_tests LIBS sphsim SOURCES
   sim/effects/foam_test.cpp
   sim/effects/surface_tension_test.cpp
   sim/effects/vorticity_test.cpp
+  sim/effects/viscosity_test.cpp
   sim/pressure/pressure_solvers_test.cpp
   sim/neighbors/spatial_hash_test.cpp
   sim/neighbors/neighbor_lists_test.cpp

@@ -351,7 +351,7 @@ void Solver::computeForces() {
     PairTerm fused = PairTerm::None;
     if (pressure_ && has(Effect::Pressure))
         for (const auto& f : forces_)
-            if (f && f->pairTerm() != PairTerm::None && pressure_->fuses(f->pairTerm())) fused = f->pairTerm();
+            if (f && f->pairTerm(params_) != PairTerm::None && pressure_->fuses(f->pairTerm(params_))) fused = f->pairTerm(params_);
     for (Stage s : stages_) {
         const std::optional<Effect> e = effectOfStage(s);
         if (!e) continue;
@@ -359,7 +359,7 @@ void Solver::computeForces() {
         if (*e == Effect::Pressure) {
             pressure_->addForces(c, fused);
         } else if (ForceEffect* f = forces_[static_cast<std::size_t>(*e)].get()) {
-            if (fused == PairTerm::None || f->pairTerm() != fused) f->addForces(c);
+            if (fused == PairTerm::None || f->pairTerm(params_) != fused) f->addForces(c);
         }
     }
     probeForces();
@@ -367,32 +367,31 @@ void Solver::computeForces() {
 }
 
 void Solver::integrate(float dt) {
-    if (pressure_ && pressure_->correctsVelocities()) {
-        // DFSPH: v* = v + a dt, the constant-density solve corrects v*, then x += v* dt
+    const bool dfsph = pressure_ && pressure_->correctsVelocities();
+    if (!dfsph && !anyImplicit()) {
+        ScopedTimer timer(timerOf(Stage::Integrate));
+        stages::integrate(state_, dt);
+    } else {
+        // v* = v + a dt; the implicit effects solve on v*; DFSPH's constant-density solve corrects it; x += v* dt
         {
             ScopedTimer timer(timerOf(Stage::Integrate));
             stages::predictVelocities(state_, dt);
         }
-        {
-            ScopedTimer timer(timerOf(stageOf(Effect::Pressure)));
-            stages::Context c = context();
-            const glm::vec3 v0 = probing_ ? state_.velocity[indexOfId(probe_.id)] : glm::vec3(0.0f);
-            pressure_->correctVelocities(c, dt);
-            if (probing_) probeSolveDv_ += state_.velocity[indexOfId(probe_.id)] - v0;
-            noteSolve();
+        solveImplicit(dt);
+        if (dfsph) {
+            {
+                ScopedTimer timer(timerOf(stageOf(Effect::Pressure)));
+                stages::Context c = context();
+                const glm::vec3 v0 = probing_ ? state_.velocity[indexOfId(probe_.id)] : glm::vec3(0.0f);
+                pressure_->correctVelocities(c, dt);
+                if (probing_) probeSolveDv_ += state_.velocity[indexOfId(probe_.id)] - v0;
+                noteSolve();
+            }
+            collectBodyForces(dt);
         }
-        collectBodyForces(dt);
-        {
-            ScopedTimer timer(timerOf(Stage::Integrate));
-            stages::advectPositions(state_, dt);
-            if (boundary_) stages::keepOffWalls(state_, domain_, 0.5f * params_.spacing);
-        }
-        moveSolids(dt);
-        return;
-    }
-    {
         ScopedTimer timer(timerOf(Stage::Integrate));
-        stages::integrate(state_, dt);
+        stages::advectPositions(state_, dt);
+        if (dfsph && boundary_) stages::keepOffWalls(state_, domain_, 0.5f * params_.spacing);
     }
     moveSolids(dt);
 }

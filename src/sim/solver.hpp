@@ -134,6 +134,11 @@ public:
     [[nodiscard]] bool has(Effect e) const { return runs(stageOf(e)); }
     /// An observer effect's pass while it runs (the foam's diffuse particles: effects/foam.hpp), else null.
     [[nodiscard]] const StepObserver* observer(Effect e) const;
+    /// The running force effect e's pass (nullptr when it does not run).
+    [[nodiscard]] const ForceEffect* forceEffect(Effect e) const {
+        const auto k = static_cast<std::size_t>(e);
+        return k < forces_.size() ? forces_[k].get() : nullptr;
+    }
     /// Wall particles, or nullptr with the clamp boundary.
     [[nodiscard]] const WallSamples* boundary() const { return boundary_.get(); }
     [[nodiscard]] float support() const { return support_; }
@@ -262,6 +267,8 @@ private:
     void computeForces();
     void finishStep(float dt);
     void integrate(float dt);
+    [[nodiscard]] bool anyImplicit() const;
+    void solveImplicit(float dt);  ///< the implicit effects on the predicted velocities (step_control.cpp)
     void clampToDomain();
     /// dt of the next step from the limits, with the binding one; the forces of the step are known.
     /// `ownDt`, when given, gets the step without the effects' limits (the pressure solver's own).

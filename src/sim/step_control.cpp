@@ -280,4 +280,18 @@ int Solver::advance(double seconds, const std::atomic<bool>* interrupt) {
     return report_.steps;
 }
 
+bool Solver::anyImplicit() const {
+    return std::any_of(forces_.begin(), forces_.end(), [&](const auto& f) { return f && f->implicit(params_); });
+}
+
+void Solver::solveImplicit(float dt) {
+    for (std::size_t k = 0; k < forces_.size(); ++k) {
+        ForceEffect* f = forces_[k].get();
+        if (!f || !f->implicit(params_)) continue;
+        stages::ScopedTimer timer(timerOf(stageOf(effectAt(k))));
+        stages::Context c = context();
+        f->solveVelocities(c, dt);
+    }
+}
+
 }  // namespace sph

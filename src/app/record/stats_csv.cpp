@@ -37,6 +37,8 @@ StatsCsv::StatsCsv(std::FILE* f, const Solver& solver, bool color, bool surface)
         if (b.body) std::fprintf(f_, ",body%zu_x_m,body%zu_y_m,body%zu_z_m", bodies_, bodies_, bodies_), ++bodies_;
     // appended with the foam effect: its diffuse particles at the frame's end, by kind (0 without it)
     std::fprintf(f_, ",spray,foam,bubbles");
+    // appended with viscosity.method = "implicit": its solve in the frame's last step (0 for the explicit method)
+    std::fprintf(f_, ",visc_iterations,visc_residual");
     std::fprintf(f_, "\n");
 }
 void StatsCsv::setSurface(const Snapshot& s) {
@@ -82,6 +84,9 @@ bool StatsCsv::row(int frame, double time, int steps, const Solver& solver, cons
     const auto* foam = dynamic_cast<const FoamEffect*>(solver.observer(Effect::Foam));
     std::fprintf(f_, ",%zu,%zu,%zu", foam ? foam->system().count(DiffuseKind::Spray) : 0u,
                  foam ? foam->system().count(DiffuseKind::Foam) : 0u, foam ? foam->system().count(DiffuseKind::Bubble) : 0u);
+    const ForceEffect* viscosity = solver.forceEffect(Effect::Viscosity);
+    const ForceEffect::SolveReport visc = viscosity && viscosity->implicit(solver.params()) ? viscosity->lastSolve() : ForceEffect::SolveReport{};
+    std::fprintf(f_, ",%d,%.3g", visc.iterations, static_cast<double>(visc.residual));
     std::fprintf(f_, "\n");
     lastTime_ = time;
     return std::fflush(f_) == 0 && !std::ferror(f_);

@@ -129,8 +129,20 @@ public:
     virtual void addForces(stages::Context& c) = 0;
     /// Particle i's acceleration as addForces gives it, m/s^2 (the inspector; the same sums in the same order).
     [[nodiscard]] virtual glm::vec3 termOf(const stages::Context& c, std::size_t i) const = 0;
-    /// The pair term a pressure solver may fuse into its pass instead of this one running.
-    [[nodiscard]] virtual PairTerm pairTerm() const { return PairTerm::None; }
+    /// The pair term a pressure solver may fuse into its pass instead of this one running (under these
+    /// parameters: an implicit method fuses nothing).
+    [[nodiscard]] virtual PairTerm pairTerm(const SolverParams& /*p*/) const { return PairTerm::None; }
+    /// An implicit effect acts on the predicted velocities v* = v + a dt once the step's dt is known,
+    /// before the pressure solver corrects them (DFSPH) and the positions move: it returns true and
+    /// solveVelocities does its work (addForces then adds nothing).
+    [[nodiscard]] virtual bool implicit(const SolverParams& /*p*/) const { return false; }
+    virtual void solveVelocities(stages::Context& /*c*/, float /*dt*/) {}
+    /// The iterations and the relative residual of its last implicit solve (stats.csv, the panel).
+    struct SolveReport {
+        int iterations = 0;
+        float residual = 0.0f;
+    };
+    [[nodiscard]] virtual SolveReport lastSolve() const { return {}; }
 };
 
 /// A one-way effect's pass: it reads the fluid after each good step (its state final: clamped, sorted,

@@ -61,7 +61,8 @@ void describeEffects(std::ostream& o, const SolverParams& p, const std::vector<E
 void describeTimeStep(std::ostream& o, const SolverParams& p, const std::vector<Effect>& effects) {
     const DtLimits l = dtLimits(p, effects, p.cfl);
     std::string limits;
-    for (const DtLimits::Bound& b : l.effects) limits += ", " + std::string(b.spec->formula) + " = " + fmt(b.dt) + " s";
+    for (const DtLimits::Bound& b : l.effects)  // a limit the parameters lift (implicit viscosity) is no limit
+        if (std::isfinite(b.dt)) limits += ", " + std::string(b.spec->formula) + " = " + fmt(b.dt) + " s";
     if (p.incompressible()) {
         const bool d = p.method == PressureMethod::Dfsph;
         o << "time step   " << methodName(p.method) << "'s own: dt = min(" << fmt(d ? p.dfsph.maxDt : p.pbf.maxDt)

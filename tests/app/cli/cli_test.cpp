@@ -125,8 +125,8 @@ TEST(Cli, StatsCsvAppendsCompressionAndTheSolversIterations) {
     EXPECT_THAT(header, HasSubstr(",retries,compression_avg_pct,compression_max_pct,method,solver_iterations,"
                                   "divergence_iterations,divergence_err_pct,solver_capped_steps,"));
     // (play's columns follow: emitted, drained, solid_contacts, pointer; no bodies in this scene; then
-    // the foam's spray, foam, bubbles)
-    EXPECT_THAT(header, ::testing::EndsWith(",solver_capped_steps,emitted,drained,solid_contacts,pointer,spray,foam,bubbles"));
+    // the foam's spray, foam, bubbles, then the implicit viscosity's iterations and residual)
+    EXPECT_THAT(header, ::testing::EndsWith(",solver_capped_steps,emitted,drained,solid_contacts,pointer,spray,foam,bubbles,visc_iterations,visc_residual"));
     while (std::getline(csv, line)) last = line;
     // the last row: the method, at least the two density iterations DFSPH always takes, no cap hit
     std::vector<std::string> cells;
@@ -137,7 +137,7 @@ TEST(Cli, StatsCsvAppendsCompressionAndTheSolversIterations) {
         b = e + 1;
     }
     ASSERT_GE(cells.size(), 11u);
-    const std::size_t n = cells.size() - 7;  // before play's four and the foam's three
+    const std::size_t n = cells.size() - 9;  // before play's four, the foam's three and the viscosity's two
     EXPECT_EQ(cells[n - 5], "dfsph");
     EXPECT_GE(std::stod(cells[n - 4]), 2.0);
     EXPECT_GE(std::stod(cells[n - 3]), 1.0);
