@@ -50,8 +50,11 @@ TEST(Registry, StagesFollowWhatTheRunningEffectsNeedAndThePlayElements) {
 
 TEST(Registry, TheViscositysLimitIsDeclaredWithItsParameterAndNamesItsPrice) {
     const EffectInfo& v = effectInfo(Effect::Viscosity);
-    ASSERT_EQ(v.params.size(), 1u);
+    // mu, then the [viscosity] table's method, wall friction and the implicit solve's two knobs
+    ASSERT_EQ(v.params.size(), 5u);
     EXPECT_EQ(v.params[0].dottedKey(), "solver.mu");
+    EXPECT_EQ(v.params[1].dottedKey(), "viscosity.method");
+    EXPECT_EQ(v.params[2].dottedKey(), "viscosity.wall_friction");
     EXPECT_EQ(v.params[0].label(), "mu");
     ASSERT_TRUE(v.stepLimit);
     SolverParams p;
@@ -59,6 +62,9 @@ TEST(Registry, TheViscositysLimitIsDeclaredWithItsParameterAndNamesItsPrice) {
     p.mu = 10.0f;
     // dt <= 0.125 h^2 rho0 / mu (Morris et al. 1997)
     EXPECT_FLOAT_EQ(v.stepLimit->dt(p), 0.125f * 0.02f * 0.02f * 1000.0f / 10.0f);
+    SolverParams implicit = p;
+    setParamValue(implicit, v.params[1], 1.0f);
+    EXPECT_TRUE(std::isinf(v.stepLimit->dt(implicit))) << "the implicit method lifts the viscous limit";
     const DtLimits l = dtLimits(p, {Effect::Pressure, Effect::Viscosity});
     ASSERT_NE(l.bindingEffect(), nullptr) << "mu = 10 Pa s binds before the acoustic limit of B = 3 Pa";
     EXPECT_EQ(l.bindingEffect()->spec->name, "viscous");
