@@ -9,6 +9,9 @@
 //   Step/Block64k   the lecture's 40^3 block at a working resolution: cubic spline with h = spacing
 //   Step/Block64kDfsph, Step/Block64kPbf   the same block and dt with DFSPH and PBF (counter iterations)
 //       (support 2 spacings, 26 fluid neighbours), wall particles, B = 5e4, mu = 0.01, fixed dt 1 ms.
+//   Step/Block64k<SurfaceTension|Vorticity|ImplicitViscosity|WallFriction>   the WCSPH block with one
+//       of issue 23's effects listed (sigma 1 N/m + adhesion 1, epsilon 0.05 m/s, mu = 1 Pa s implicit,
+//       wall friction 1): each effect's price is its ms_<stage> counter and the step's growth.
 //   Step/Form/<lists|ranges>/support:<S>   the lecture block (cubic spline, B = 5e4, fixed dt) with the
 //       support at S spacings (26 to ~800 neighbours), each neighbour form forced: the measurement behind
 //       kListNeighborLimit, the neighbour count where ranges start to win.
@@ -286,6 +289,22 @@ void registerAll() {
                                          std::vector<std::string>{"h=0.018", "B=50000", "mu=0.01", "dt=0.001", "boundary=particles",
                                                                   "solver.adaptive_dt=false", std::string("method=") + method},
                                          threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+        }
+        // issue 23's effects on the same block, each beside the WCSPH step above: the price of listing it
+        // (ms_<effect> is its own stage; viscosity's implicit solve shows in ms_viscosity and iterations)
+        const std::vector<std::string> block{"h=0.018", "B=50000", "mu=0.01", "dt=0.001", "boundary=particles", "solver.adaptive_dt=false"};
+        const std::vector<std::pair<const char*, std::vector<std::string>>> effects{
+            {"SurfaceTension", {"effects=[\"gravity\",\"pressure\",\"viscosity\",\"surface_tension\"]", "surface_tension.sigma=1",
+                                "surface_tension.adhesion=1"}},
+            {"Vorticity", {"effects=[\"gravity\",\"pressure\",\"viscosity\",\"vorticity\"]", "vorticity.epsilon=0.05"}},
+            {"ImplicitViscosity", {"mu=1", "viscosity.method=implicit"}},
+            {"WallFriction", {"viscosity.wall_friction=1"}},
+        };
+        for (const auto& [name, extra] : effects) {
+            std::vector<std::string> o = block;
+            o.insert(o.end(), extra.begin(), extra.end());
+            benchmark::RegisterBenchmark(("Step/Block64k" + std::string(name) + t).c_str(), step, o, threads)
+                ->Unit(benchmark::kMillisecond)->UseRealTime();
         }
         for (const char* form : {"lists", "ranges"})
             for (float support : {2.0f, 2.6f, 3.2f, 4.0f, 5.0f, 6.1f}) {

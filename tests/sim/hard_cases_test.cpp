@@ -221,6 +221,31 @@ TEST(HardCases, CornerCrashAtFiveMetresPerSecondSplashesWithoutBlowingUp) {
     EXPECT_EQ(s.retryCount(), 0u);
 }
 
+// The corner crash with every effect of issue 23 listed at the top of its panel range where it is
+// violent (sigma 20 N/m and adhesion 5, vorticity epsilon 0.2 m/s, implicit viscosity with wall friction
+// 5), with each pressure solver: the same promise as without (finite, inside, under the same speed
+// bound, no denser than the EOS cap allows). Surface tension and confinement add force: the bound is the
+// one above, not a looser one.
+TEST(HardCases, CornerCrashWithEveryEffectOnStaysStableWithEverySolver) {
+    for (const char* method : {"wcsph", "dfsph", "pbf"}) {
+        Solver s(hardScene("corner_crash", {std::string("method=") + method,
+                                            "effects=[\"gravity\",\"pressure\",\"viscosity\",\"surface_tension\",\"vorticity\"]",
+                                            "surface_tension.sigma=20", "surface_tension.adhesion=5", "vorticity.epsilon=0.2",
+                                            "viscosity.method=implicit", "viscosity.wall_friction=5"})
+                     .setup());
+        const Outcome o = run(s, 60);
+        const double v0 = std::sqrt(50.0);
+        std::printf("corner_crash, every effect, %s: max speed %.3g m/s, max density %.3g rho0, %llu retries\n", method, o.maxSpeed,
+                    o.maxDensityRatio, static_cast<unsigned long long>(s.retryCount()));
+        EXPECT_FALSE(s.failed()) << method << ": " << s.failure();
+        EXPECT_EQ(o.frames, 60) << method;
+        EXPECT_TRUE(o.finite) << method;
+        EXPECT_TRUE(o.inside) << method;
+        EXPECT_LT(o.maxSpeed, 2.5 * (v0 + fallSpeed(s))) << method;
+        EXPECT_LE(o.maxDensityRatio, (1.0 + Solver::kDensityJump) * eosCapRatio(s.params(), 0.4f)) << method;
+    }
+}
+
 // The guard's density criterion. Tar (mu = 1e4 Pa s) thrown into the corner with a fixed 50 ms step
 // (2,000 times the viscous limit): in frame 2 a step would squeeze the block against the walls to
 // 5.1 rho0 at once, faster than the speed check sees anything wrong. Such a step is rolled back and

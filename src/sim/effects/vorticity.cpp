@@ -43,6 +43,7 @@ private:
     void compute(const Context& c) {
         const std::size_t n = c.size();
         omega_.resize(n);
+        omegaLen_.resize(n);
         accel_.assign(n, glm::vec3(0.0f));
         power_.resize(n);
         dissipation_.resize(n);
@@ -63,14 +64,15 @@ private:
                     lap += (vol[j] * k.viscLap(r)) * (v[j] - v[i]);
                 });
                 omega_[i] = w;
+                omegaLen_[i] = glm::length(w);
                 dissipation_[i] = -m * (mu / rho[i]) * glm::dot(lap, v[i]);
             }
 #pragma omp parallel for schedule(dynamic, 256)
             for (std::size_t i = 0; i < n; ++i) {
-                const float wi = glm::length(omega_[i]);
+                const float wi = omegaLen_[i];
                 glm::vec3 eta(0.0f);
                 stages::forFluidPairs(c, i, [&](std::size_t j, float dx, float dy, float dz, float r) {
-                    eta += (vol[j] * (glm::length(omega_[j]) - wi) * k.gradient(r) / r) * glm::vec3(dx, dy, dz);
+                    eta += (vol[j] * (omegaLen_[j] - wi) * k.gradient(r) / r) * glm::vec3(dx, dy, dz);
                 });
                 const float len = glm::length(eta);
                 accel_[i] = len > 1e-12f ? eps * glm::cross(eta / len, omega_[i]) : glm::vec3(0.0f);
@@ -90,7 +92,7 @@ private:
     }
 
     std::vector<glm::vec3> omega_, accel_;
-    std::vector<float> power_, dissipation_;
+    std::vector<float> omegaLen_, power_, dissipation_;
 };
 
 }  // namespace
