@@ -255,6 +255,138 @@ method = "particles"
     EXPECT_LT(wetTop, dryTop) << "a wetting drop is flatter";
 }
 
+// Adhesion holds a drop on the underside of an obstacle (a 30 cm plate 5 cm thick, its underside at
+// z = 0.25 m) if the drop is small: with sigma = 20 N/m the capillary length sqrt(sigma / (rho g)) is
+// 4.5 cm, and a 5 cm cube of fluid hangs with beta = 40 (no particle below z = 0.15 m after 3 s: it sags
+// and flattens against the plate, its centre at 0.236-0.237 m, its lowest particle at 0.215-0.217 m, with every solver) while without adhesion
+// it falls to the floor; a 10 cm cube is too heavy for the same adhesion and falls (its centre below
+// 0.05 m; a few particles stay on the plate). Spacing 1 cm, with every pressure solver.
+TEST(SurfaceTension, AdhesionHoldsASmallDropUnderAnObstacleButNotALargeOne) {
+    const auto run = [](const char* method, float beta, float size) {
+        char b[1024];
+        std::snprintf(b, sizeof b, R"(
+effects = ["pressure", "viscosity", "gravity", "surface_tension"]
+[domain]
+min = [-0.2, -0.2, 0.0]
+max = [0.2, 0.2, 0.3]
+[particles]
+spacing = 0.01
+[[fluid]]
+min = [%g, %g, %g]
+max = [%g, %g, 0.245]
+[[obstacle]]
+shape = "box"
+size = [0.3, 0.3, 0.05]
+center = [0.0, 0.0, 0.275]
+[solver]
+method = "%s"
+h = 0.012
+B = 2000.0
+mu = 3.0
+kernel = "cubic_spline"
+[surface_tension]
+sigma = 20.0
+adhesion = %g
+[boundary]
+method = "particles"
+)",
+                      -0.5 * size, -0.5 * size, 0.245 - size, 0.5 * size, 0.5 * size, method, static_cast<double>(beta));
+        Solver s(parseScene(b, "drop under a plate").setup());
+        s.prime();
+        for (int frame = 0; frame < 180; ++frame) s.advance(1.0 / 60.0);
+        EXPECT_FALSE(s.failed()) << s.failure();
+        double centre = 0.0;
+        float lowest = 1.0f;
+        for (const glm::vec3& x : s.state().position) {
+            centre += x.z;
+            lowest = std::min(lowest, x.z);
+        }
+        return std::pair{centre / static_cast<double>(s.state().size()), lowest};
+    };
+    for (const char* method : {"wcsph", "dfsph", "pbf"}) {
+        const auto [hangs, hangsLowest] = run(method, 40.0f, 0.05f);
+        const auto [dry, dryLowest] = run(method, 0.0f, 0.05f);
+        const auto [heavy, heavyLowest] = run(method, 40.0f, 0.1f);
+        std::printf("%s, under the plate after 3 s: 5 cm drop with beta = 40 centre %.4f m (lowest %.4f), without %.4f m; 10 cm drop %.4f m\n",
+                    method, hangs, hangsLowest, dry, heavy);
+        EXPECT_GT(hangsLowest, 0.15f) << method << ": the small drop hangs";
+        EXPECT_LT(dry, 0.05) << method << ": without adhesion it falls";
+        EXPECT_LT(heavy, 0.05) << method << ": the large drop falls";
+    }
+}
+
+// The tap scene drips, and the drops leave at the size Tate's law sets: m g = 2 pi r sigma with r the
+// nozzle's radius (1.5 cm), 0.19 kg (191 particles) at sigma = 20 N/m, 0.096 kg at 10. A drop is what
+// passes through the band 8-36 cm above the floor between two empty frames (its peak count; a stray
+// particle, fewer than 10, is not a drop). Real drops leave lighter than Tate's ideal (Harkins & Brown
+// 1919: 0.6-0.9 of it, what stays on the nozzle): the mean mass must be 0.6-1.0 of Tate's (measured
+// 0.83 and 0.85), and doubling sigma must double it within 20 % (measured 1.96). 16 s each.
+TEST(SurfaceTension, TheTapDripsDropsOfTheSizeTatesLawSets) {
+    const auto drops = [](float sigma) {
+        Solver s(loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/tap.toml", {"surface_tension.sigma=" + std::to_string(sigma)}).setup());
+        s.prime();
+        std::vector<int> masses;
+        int peak = 0;
+        for (int frame = 0; frame < 16 * 60; ++frame) {
+            s.advance(1.0 / 60.0);
+            int band = 0;
+            for (const glm::vec3& x : s.state().position) band += (x.z > 0.08f && x.z < 0.36f) ? 1 : 0;
+            peak = std::max(peak, band);
+            if (band == 0 && peak > 0) {
+                if (peak >= 10) masses.push_back(peak);
+                peak = 0;
+            }
+        }
+        EXPECT_FALSE(s.failed()) << s.failure();
+        return masses;
+    };
+    const auto mean = [](const std::vector<int>& m) {
+        double sum = 0.0;
+        for (int k : m) sum += k;
+        return m.empty() ? 0.0 : sum / static_cast<double>(m.size());
+    };
+    const double particle = 1000.0 * 0.01 * 0.01 * 0.01;  // kg
+    const double tate20 = 2.0 * std::numbers::pi * 0.015 * 20.0 / 9.81 / particle;
+    const std::vector<int> d20 = drops(20.0f), d10 = drops(10.0f);
+    const double m20 = mean(d20), m10 = mean(d10);
+    std::printf("tap: %zu drops of %.0f particles on average at sigma = 20 N/m (Tate: %.0f, %.2f of it), %zu of %.0f at 10 (%.2f), ratio %.2f\n",
+                d20.size(), m20, tate20, m20 / tate20, d10.size(), m10, m10 / (0.5 * tate20), m20 / m10);
+    EXPECT_GE(d20.size(), 3u) << "it drips";
+    EXPECT_GE(d10.size(), 5u) << "smaller drops, more often";
+    EXPECT_GT(m20 / tate20, 0.6);
+    EXPECT_LT(m20 / tate20, 1.0);
+    EXPECT_GT(m10 / (0.5 * tate20), 0.6);
+    EXPECT_LT(m10 / (0.5 * tate20), 1.0);
+    EXPECT_NEAR(m20 / m10, 2.0, 0.4) << "the drop's mass goes as sigma";
+}
+
+// The beads scene: five 64-particle drops on a plate tilted by 20 degrees cling (none falls below
+// z = 0.1 m in 8 s) and creep down the slope (their centre moves more than 10 cm along x: measured
+// 0.23 m); without adhesion every particle has slid off the plate within 2 s.
+TEST(SurfaceTension, BeadsClingToATiltedPlateAndCreepDownIt) {
+    const auto run = [](const std::vector<std::string>& overrides, double seconds) {
+        Solver s(loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/beads.toml", overrides).setup());
+        s.prime();
+        const auto centre = [&] {
+            double x = 0.0;
+            for (const glm::vec3& p : s.state().position) x += p.x;
+            return x / static_cast<double>(s.state().size());
+        };
+        const double x0 = centre();
+        for (int frame = 0; frame < static_cast<int>(seconds * 60.0); ++frame) s.advance(1.0 / 60.0);
+        EXPECT_FALSE(s.failed()) << s.failure();
+        int fallen = 0;
+        for (const glm::vec3& p : s.state().position) fallen += p.z < 0.1f ? 1 : 0;
+        return std::pair{fallen, centre() - x0};
+    };
+    const auto [fallen, moved] = run({}, 8.0);
+    const auto [slid, slidMoved] = run({"surface_tension.adhesion=0"}, 2.0);
+    std::printf("beads: %d of 320 fell in 8 s, the centre moved %.3f m down the slope; without adhesion %d fell in 2 s\n", fallen, moved, slid);
+    EXPECT_EQ(fallen, 0);
+    EXPECT_GT(moved, 0.1);
+    EXPECT_EQ(slid, 320);
+}
+
 // Not listed, not run: a scene without surface_tension has no such stage.
 TEST(SurfaceTension, ASceneThatDoesNotListItHasNoStage) {
     Solver s(parseScene(zeroGravityBlock("pbf", 0.02f, glm::vec3(0.05f), 1.0f, 1.0f), "block").setup());
