@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "sim/effects/akinci_splines.hpp"
+
 namespace sph::app {
 
 namespace {
@@ -106,7 +108,7 @@ bool termRevealed(std::string_view name, const std::vector<Stage>& walk, int sho
     return it != walk.end() && static_cast<int>(it - walk.begin()) < shown;
 }
 
-KernelPlot kernelPlot(KernelKind kind, float h, int samples, const Inspection* in) {
+KernelPlot kernelPlot(KernelKind kind, float h, int samples, const Inspection* in, const std::vector<Effect>& effects) {
     KernelPlot p;
     p.support = kernelSupport(kind, h);
     samples = std::max(samples, 2);
@@ -153,6 +155,18 @@ KernelPlot kernelPlot(KernelKind kind, float h, int samples, const Inspection* i
             break;
     }
     if (in) p.marks = in->distances;
+    if (std::find(effects.begin(), effects.end(), Effect::SurfaceTension) != effects.end()) {
+        const effects::AkinciSplines sp(p.support);
+        KernelCurve cohesion{"cohesion C(r) (surface tension)", "1/m^3", {}}, adhesion{"adhesion A(r) (to the solids)", "1/m^3", {}};
+        for (const float r : p.r) {
+            cohesion.v.push_back(sp.cohesion(r));
+            adhesion.v.push_back(sp.adhesion(r));
+        }
+        p.effectCurves = {cohesion, adhesion};
+        p.formulas.push_back("Akinci 2013, support H: C = 32 / (pi H^9) (H - r)^3 r^3 above H/2, (2 (H - r)^3 r^3 - H^6 / 64) below: "
+                             "repulsive below 0.27 H, attractive above");
+        p.formulas.push_back("A = 0.007 / H^3.25 (-4 r^2 / H + 6 r - 2 H)^(1/4) for H/2 < r <= H: the pull toward a wall sample");
+    }
     return p;
 }
 

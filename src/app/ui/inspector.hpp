@@ -40,8 +40,16 @@ struct TermView {
 /// Whether term `name` is shown after `shown` of the walk's stages (all with shown < 0).
 [[nodiscard]] bool termRevealed(std::string_view name, const std::vector<Stage>& walk, int shown);
 
+/// One more curve on the kernel view's r axis: an effect's own pair function (surface tension's
+/// cohesion and adhesion splines), sampled at KernelPlot::r.
+struct KernelCurve {
+    std::string name, unit;
+    std::vector<float> v;
+};
+
 /// The kernel view: W, dW/dr and the Laplacian of the kernel family at h, sampled on [0, support],
-/// the formulas as text, and the inspected particle's neighbour distances to mark on the r axis.
+/// the formulas as text, and the inspected particle's neighbour distances to mark on the r axis; with
+/// the listed effects' own splines (surface tension: Akinci's C(r) and A(r)) after them.
 struct KernelPlot {
     std::string family;                          ///< "cubic spline", ...
     std::string wName, dwName, lapName;          ///< which kernel each plot is ("poly6 W (density)", ...)
@@ -49,8 +57,9 @@ struct KernelPlot {
     float support = 0.0f;                        ///< m
     std::vector<float> r, w, dw, lap;            ///< samples (1/m^3, 1/m^4, 1/m^5)
     std::vector<float> marks;                    ///< neighbour distances, m
+    std::vector<KernelCurve> effectCurves;       ///< the listed effects' splines, in the registry's order
 };
-[[nodiscard]] KernelPlot kernelPlot(KernelKind kind, float h, int samples, const Inspection* in);
+[[nodiscard]] KernelPlot kernelPlot(KernelKind kind, float h, int samples, const Inspection* in, const std::vector<Effect>& effects = {});
 
 /// The fluid particle whose drawn sphere (radius_m) the ray meets first: its index in `positions`.
 [[nodiscard]] std::optional<std::size_t> pickParticle(const Ray& ray, std::span<const glm::vec3> positions, float radius_m);

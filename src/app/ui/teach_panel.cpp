@@ -49,7 +49,7 @@ void drawInspectorSection(const Snapshot& s, ViewSettings& view, PanelActions& o
 }
 
 void drawKernelSection(const Snapshot& s) {
-    const KernelPlot k = kernelPlot(s.params.kernel, s.params.h, 96, s.inspection ? &*s.inspection : nullptr);
+    const KernelPlot k = kernelPlot(s.params.kernel, s.params.h, 96, s.inspection ? &*s.inspection : nullptr, s.effects);
     ImGui::TextWrapped("%s, h = %.2f mm, support %.2f mm", k.family.c_str(), 1e3 * s.params.h, 1e3 * k.support);
     const float width = ImGui::GetContentRegionAvail().x;
     const float height = 48.0f * ImGui::GetFontSize() / 15.0f;
@@ -70,6 +70,7 @@ void drawKernelSection(const Snapshot& s) {
     plot(k.wName, k.w, "1/m^3");
     plot(k.dwName, k.dw, "1/m^4");
     plot(k.lapName, k.lap, "1/m^5");
+    for (const KernelCurve& c : k.effectCurves) plot(c.name, c.v, c.unit.c_str());
     if (!k.marks.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.62f, 1.0f), "ticks: the pinned particle's %zu neighbours", k.marks.size());
     for (const std::string& f : k.formulas) ImGui::TextWrapped("%s", f.c_str());
 }

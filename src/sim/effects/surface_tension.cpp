@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "sim/effects/akinci_splines.hpp"
 #include "sim/effects/pair_visit.hpp"
 #include "sim/stages/context.hpp"
 
@@ -30,24 +31,6 @@ using stages::Context;
 
 /// sigma (N/m) per unit of the paper's gamma rho0^2 H^2 (measured: see the file's head).
 constexpr float kSigmaPerGamma = 0.0118f;
-
-/// Akinci's cohesion spline C(r) and adhesion spline A(r) for support H, their constants computed once.
-struct Splines {
-    float H, c, h6, a;
-    explicit Splines(float support)
-        : H(support), c(32.0f / (std::numbers::pi_v<float> * std::pow(support, 9.0f))), h6(std::pow(support, 6.0f) / 64.0f),
-          a(0.007f / std::pow(support, 3.25f)) {}
-    [[nodiscard]] float cohesion(float r) const {
-        const float t = (H - r) * r;
-        const float t3 = t * t * t;
-        if (r > H) return 0.0f;
-        return 2.0f * r > H ? c * t3 : c * (2.0f * t3 - h6);
-    }
-    [[nodiscard]] float adhesion(float r) const {
-        if (2.0f * r <= H || r > H) return 0.0f;
-        return a * std::sqrt(std::sqrt(std::max(-4.0f * r * r / H + 6.0f * r - 2.0f * H, 0.0f)));
-    }
-};
 
 struct Coefficients {
     float gamma = 0.0f, beta = 0.0f;
@@ -98,7 +81,7 @@ private:
 
     /// Particle i's acceleration from cohesion, curvature and adhesion.
     [[nodiscard]] glm::vec3 sum(const Context& c, const Coefficients& k, std::size_t i) const {
-        const Splines sp(c.support);
+        const AkinciSplines sp(c.support);
         const float m = c.particleMass;
         const float rho0 = c.params.rho0;
         const float* rho = c.state.density.data();

@@ -11,6 +11,7 @@
 #include "app/runtime/frame_snapshot.hpp"
 #include "app/ui/inspector.hpp"
 #include "app/runtime/scene_drawing.hpp"
+#include "sim/effects/akinci_splines.hpp"
 #include "sim/scene/scene.hpp"
 
 using namespace sph;
@@ -130,6 +131,37 @@ TEST(Inspector, KernelPlotSamplesTheKernelFunctionsAndMarksTheNeighbours) {
     EXPECT_EQ(p.marks, solver.inspection()->distances);
     ASSERT_FALSE(p.marks.empty());
     EXPECT_LT(*std::max_element(p.marks.begin(), p.marks.end()), p.support);
+}
+
+// With surface tension listed, the kernel view adds Akinci's two splines on the same r axis (and their
+// formulas): the cohesion repulsive (negative) near r = 0 and attractive from about 0.27 H, the adhesion
+// zero up to H/2 and positive beyond; without it, neither.
+TEST(Inspector, KernelPlotShowsTheCohesionAndAdhesionSplinesWhenSurfaceTensionRuns) {
+    const float h = 0.012f;
+    EXPECT_TRUE(kernelPlot(KernelKind::CubicSpline, h, 64, nullptr, {Effect::Pressure, Effect::Viscosity}).effectCurves.empty());
+    const KernelPlot plain = kernelPlot(KernelKind::CubicSpline, h, 64, nullptr);
+    const KernelPlot p = kernelPlot(KernelKind::CubicSpline, h, 64, nullptr, {Effect::Pressure, Effect::SurfaceTension});
+    ASSERT_EQ(p.effectCurves.size(), 2u);
+    EXPECT_EQ(p.formulas.size(), plain.formulas.size() + 2);
+    const float H = p.support;
+    const effects::AkinciSplines sp(H);
+    for (const KernelCurve& c : p.effectCurves) ASSERT_EQ(c.v.size(), p.r.size());
+    for (std::size_t k = 0; k < p.r.size(); ++k) {
+        const float r = p.r[k];
+        EXPECT_FLOAT_EQ(p.effectCurves[0].v[k], sp.cohesion(r));
+        EXPECT_FLOAT_EQ(p.effectCurves[1].v[k], sp.adhesion(r));
+        if (r > 0.02f * H && r < 0.25f * H) {
+            EXPECT_LT(p.effectCurves[0].v[k], 0.0f) << "repulsive at r = " << r / H << " H";
+        }
+        if (r > 0.3f * H && r < 0.98f * H) {
+            EXPECT_GT(p.effectCurves[0].v[k], 0.0f) << "attractive at r = " << r / H << " H";
+        }
+        if (r <= 0.5f * H) {
+            EXPECT_EQ(p.effectCurves[1].v[k], 0.0f);
+        } else if (r < 0.98f * H) {
+            EXPECT_GT(p.effectCurves[1].v[k], 0.0f);
+        }
+    }
 }
 
 // The terms the panel lists are those of the stages that run, in the walk's order; the walk reveals

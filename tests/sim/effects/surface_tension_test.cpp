@@ -177,7 +177,9 @@ TEST(SurfaceTension, ADropOscillatesAtRayleighsFrequencyAndDampsAtLambsRate) {
                     static_cast<double>(sigma), static_cast<double>(mu), o.omega, theory, 100.0 * (o.omega / theory - 1.0), o.decayRate,
                     5.0 * mu / rho / (R * R), o.crossings);
         ASSERT_GE(o.crossings, 3);
-        if (mu < 0.1f) EXPECT_NEAR(o.omega / theory, 1.0, 0.15) << "sigma " << sigma;
+        if (mu < 0.1f) {
+            EXPECT_NEAR(o.omega / theory, 1.0, 0.15) << "sigma " << sigma;
+        }
         runs.push_back(o);
     }
     // the viscous share of the damping: mu from 0.05 to 0.5 Pa s adds Lamb's 5 (nu2 - nu1) / R^2
