@@ -33,6 +33,7 @@ add_library(sphapp STATIC
   batch/study.cpp
   batch/study_runs.cpp
   batch/study_report.cpp
+  batch/study_effects.cpp
   record/frame_recorder.cpp
   record/stats_csv.cpp
   record/inspect_csv.cpp

@@ -85,7 +85,11 @@ void Solver::collectBodyForces(float dt) {
     ScopedTimer timer(timerOf(Stage::Solids));
     stages::Context c = context();
     pressure_->couplingCoefficients(c, dt, couplingCoef_, couplingQ_);
-    stages::collectBodyForces(c, couplingCoef_, couplingQ_.empty() ? nullptr : couplingQ_.data(), solids_, sampleForce_);
+    stages::collectBodyForces(c, couplingCoef_, couplingQ_.empty() ? nullptr : couplingQ_.data(), solids_, sampleForce_,
+                              [&](std::vector<glm::vec3>& force) {
+                                  for (const auto& f : forces_)
+                                      if (f) f->addWallReactions(c, force);
+                              });
 }
 
 void Solver::setPointer(std::optional<PointerForce> p) {

@@ -16,7 +16,7 @@ namespace sph::app {
 
 /// One run of a sweep: a row of study.csv.
 struct StudyRow {
-    std::string study;       ///< stiffness, dt, spacing, kernel, boundary, surface_step
+    std::string study;       ///< stiffness, dt, spacing, kernel, boundary, surface_step, pressure_solver, surface_tension, viscosity
     std::string scene;       ///< the reference scene (and how it was narrowed)
     std::string parameter;   ///< the knob swept: solver.B, solver.dt, ...
     std::string value;       ///< its value in this run, as text ("1e+05", "muller", ...)
@@ -32,7 +32,7 @@ struct StudyRow {
     bool stable = true;      ///< no guard retry, no failure
     unsigned long long retries = 0;
     double maxSpeedMps = std::numeric_limits<double>::quiet_NaN();  ///< fastest particle of the run (tank sweeps)
-    std::string method;      ///< the pressure solver of the run (wcsph, dfsph, pbf)
+    std::string method;      ///< the pressure solver of the run (wcsph, dfsph, pbf); the viscosity sweep: explicit, implicit
     double compressionPct = std::numeric_limits<double>::quiet_NaN();  ///< average compression of the run's end, %
     double surgeErrPct = std::numeric_limits<double>::quiet_NaN();     ///< dam-break runs: surge-front error, %
 };
@@ -55,6 +55,11 @@ struct StudyPlan {
     std::vector<double> dfsphTolerancePct;  ///< dfsph.tolerance_pct
     std::vector<int> pbfIterations;         ///< pbf.iterations
     double solverDamBreakSpacing = 0.014;   ///< m (h = 1.2 spacings)
+    /// The effects: a free drop's Rayleigh frequency (R = 0.1 m, sigma = 6 N/m, PBF) against spacing,
+    /// and a shear wave's decay with the explicit and the implicit viscosity against mu.
+    std::vector<double> rayleighSpacings;   ///< m
+    double rayleighS = 2.5;                 ///< simulated seconds of each drop
+    std::vector<double> viscosityMus;       ///< Pa s
 };
 
 /// The plans: "tiny" (the test's, seconds), "quick" (the docs' figures, < 10 min on 2 cores),

@@ -138,6 +138,22 @@ std::string solverComparison(const std::vector<const StudyRow*>& runs, const std
     return o.str();
 }
 
+/// The viscosity sweep: per mu, each method's decay-rate error and cost, and which is cheaper.
+void viscosityLines(std::ostream& o, const std::vector<const StudyRow*>& runs) {
+    if (runs.empty()) return;
+    o << "Viscosity, a shear wave's decay against nu k^2 (" << runs[0]->scene << "), explicit against implicit:\n";
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        const StudyRow& a = *runs[k];
+        if (a.method != "explicit" || k + 1 >= runs.size() || runs[k + 1]->value != a.value) continue;
+        const StudyRow& b = *runs[k + 1];
+        o << "  mu = " << a.value << " Pa s: explicit " << pct(a.error) << " at " << cost(a.msPerSimS) << " (" << a.steps << " steps), implicit "
+          << pct(b.error) << " at " << cost(b.msPerSimS) << " (" << b.steps << " steps) per simulated second: the implicit solve costs "
+          << (b.msPerSimS <= a.msPerSimS ? times(a.msPerSimS / b.msPerSimS) + " less" : times(b.msPerSimS / a.msPerSimS) + " more");
+        if (!a.stable || !b.stable) o << " (" << (a.stable ? "implicit" : "explicit") << " not stable)";
+        o << ".\n";
+    }
+}
+
 }  // namespace
 
 std::string studySummary(const std::vector<StudyRow>& rows) {
@@ -177,6 +193,9 @@ std::string studySummary(const std::vector<StudyRow>& rows) {
     pair("kernel", "Kernel at equal h, hydrostatic tank");
     pair("boundary", "Boundary method, hydrostatic tank");
     numeric("surface_step", "Marching-cubes grid step (fractions of h), lattice ball", "step/h");
+    numeric("surface_tension", "Surface tension, a free drop's mode-2 frequency against Rayleigh's (R = 0.1 m, sigma = 6 N/m, PBF)",
+            "spacing (m)");
+    viscosityLines(o, sweep(rows, "viscosity"));
     const auto solvers = sweep(rows, "pressure_solver");
     for (const char* scene : {"hydrostatic (narrowed tank)", "dam_break"}) {
         std::vector<const StudyRow*> runs;
@@ -212,6 +231,7 @@ std::string studyGnuplot(const std::vector<StudyRow>& rows) {
         {"kernel", "Kernel at equal h, hydrostatic tank", false},
         {"boundary", "Boundary method, hydrostatic tank", false},
         {"surface_step", "Marching-cubes step (labels: fraction of h)", true},
+        {"surface_tension", "Rayleigh frequency of a free drop against spacing (labels: m)", true},
     };
     std::ostringstream o;
     o << "# Drawn by sphdemo study accuracy from study.csv (gnuplot " << "5)\n"
@@ -252,7 +272,21 @@ std::string studyGnuplot(const std::vector<StudyRow>& rows) {
         }
         o << "\nunset logscale\nunset key\n";
     }
-    o << "set terminal pngcairo noenhanced size 1500,900 font 'DejaVu Sans,10'\nset output 'study.png'\nset multiplot layout 2,3 title 'What accuracy costs in time (sphdemo study accuracy)'\n";
+    // The viscosity: the cost of a simulated second against mu, one curve per method (log-log).
+    if (!sweep(rows, "viscosity").empty()) {
+        o << "set terminal pngcairo noenhanced size 760,480 font 'DejaVu Sans,10'\nset output 'study_viscosity.png'\n"
+          << "set title 'Viscosity on a shear wave: cost against mu (labels: decay-rate error, %)'\n"
+          << "set logscale xy\nset xlabel 'mu (Pa s)'\nset ylabel 'wall ms per simulated second'\nset key top left\nplot ";
+        const char* colours[] = {"#1f77b4", "#d62728"};
+        const char* methods[] = {"explicit", "implicit"};
+        for (int m = 0; m < 2; ++m) {
+            const std::string sel = "(strcol(1) eq 'viscosity' && strcol(14) eq '" + std::string(methods[m]) + "' ? $4 : 1/0)";
+            o << (m ? ", " : "") << "'study.csv' every ::1 using " << sel << ":7 with linespoints lw 2 pt 7 lc rgb '" << colours[m]
+              << "' title '" << methods[m] << "', '' every ::1 using " << sel << ":7:(sprintf('%.2g', $6)) with labels offset char 0,1 font ',9' notitle";
+        }
+        o << "\nunset logscale\nunset key\nset xlabel 'wall time per simulated second (ms)'\n";
+    }
+    o << "set logscale x\nset terminal pngcairo noenhanced size 1500,1300 font 'DejaVu Sans,10'\nset output 'study.png'\nset multiplot layout 3,3 title 'What accuracy costs in time (sphdemo study accuracy)'\n";
     for (const Panel& p : panels) plot(p);
     o << "unset multiplot\nunset output\n";
     return o.str();

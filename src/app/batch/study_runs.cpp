@@ -11,6 +11,7 @@
 #include <omp.h>
 
 #include "app/batch/study.hpp"
+#include "app/batch/study_internal.hpp"
 #include "sim/frame_stats.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
@@ -25,26 +26,6 @@ namespace sph::app {
 using namespace sph::surface;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-/// CPU time of the whole process (all its threads), ms.
-double processCpuMs() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
-}
-
-/// Wall time and the process's CPU time since it was made: the study reports both; the CPU time
-/// does not count what another program on the machine takes of the cores (wall time does).
-struct Stopwatch {
-    Clock::time_point wall0 = Clock::now();
-    double cpu0 = processCpuMs();
-    [[nodiscard]] double wallMs() const { return msSince(wall0); }
-    [[nodiscard]] double cpuMs() const { return processCpuMs() - cpu0; }
-};
 
 std::string num(double v) { return studyNumber(v); }
 
@@ -158,16 +139,6 @@ std::vector<glm::vec3> latticeBall(float R, float s) {
 
 
 /// Adds each row of a sweep to the study's list (with the thread count) and reports it.
-struct RowSink {
-    std::vector<StudyRow>& rows;
-    const std::function<void(const StudyRow&)>& progress;
-    int threads;
-    void operator()(StudyRow row) const {
-        row.threads = threads;
-        rows.push_back(row);
-        if (progress) progress(rows.back());
-    }
-};
 
 /// Stiffness with the step it implies: B buys density accuracy (compression ~ rho0 g H / (gamma B)),
 /// the CFL limit lambda h / c with c = sqrt(gamma B / rho0) charges for it. Then a fixed dt at the scene's
@@ -329,6 +300,9 @@ StudyPlan studyPlan(const std::string& size) {
         p.dfsphTolerancePct = {1.0, 0.01};
         p.pbfIterations = {2, 16};
         p.solverDamBreakSpacing = 0.02;
+        p.rayleighSpacings = {0.025, 0.0167};
+        p.rayleighS = 1.3;
+        p.viscosityMus = {10.0, 100.0};
         return p;
     }
     // The shipped tank narrowed to 0.1 x 0.1 m (10 x 10 x 20 = 2,000 particles), depth 0.2 m.
@@ -344,6 +318,8 @@ StudyPlan studyPlan(const std::string& size) {
         p.wcsphStiffness = {1e3, 1e4, 1e5, 1e6};
         p.dfsphTolerancePct = {1.0, 0.1, 0.01};
         p.pbfIterations = {2, 4, 8, 16};
+        p.rayleighSpacings = {0.02, 0.0143, 0.01};
+        p.viscosityMus = {1.0, 10.0, 100.0};
         return p;
     }
     if (size != "full") throw std::invalid_argument("unknown study size " + size + "; allowed: tiny, quick, full");
@@ -357,6 +333,9 @@ StudyPlan studyPlan(const std::string& size) {
     p.dfsphTolerancePct = {1.0, 0.3, 0.1, 0.03, 0.01};
     p.pbfIterations = {2, 4, 8, 16, 32};
     p.solverDamBreakSpacing = 0.01;
+    p.rayleighSpacings = {0.02, 0.0143, 0.01, 0.0077};
+    p.rayleighS = 3.0;
+    p.viscosityMus = {0.3, 1.0, 3.0, 10.0, 30.0, 100.0};
     return p;
 }
 
@@ -373,6 +352,7 @@ std::vector<StudyRow> runAccuracyStudy(const StudyPlan& plan, const fs::path& as
     spacingSweep(plan, assets, add);
     solverSweep(plan, assets, add);
     surfaceSweep(plan, add);
+    effectSweeps(plan, add);
     return rows;
 }
 

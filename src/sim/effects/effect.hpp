@@ -143,6 +143,10 @@ public:
         float residual = 0.0f;
     };
     [[nodiscard]] virtual SolveReport lastSolve() const { return {}; }
+    /// Adds, per wall sample, the reaction of what this effect's wall term did to the fluid (N): the
+    /// bodies' share of it moves them (the wall friction's drag). force is indexed like the wall
+    /// samples and already holds the pressure's reaction.
+    virtual void addWallReactions(const stages::Context& /*c*/, std::vector<glm::vec3>& /*force*/) const {}
 };
 
 /// A one-way effect's pass: it reads the fluid after each good step (its state final: clamped, sorted,

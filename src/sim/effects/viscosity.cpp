@@ -3,7 +3,7 @@
 // antisymmetric in i, j, so momentum is conserved. The walls are free-slip unless
 // viscosity.wall_friction f > 0: then the wall samples (walls, obstacles, bodies) take their share,
 // mu f / rho_i sum_b V_b L(r_ib) (v_b - v_i), V_b = Psi_b / rho0 (Akinci et al. 2012's boundary
-// viscosity; its reaction on the bodies is not applied yet). Its explicit step limit is dt <= 0.125 h^2 / nu (Morris et al. 1997); WCSPH's
+// viscosity; its reaction moves the bodies: addWallReactions). Its explicit step limit is dt <= 0.125 h^2 / nu (Morris et al. 1997); WCSPH's
 // pressure pass takes the term into its own loop over the pairs (PairTerm::MorrisViscosity).
 //
 // viscosity.method = "implicit" (the solver of Weiler, Koschier, Brand & Bender 2018) solves instead, once
@@ -104,9 +104,7 @@ template <class K>
 void viscosityPass(Context& c, const K& k) {
     stages::gatherVelocities(c);
     const std::size_t n = c.size();
-    const float* rho = c.state.density.data();
     glm::vec3* acc = c.state.acceleration.data();
-    const float mu = c.params.mu;
 #pragma omp parallel for schedule(dynamic, 256)  // pair work varies; each sum still has one order
     for (std::size_t i = 0; i < n; ++i) acc[i] += explicitTerm(c, k, i);
 }
@@ -200,6 +198,42 @@ public:
         withKernel(c.params.kernel, c.params.h, [&](const auto& k) { solve(c, k, dt); });
     }
     [[nodiscard]] SolveReport lastSolve() const override { return report_; }
+    /// The wall friction's reaction on each sample: F_b = -sum_i m mu f / rho_i V_b L(r_ib) (v_b - v_i),
+    /// with the fluid's velocities at the time the bodies' forces are collected (after the pressure
+    /// solve: the implicit solve's friction acted on those).
+    void addWallReactions(const Context& c, std::vector<glm::vec3>& force) const override {
+        const float friction = wallFriction(c.params);
+        if (!(friction > 0.0f) || !c.boundary || !c.wallFluid) return;
+        withKernel(c.params.kernel, c.params.h, [&](const auto& k) {
+            const auto pxSet_ = c.fluidXYZ();
+            const float *px = pxSet_.x, *py = pxSet_.y, *pz = pxSet_.z;
+            const auto wSet_ = c.wallArrays();
+            const float *wx = wSet_.x, *wy = wSet_.y, *wz = wSet_.z, *psi = wSet_.psi;
+            const auto wv = c.wallVelocities();
+            const glm::vec3* v = c.state.velocity.data();
+            const float* rho = c.state.density.data();
+            const std::int32_t* owner = c.boundary->owner.data();
+            const float s2 = c.support2();
+            const float coef = c.particleMass * c.params.mu * friction / c.params.rho0;
+            const std::size_t nb = std::min(force.size(), c.boundary->owner.size());
+#pragma omp parallel for schedule(dynamic, 256)
+            for (std::size_t b = 0; b < nb; ++b) {
+                if (owner[b] < 0) continue;  // the domain's walls: nothing to move
+                const glm::vec3 vb = wv.x ? glm::vec3(wv.x[b], wv.y[b], wv.z[b]) : glm::vec3(0.0f);
+                glm::vec3 sum(0.0f);
+                c.wallFluid->visit(b, [&](auto exact, const std::uint32_t* idx, std::uint32_t jb, std::uint32_t je) {
+                    for (std::uint32_t n = jb; n < je; ++n) {
+                        const std::uint32_t i = spanIndex<decltype(exact)>(idx, n);
+                        const float dx = px[i] - wx[b], dy = py[i] - wy[b], dz = pz[i] - wz[b];
+                        const float r2 = dx * dx + dy * dy + dz * dz;
+                        if (r2 >= s2 || r2 <= 0.0f) continue;
+                        sum += (k.viscLap(std::sqrt(r2)) / rho[i]) * (vb - v[i]);
+                    }
+                });
+                force[b] -= (coef * psi[b]) * sum;
+            }
+        });
+    }
 
 private:
     /// Preconditioned conjugate gradients on A v = v*, from v* + dt a_last.

@@ -9,6 +9,7 @@
 // like every array here).
 
 #include <chrono>
+#include <functional>
 #include <vector>
 
 #include "sim/boundary/wall_samples.hpp"
@@ -166,8 +167,9 @@ inline constexpr float kMarginSpread = 0.02f;
 ///   F_b = sum_i m (coef_i + q_b) Psi_b grad W_ib   (q_b = sampleQ[b], or 0 when sampleQ is null),
 /// summed per solid into fluidForce and fluidTorque (about its centroid). coef is per fluid particle:
 /// the pressure solver's p_i / rho_i^2 of the step (see PressureSolver::couplingCoefficients).
+/// addReactions, if set, adds the force effects' share to the per-sample forces before they are summed.
 void collectBodyForces(Context& c, const std::vector<float>& coef, const float* sampleQ, std::vector<Solid>& solids,
-                       std::vector<glm::vec3>& scratch);
+                       std::vector<glm::vec3>& scratch, const std::function<void(std::vector<glm::vec3>&)>& addReactions = {});
 
 /// integrate.cpp. Symplectic Euler: v += a dt, then x += v dt.
 void integrate(ParticleState& s, float dt);

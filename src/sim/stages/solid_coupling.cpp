@@ -57,13 +57,14 @@ void sampleForces(Context& c, const K& k, const std::vector<float>& coef, const 
 }  // namespace
 
 void collectBodyForces(Context& c, const std::vector<float>& coef, const float* sampleQ, std::vector<Solid>& solids,
-                       std::vector<glm::vec3>& scratch) {
+                       std::vector<glm::vec3>& scratch, const std::function<void(std::vector<glm::vec3>&)>& addReactions) {
     for (Solid& s : solids) {
         s.fluidForce = glm::vec3(0.0f);
         s.fluidTorque = glm::vec3(0.0f);
     }
     if (!c.boundary || !c.wallFluid || c.boundary->owner.empty()) return;
     withKernel(c.params.kernel, c.params.h, [&](const auto& k) { sampleForces(c, k, coef, sampleQ, solids, scratch); });
+    if (addReactions) addReactions(scratch);
     const WallSamples& wall = *c.boundary;
     for (std::size_t b = 0; b < scratch.size(); ++b) {
         const std::int32_t o = wall.owner[b];

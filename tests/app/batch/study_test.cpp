@@ -108,6 +108,38 @@ TEST(Study, FinerSurfaceStepBuysVolumeAccuracyWithTime) {
     EXPECT_GT(r[1].cpuMsPerSimS, r[0].cpuMsPerSimS);
 }
 
+// Surface tension: a finer spacing resolves the drop better and costs more (R = 0.1 m at 4 and 6
+// spacings in the tiny plan: both oscillate, the Rayleigh error stays under 30 %).
+TEST(Study, AFinerSpacingCostsMoreOnTheRayleighDrop) {
+    const auto r = sweep("surface_tension");
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_TRUE(r[0].stable && r[1].stable) << "each drop oscillated (3 crossings or more) without a failure";
+    EXPECT_GT(r[1].particles, 2 * r[0].particles);
+    EXPECT_GT(r[1].cpuMsPerSimS, r[0].cpuMsPerSimS);
+    for (const StudyRow& x : r) EXPECT_LT(x.error, 30.0) << x.value;
+    EXPECT_THAT(studySummary(tinyStudy()), HasSubstr("Surface tension, a free drop's mode-2 frequency against Rayleigh's"));
+}
+
+// Viscosity: the explicit method's step shrinks as h^2 / (8 nu), so at honey's mu = 100 Pa s it takes
+// more steps and more time than the implicit solve; at mu = 10 both decay the wave within 10 % of
+// nu k^2 (the suite's Viscosity test holds them to 5 % over a longer run).
+TEST(Study, ImplicitViscosityIsCheaperAtHoneysMu) {
+    const auto r = sweep("viscosity");
+    ASSERT_EQ(r.size(), 4u) << "explicit and implicit at mu = 10 and 100";
+    EXPECT_EQ(r[0].method, "explicit");
+    EXPECT_EQ(r[1].method, "implicit");
+    for (const StudyRow& x : r) EXPECT_TRUE(x.stable) << x.method << " mu " << x.value;
+    EXPECT_LT(r[0].error, 10.0);
+    EXPECT_LT(r[1].error, 10.0);
+    EXPECT_GT(r[2].steps, 3 * r[3].steps) << "mu = 100: the viscous limit against the CFL step";
+    EXPECT_GT(r[2].cpuMsPerSimS, r[3].cpuMsPerSimS);
+    EXPECT_THAT(studySummary(tinyStudy()), HasSubstr("mu = 100 Pa s: explicit"));
+    EXPECT_THAT(studyGnuplot(tinyStudy()), HasSubstr("set output 'study_viscosity.png'"));
+    // the log-log plots before the overview unset the log scale: the overview's time axis sets it again
+    const std::string gp = studyGnuplot(tinyStudy());
+    EXPECT_LT(gp.rfind("unset logscale\n"), gp.rfind("set logscale x\nset terminal pngcairo noenhanced size 1500,1300"));
+}
+
 TEST(Study, CsvHasOneLinePerRunAndTheIssuesColumns) {
     const std::string csv = studyCsv(tinyStudy());
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), static_cast<long>(tinyStudy().size()) + 1);

@@ -13,39 +13,11 @@
 
 #include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
+#include "sim/validation/capillary.hpp"
 
 using namespace sph;
 
 namespace {
-
-/// Zero gravity, clamp walls far from the fluid, a block of fluid at the centre.
-std::string zeroGravityBlock(const std::string& method, float spacing, glm::vec3 half, float sigma, float mu) {
-    char b[1024];
-    std::snprintf(b, sizeof b, R"(
-effects = ["pressure", "viscosity", "surface_tension"]
-[domain]
-min = [-0.5, -0.5, 0.0]
-max = [0.5, 0.5, 1.0]
-[particles]
-spacing = %g
-[[fluid]]
-min = [%g, %g, %g]
-max = [%g, %g, %g]
-[solver]
-method = "%s"
-h = %g
-B = 5000.0
-mu = %g
-kernel = "cubic_spline"
-gravity = [0.0, 0.0, 0.0]
-[surface_tension]
-sigma = %g
-[boundary]
-method = "clamp"
-)",
-                  spacing, -half.x, -half.y, 0.5 - half.z, half.x, half.y, 0.5 + half.z, method.c_str(), 1.2 * spacing, mu, sigma);
-    return b;
-}
 
 /// Smallest over largest eigenvalue of the cloud's inertia tensor (1 for a sphere and for a cube).
 double inertiaRatio(const ParticleState& st) {
@@ -91,73 +63,6 @@ double interiorDensity(const ParticleState& st) {
     return n > 0 ? sum / n : 0.0;
 }
 
-struct Oscillation {
-    double omega = 0.0;      ///< rad/s, from the zero crossings of the deformation
-    double decayRate = 0.0;  ///< 1/s, from the first and last peaks' amplitudes
-    int crossings = 0;
-};
-
-/// A sphere of radius R stretched 8 % along x (volume kept), released at rest; the deformation
-/// (<x^2> - <y^2 + z^2>/2) / (<x^2> + <y^2 + z^2>/2) is sampled at 240 Hz for `seconds`.
-Oscillation rayleighRun(float sigma, float mu, float R, float spacing, double seconds) {
-    Scene scene = parseScene(zeroGravityBlock("pbf", spacing, glm::vec3(R + spacing), sigma, mu), "rayleigh drop");
-    SolverSetup su = scene.setup();
-    const glm::vec3 c(0.0f, 0.0f, 0.5f);
-    const float a = 0.08f;
-    std::vector<glm::vec3> drop;
-    for (const glm::vec3& x : su.positions) {
-        const glm::vec3 d = x - c;
-        if (glm::length(d) < R) drop.push_back(c + glm::vec3(d.x * (1.0f + a), d.y / std::sqrt(1.0f + a), d.z / std::sqrt(1.0f + a)));
-    }
-    su.positions = drop;
-    su.velocities.assign(drop.size(), glm::vec3(0.0f));
-    Solver s(su);
-    s.prime();
-    std::vector<double> t, y;
-    const double fps = 240.0;
-    for (int k = 0; k < static_cast<int>(seconds * fps); ++k) {
-        s.advance(1.0 / fps);
-        EXPECT_FALSE(s.failed()) << s.failure();
-        if (s.failed()) return {};
-        glm::dvec3 cm(0.0);
-        for (const glm::vec3& x : s.state().position) cm += glm::dvec3(x);
-        cm /= static_cast<double>(s.state().size());
-        double xx = 0.0, yy = 0.0;
-        for (const glm::vec3& x : s.state().position) {
-            const glm::dvec3 d = glm::dvec3(x) - cm;
-            xx += d.x * d.x;
-            yy += 0.5 * (d.y * d.y + d.z * d.z);
-        }
-        t.push_back(s.time());
-        y.push_back((xx - yy) / (xx + yy));
-    }
-    double mean = 0.0;
-    for (double v : y) mean += v;
-    mean /= static_cast<double>(y.size());
-    std::vector<double> zc, peaks, peakTimes;
-    double peak = 0.0, peakTime = 0.0;
-    for (std::size_t k = 1; k < y.size(); ++k) {
-        const double u = y[k - 1] - mean, v = y[k] - mean;
-        if (std::abs(v) > std::abs(peak)) {
-            peak = v;
-            peakTime = t[k];
-        }
-        if (u * v < 0.0) {
-            zc.push_back(t[k - 1] + (t[k] - t[k - 1]) * u / (u - v));
-            if (peak != 0.0) {
-                peaks.push_back(std::abs(peak));
-                peakTimes.push_back(peakTime);
-            }
-            peak = 0.0;
-        }
-    }
-    Oscillation o;
-    o.crossings = static_cast<int>(zc.size());
-    if (zc.size() >= 3) o.omega = std::numbers::pi * static_cast<double>(zc.size() - 1) / (zc.back() - zc.front());
-    if (peaks.size() >= 3) o.decayRate = std::log(peaks.front() / peaks.back()) / (peakTimes.back() - peakTimes.front());
-    return o;
-}
-
 }  // namespace
 
 // Rayleigh (1879): a free drop's mode 2 oscillates at omega^2 = 8 sigma / (rho R^3). At two values of
@@ -169,13 +74,15 @@ Oscillation rayleighRun(float sigma, float mu, float R, float spacing, double se
 // within a factor of two of Lamb's 0.225 /s ("of the right order"; measured 0.33 /s).
 TEST(SurfaceTension, ADropOscillatesAtRayleighsFrequencyAndDampsAtLambsRate) {
     const float R = 0.1f, rho = 1000.0f;
-    std::vector<Oscillation> runs;
+    std::vector<RayleighRun> runs;
     for (const auto& [sigma, mu] : {std::pair{2.0f, 0.05f}, std::pair{6.0f, 0.05f}, std::pair{6.0f, 0.5f}}) {
-        const Oscillation o = rayleighRun(sigma, mu, R, 0.01f, 2.5);
-        const double theory = std::sqrt(8.0 * sigma / (rho * R * R * R));
+        const RayleighRun o = rayleighDrop({.method = "pbf", .sigma = sigma, .mu = mu, .radius = R, .spacing = 0.01f, .seconds = 2.5});
+        ASSERT_EQ(o.failure, "");
+        const double theory = o.theoryOmega;
+        EXPECT_NEAR(theory, std::sqrt(8.0 * sigma / (rho * R * R * R)), 1e-6 * theory) << "sigma and R are floats";
         std::printf("sigma %g N/m, mu %g Pa s: omega %.3f rad/s (Rayleigh %.3f: %+.1f %%), decay %.3f /s (Lamb %.3f), %d crossings\n",
                     static_cast<double>(sigma), static_cast<double>(mu), o.omega, theory, 100.0 * (o.omega / theory - 1.0), o.decayRate,
-                    5.0 * mu / rho / (R * R), o.crossings);
+                    o.lambRate, o.crossings);
         ASSERT_GE(o.crossings, 3);
         if (mu < 0.1f) {
             EXPECT_NEAR(o.omega / theory, 1.0, 0.15) << "sigma " << sigma;
@@ -196,7 +103,7 @@ TEST(SurfaceTension, ADropOscillatesAtRayleighsFrequencyAndDampsAtLambsRate) {
 // pressure solver.
 TEST(SurfaceTension, ABlockAtZeroGravityBecomesASphereKeepingItsVolumeWithEverySolver) {
     for (const std::string method : {"wcsph", "dfsph", "pbf"}) {
-        Solver s(parseScene(zeroGravityBlock(method, 0.0125f, glm::vec3(0.1f, 0.05f, 0.05f), 2.0f, 3.0f), "block").setup());
+        Solver s(parseScene(zeroGravityBlockScene(method, 0.0125f, glm::vec3(0.1f, 0.05f, 0.05f), 2.0f, 3.0f), "block").setup());
         s.prime();
         const double before = inertiaRatio(s.state());
         s.advance(3.0);
@@ -391,7 +298,7 @@ TEST(SurfaceTension, BeadsClingToATiltedPlateAndCreepDownIt) {
 
 // Not listed, not run: a scene without surface_tension has no such stage.
 TEST(SurfaceTension, ASceneThatDoesNotListItHasNoStage) {
-    Solver s(parseScene(zeroGravityBlock("pbf", 0.02f, glm::vec3(0.05f), 1.0f, 1.0f), "block").setup());
+    Solver s(parseScene(zeroGravityBlockScene("pbf", 0.02f, glm::vec3(0.05f), 1.0f, 1.0f), "block").setup());
     const auto stages = s.stages();
     EXPECT_TRUE(std::any_of(stages.begin(), stages.end(), [](Stage st) { return stageName(st) == "surface_tension"; }));
     Scene plain = parseScene(R"(

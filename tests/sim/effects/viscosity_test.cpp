@@ -7,65 +7,27 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
+#include "sim/validation/capillary.hpp"
 
 using namespace sph;
-
-namespace {
-
-// A 0.3 x 0.1 x 0.2 m block at zero gravity (6,000 particles at 1 cm), mu = 10 Pa s (nu = 0.01 m^2/s).
-constexpr const char* kShearBlock = R"(
-effects = ["pressure", "viscosity"]
-[domain]
-min = [-0.5, -0.5, 0.0]
-max = [0.5, 0.5, 1.0]
-[particles]
-spacing = 0.01
-[[fluid]]
-min = [-0.15, -0.05, 0.4]
-max = [0.15, 0.05, 0.6]
-[solver]
-method = "wcsph"
-B = 2000.0
-h = 0.012
-mu = 10.0
-kernel = "cubic_spline"
-gravity = [0.0, 0.0, 0.0]
-[boundary]
-method = "clamp"
-)";
-
-/// u_x = U cos(k (z - z0)) over the block's height L (stress-free at its free top and bottom).
-double shearAmplitude(const Solver& s, double k, double z0) {
-    double a = 0.0;
-    for (std::size_t i = 0; i < s.state().size(); ++i) a += s.state().velocity[i].x * std::cos(k * (s.state().position[i].z - z0));
-    return 2.0 * a / static_cast<double>(s.state().size());
-}
-
-}  // namespace
 
 // The shear wave u_x = U cos(2 pi z / L), L = 0.2 m, decays as exp(-nu k^2 t): 9.87 /s. Over 0.1 s
 // (a decay to 37 %) the measured rate is within 5 % of it with both methods (measured +3.6 % explicit,
 // +3.2 % implicit: the free surfaces' missing neighbours and the lattice). The implicit steps are
 // backward Euler: at nu k^2 dt = 0.015 (the acoustic CFL step) its time error is under 1 %.
 TEST(Viscosity, AShearWaveDecaysAtTheAnalyticRateWithBothMethods) {
-    const double L = 0.2, k = 2.0 * std::numbers::pi / L, z0 = 0.4, nu = 0.01;
+    const double L = 0.2, k = 2.0 * std::numbers::pi / L, nu = 0.01;
     for (const std::string method : {"explicit", "implicit"}) {
-        SolverSetup su = parseScene(kShearBlock, "shear wave", {"viscosity.method=\"" + method + "\""}).setup();
-        for (std::size_t i = 0; i < su.positions.size(); ++i)
-            su.velocities[i] = glm::vec3(0.05f * static_cast<float>(std::cos(k * (su.positions[i].z - z0))), 0.0f, 0.0f);
-        Solver s(su);
-        s.prime();
-        const double a0 = shearAmplitude(s, k, z0);
-        for (int frame = 0; frame < 12; ++frame) {
-            s.advance(1.0 / 120.0);
-            ASSERT_FALSE(s.failed()) << method << ": " << s.failure();
-        }
-        const double rate = -std::log(shearAmplitude(s, k, z0) / a0) / s.time();
+        const ShearWaveRun w = shearWave(method, 10.0f, 0.1);
+        ASSERT_EQ(w.failure, "") << method;
+        EXPECT_NEAR(w.analytic, nu * k * k, 1e-6 * nu * k * k) << "mu and rho0 are floats";
+        const double rate = w.rate;
         std::printf("%s: decay rate %.3f /s, analytic %.3f /s (%+.1f %%)\n", method.c_str(), rate, nu * k * k, 100.0 * (rate / (nu * k * k) - 1.0));
         EXPECT_NEAR(rate / (nu * k * k), 1.0, 0.05) << method;
     }
@@ -170,4 +132,43 @@ method = "particles"
                 if (friction > 0.0f) EXPECT_LT(u, 0.42) << solver << " " << method;
                 else EXPECT_GT(u, 0.47) << solver << " " << method;
             }
+}
+
+// The friction's reaction moves bodies: a neutrally buoyant plate (16 x 2 x 10 cm, faces along the
+// flow) inside a block of fluid moving at 0.5 m/s (zero g, mu = 1 Pa s). Without friction only the
+// pressure on its 2 cm edges drags it (0.07-0.11 m/s after 0.25 s); with wall_friction = 1 it is carried
+// at 0.31-0.33 m/s with every solver, and the momentum the friction takes from the fluid is found in the
+// plate: the plate's extra momentum over the fluid's extra loss is 1.1-1.3 (above 1: the collision
+// margin's own losses fall as the relative speed does; without the reaction it would be 0).
+TEST(Viscosity, WallFrictionCarriesABodyWithTheFlowAndConservesMomentum) {
+    const auto run = [](const char* method, float friction) {
+        // the shear wave's block, wider, all of it moving; a plate of the fluid's density at its centre
+        char b[256];
+        std::snprintf(b, sizeof b, "[viscosity]\nwall_friction = %g\n[[body]]\nshape = \"box\"\nsize = [0.16, 0.02, 0.1]\n"
+                      "center = [0.0, 0.0, 0.5]\ndensity = 1000.0\n", static_cast<double>(friction));
+        const std::vector<std::string> sets{std::string("method=") + method, "mu=1", "boundary=particles", "fluid.0.min=[-0.15, -0.1, 0.4]",
+                                            "fluid.0.max=[0.15, 0.1, 0.6]", "fluid.0.velocity=[0.5, 0.0, 0.0]"};
+        Solver s(parseScene(shearBlockScene() + b, "plate in a stream", sets).setup());
+        s.prime();
+        const auto fluidMomentum = [&] {
+            double p = 0.0;
+            for (const glm::vec3& v : s.state().velocity) p += v.x;
+            return p * s.particleMass();
+        };
+        const double p0 = fluidMomentum();
+        for (int frame = 0; frame < 30; ++frame) s.advance(1.0 / 120.0);
+        EXPECT_FALSE(s.failed()) << s.failure();
+        const Solid& plate = s.solids()[0];
+        return std::tuple{plate.velocity.x, p0 - fluidMomentum(), plate.mass * plate.velocity.x};
+    };
+    for (const char* method : {"wcsph", "dfsph", "pbf"}) {
+        const auto [slip, slipLoss, slipGain] = run(method, 0.0f);
+        const auto [carried, loss, gain] = run(method, 1.0f);
+        const double ratio = (gain - slipGain) / (loss - slipLoss);
+        std::printf("%s: plate at %.3f m/s without friction, %.3f with; its extra momentum / the fluid's extra loss %.2f\n", method, slip, carried,
+                    ratio);
+        EXPECT_GT(carried, 3.0 * slip) << method;
+        EXPECT_GT(ratio, 0.7) << method;
+        EXPECT_LT(ratio, 1.5) << method;
+    }
 }
