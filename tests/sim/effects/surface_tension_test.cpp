@@ -117,13 +117,8 @@ TEST(SurfaceTension, ABlockAtZeroGravityBecomesASphereKeepingItsVolumeWithEveryS
     }
 }
 
-// Adhesion (beta) to the wall samples: a drop (sigma = 20 N/m, capillary length 4.5 cm, so it stays a
-// drop) on the floor wets more of it with beta = 40 than without: at least 1.5 times the particles within
-// 2 cm of the floor after 3 s (measured: 241 without, 460 with), and it is flatter.
-TEST(SurfaceTension, AdhesionSpreadsADropOnTheFloor) {
-    const auto run = [](float beta) {
-        char b[1024];
-        std::snprintf(b, sizeof b, R"(
+// A 10 cm cube of fluid on the floor of a 0.5 m box (1.25 cm spacing, PBF, sigma = 20 N/m, no adhesion).
+const std::string kDropOnTheFloor = R"(
 effects = ["pressure", "viscosity", "gravity", "surface_tension"]
 [domain]
 min = [-0.25, -0.25, 0.0]
@@ -140,12 +135,17 @@ mu = 3.0
 kernel = "cubic_spline"
 [surface_tension]
 sigma = 20.0
-adhesion = %g
+adhesion = 0.0
 [boundary]
 method = "particles"
-)",
-                      static_cast<double>(beta));
-        Solver s(parseScene(b, "drop on the floor").setup());
+)";
+
+// Adhesion (beta) to the wall samples: a drop (sigma = 20 N/m, capillary length 4.5 cm, so it stays a
+// drop) on the floor wets more of it with beta = 40 than without: at least 1.5 times the particles within
+// 2 cm of the floor after 3 s (measured: 241 without, 462 with), and it is flatter.
+TEST(SurfaceTension, AdhesionSpreadsADropOnTheFloor) {
+    const auto run = [](float beta) {
+        Solver s(parseScene(kDropOnTheFloor, "drop on the floor", {"surface_tension.adhesion=" + std::to_string(beta)}).setup());
         s.prime();
         for (int frame = 0; frame < 180; ++frame) s.advance(1.0 / 60.0);
         EXPECT_FALSE(s.failed()) << s.failure();
@@ -167,40 +167,20 @@ method = "particles"
 // Adhesion holds a drop on the underside of an obstacle (a 30 cm plate 5 cm thick, its underside at
 // z = 0.25 m) if the drop is small: with sigma = 20 N/m the capillary length sqrt(sigma / (rho g)) is
 // 4.5 cm, and a 5 cm cube of fluid hangs with beta = 40 (no particle below z = 0.15 m after 3 s: it sags
-// and flattens against the plate, its centre at 0.236-0.237 m, its lowest particle at 0.215-0.217 m, with every solver) while without adhesion
+// and flattens against the plate, its centre at 0.236-0.237 m, its lowest
+// particle at 0.215-0.217 m, with every solver) while without adhesion
 // it falls to the floor; a 10 cm cube is too heavy for the same adhesion and falls (its centre below
 // 0.05 m; a few particles stay on the plate). Spacing 1 cm, with every pressure solver.
 TEST(SurfaceTension, AdhesionHoldsASmallDropUnderAnObstacleButNotALargeOne) {
     const auto run = [](const char* method, float beta, float size) {
-        char b[1024];
-        std::snprintf(b, sizeof b, R"(
-effects = ["pressure", "viscosity", "gravity", "surface_tension"]
-[domain]
-min = [-0.2, -0.2, 0.0]
-max = [0.2, 0.2, 0.3]
-[particles]
-spacing = 0.01
-[[fluid]]
-min = [%g, %g, %g]
-max = [%g, %g, 0.245]
-[[obstacle]]
-shape = "box"
-size = [0.3, 0.3, 0.05]
-center = [0.0, 0.0, 0.275]
-[solver]
-method = "%s"
-h = 0.012
-B = 2000.0
-mu = 3.0
-kernel = "cubic_spline"
-[surface_tension]
-sigma = 20.0
-adhesion = %g
-[boundary]
-method = "particles"
-)",
-                      -0.5 * size, -0.5 * size, 0.245 - size, 0.5 * size, 0.5 * size, method, static_cast<double>(beta));
-        Solver s(parseScene(b, "drop under a plate").setup());
+        // the floor's drop at 1 cm, under a 30 cm plate 5 cm thick
+        const std::string plate = "[[obstacle]]\nshape = \"box\"\nsize = [0.3, 0.3, 0.05]\ncenter = [0.0, 0.0, 0.275]\n";
+        char lo[96], hi[96];
+        std::snprintf(lo, sizeof lo, "fluid.0.min=[%g, %g, %g]", -0.5 * size, -0.5 * size, 0.245 - size);
+        std::snprintf(hi, sizeof hi, "fluid.0.max=[%g, %g, 0.245]", 0.5 * size, 0.5 * size);
+        const std::vector<std::string> sets{"domain.min=[-0.2, -0.2, 0.0]", "domain.max=[0.2, 0.2, 0.3]", "spacing=0.01", lo, hi,
+                                            std::string("method=") + method, "h=0.012", "B=2000", "surface_tension.adhesion=" + std::to_string(beta)};
+        Solver s(parseScene(kDropOnTheFloor + plate, "drop under a plate", sets).setup());
         s.prime();
         for (int frame = 0; frame < 180; ++frame) s.advance(1.0 / 60.0);
         EXPECT_FALSE(s.failed()) << s.failure();
