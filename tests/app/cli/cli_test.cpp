@@ -459,11 +459,13 @@ TEST(Cli, TinyStudyWritesCsvSummaryAndPlots) {
     const Result r = run("study accuracy --tiny --out " + dir.string());
     ASSERT_EQ(r.code, 0) << r.output;
     const std::string csv = slurp(dir / "study.csv");
-    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 26) << "header + 13 runs + 12 of the pressure solvers";
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 32)
+        << "header + 13 runs + 12 of the pressure solvers + 2 Rayleigh drops + 4 shear waves (2 methods, 2 mu)";
     EXPECT_THAT(slurp(dir / "summary.txt"), HasSubstr("halving the error costs"));
     EXPECT_THAT(slurp(dir / "summary.txt"), HasSubstr("average compression DFSPH costs"));
     for (const char* png : {"study.png", "study_stiffness.png", "study_dt.png", "study_spacing.png", "study_kernel.png",
-                            "study_boundary.png", "study_surface_step.png", "study_pressure_solver.png"}) {
+                            "study_boundary.png", "study_surface_step.png", "study_pressure_solver.png", "study_surface_tension.png",
+                            "study_viscosity.png"}) {
         const std::string bytes = slurp(dir / png);
         ASSERT_GT(bytes.size(), 1000u) << png;
         EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
