@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include "app/batch/study.hpp"
+#include "app/batch/study_internal.hpp"
 #include "app/record/frame_recorder.hpp"
 #include "app/runtime/assets.hpp"
 #include "sim/io/atomic_file.hpp"
@@ -18,10 +19,6 @@ namespace fs = std::filesystem;
 namespace sph::app {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 /// The output folder, created and proved writable; "" or why not.
 std::string prepareFolder(const fs::path& dir) {

@@ -1,5 +1,5 @@
 #pragma once
-// What the accuracy study's run files share (study_runs.cpp, study_effects.cpp): the stopwatch every
+// What the accuracy study's files share (study.cpp, study_runs.cpp, study_effects.cpp): the stopwatch every
 // run's cost is read from, the sink the rows go to, and the effect sweeps.
 
 #include <chrono>

@@ -1,5 +1,6 @@
 #include "sim/validation/capillary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
