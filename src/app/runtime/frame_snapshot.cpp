@@ -112,6 +112,8 @@ void fillDiffuse(const Solver& solver, Snapshot& out) {
 void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, std::uint64_t generation, Snapshot& out) {
     const ParticleState& s = solver.state();
     const std::size_t n = s.size();
+    // a new run (a scene, a reset, a restore) may have as many solids as the one before and other shapes
+    const bool newRun = out.generation != generation;
     out.generation = generation;
     out.frame = frame;
     out.time_s = solver.time();
@@ -160,7 +162,7 @@ void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, s
     out.params = solver.params();
     out.effects = solver.effects();
     const std::vector<Solid>& solids = solver.solids();
-    if (!out.solidMeshes || out.solidMeshes->size() != solids.size() || out.solidNames.size() != solids.size()) {
+    if (newRun || !out.solidMeshes || out.solidMeshes->size() != solids.size()) {
         auto meshes = std::make_shared<std::vector<TriangleMesh>>();
         out.solidNames.clear();
         for (const Solid& x : solids) {

@@ -29,11 +29,15 @@ struct SoakRun::State {
             d.releasePointer();
             pushUntil_ = -1;
         }
-        // The visit is sampled once the home scene runs: its first frames (a new generation) and
-        // kSettleFrames of it. A long frame of the scene before (a viscous one at a tiny step) can hold
-        // the solver thread for seconds after the home action; sampled then, the old scene's arrays
-        // counted as memory kept at home (17 MB on seed 7's fourth visit). The plan's actions wait.
-        if (waitingHome_ >= 0 && d.snap.generation != homeGeneration_ && d.snap.frame >= kSettleFrames) {
+        // The visit is sampled at one state: the home scene after exactly kSettleFrames frames, paused
+        // there (a new generation, and its frame). A long frame of the scene before (a viscous one at a
+        // tiny step) can hold the solver thread for seconds after the home action; sampled then, the old
+        // scene's arrays counted as memory kept at home (17 MB on seed 7's fourth visit). Sampled while
+        // it ran, the home scene's own foam counted: splash makes about 35,000 diffuse particles in its
+        // first second, and how many frames had run when the samples were taken depended on the walk's
+        // pace, so the foam's arrays crossed a doubling of their capacity at some visits and not at
+        // others (2.0 MB more on seed 11's visits 15, 17, 18, 21 and 22). The plan's actions wait.
+        if (waitingHome_ >= 0 && d.snap.generation != homeGeneration_ && d.snap.frame == kSettleFrames) {
             if (drawn - waitingHome_ > 2 * SoakPlan::kActionEvery)
                 std::printf("soak: frame %d: the home scene ran its first %d frames %d drawn frames after the home action\n", drawn,
                             kSettleFrames, drawn - waitingHome_);
@@ -48,6 +52,7 @@ struct SoakRun::State {
             if (samples_ == 0 || m.own < visit_.own) visit_ = m;
             sampleAt_ = ++samples_ < kSamples ? drawn + kSampleEvery : -1;
             if (sampleAt_ < 0) {
+                d.runner->setPaused(false);  // the visit's state was sampled: the walk goes on from it
                 visits_.push_back(visit_);
                 std::printf("soak: frame %d home visit %zu: own %.1f MB, heap in use %.1f MB (resident %.1f MB: libraries %.1f, allocator's "
                             "free %.1f; least of %d samples)\n",
@@ -75,17 +80,35 @@ struct SoakRun::State {
             for (std::size_t k = 2; k < visits_.size(); ++k) g = std::max(g, static_cast<double>(of(visits_[k])) / of(visits_[1]) - 1.0);
             return g;
         };
-        const double own = growth([](const MemorySample& m) { return m.own; });
+        const double ownMax = growth([](const MemorySample& m) { return m.own; });
         const double heap = growth([](const MemorySample& m) { return m.heapInUse; });
         const double resident = growth([](const MemorySample& m) { return m.resident; });
-        std::printf("soak: %d frames checked, %d actions, %zu home visits, own memory at home %.1f -> %.1f MB (max growth after warm-up "
-                    "%+.1f %%), heap in use %+.1f %%, resident %+.1f %% (not judged), %d non-finite, %d outside the domain, %d solver "
-                    "stops, %d restores\n",
+        const double own = ownTrend();
+        std::printf("soak: %d frames checked, %d actions, %zu home visits, own memory at home %.1f -> %.1f MB (later half of the visits "
+                    "%+.1f %% on the earlier half after warm-up, single visits up to %+.1f %%), heap in use %+.1f %% (max growth after "
+                    "warm-up), resident %+.1f %% (not judged), %d non-finite, %d outside the domain, %d solver stops, %d restores\n",
                     checked_, actions_, visits_.size(), visits_.empty() ? 0.0 : mb(visits_.front().own), visits_.empty() ? 0.0 : mb(visits_.back().own),
-                    100.0 * own, 100.0 * heap, 100.0 * resident, nonFinite_, outside_, stops_, restores_);
+                    100.0 * own, 100.0 * ownMax, 100.0 * heap, 100.0 * resident, nonFinite_, outside_, stops_, restores_);
         const bool ok = nonFinite_ == 0 && outside_ == 0 && stops_ == 0 && restores_ == 0 && own <= kMaxGrowth && heap <= kMaxGrowth;
         if (!ok) std::printf("soak: FAILED\n");
         return ok ? 0 : 1;
+    }
+
+    /// The program's own memory judged by its trend: the mean of the later half of the visits after
+    /// warm-up (the first) against the earlier half's. At one state (home, paused, the heap in use the
+    /// same to 0.1 MB) it still moves by up to 3 MB from visit to visit (seed 11: 29.7-32.4 MB, back to
+    /// 30.3 two visits later): pages of free chunks too small for malloc_trim to give back and the
+    /// threads' stacks. A leak raises the later half; that noise does not. The heap in use, exact, is
+    /// judged visit by visit.
+    [[nodiscard]] double ownTrend() const {
+        if (visits_.size() < 3) return 0.0;
+        const std::size_t first = 1, half = (visits_.size() - first) / 2;
+        const auto mean = [&](std::size_t from, std::size_t to) {
+            double m = 0.0;
+            for (std::size_t k = from; k < to; ++k) m += static_cast<double>(visits_[k].own);
+            return m / static_cast<double>(to - from);
+        };
+        return mean(first + half, visits_.size()) / mean(first, first + half) - 1.0;
     }
 
     static double mb(std::size_t bytes) { return static_cast<double>(bytes) / 1048576.0; }
@@ -175,14 +198,16 @@ struct SoakRun::State {
             }
             case K::Pin: d.pin(static_cast<std::uint32_t>(a.index % std::max<std::size_t>(1, d.scene.particleCount()))); break;
             case K::Home:
-                // home is the same state every visit: running, not recording (a recorder's queue of
-                // frames in flight is not memory kept), nothing pinned, the first scene
-                if (d.runner->paused()) d.handle(Key::Pause);
+                // home is the same state every visit: the first scene kSettleFrames frames in, paused
+                // there until sampled, not recording (a recorder's queue of frames in flight is not
+                // memory kept), nothing pinned
                 if (d.recorder) d.toggleRecording();
                 d.pin(std::nullopt);
                 baseSpacing_ = home_.params.spacing;
                 homeGeneration_ = d.snap.generation;
+                d.runner->setPaused(true);
                 d.applyScene(home_);
+                for (int k = 0; k < kSettleFrames; ++k) d.runner->requestStep();
                 waitingHome_ = drawn;
                 break;
         }

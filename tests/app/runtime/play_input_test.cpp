@@ -70,6 +70,29 @@ TEST(PlayInput, PickingFindsTheDraggableObstacleUnderTheCursor) {
     EXPECT_NEAR(to.y, grab.y, 1e-5f);
 }
 
+// The snapshot buffers are reused from frame to frame; a new scene with as many solids as the one before
+// (ball_drop's two balls, then obstacle_dam's box and wall: the soak's walk does it) kept drawing and
+// picking the old scene's shapes.
+TEST(PlayInput, ANewSceneWithAsManySolidsBringsItsOwnShapes) {
+    Solver balls(loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/ball_drop.toml").setup());
+    Solver dam(obstacleDam().setup());
+    ASSERT_EQ(balls.solids().size(), dam.solids().size());
+    Snapshot reused, fresh;
+    fillSnapshot(balls, ColorQuantity::Speed, 0, 0, 1, reused);
+    fillSnapshot(dam, ColorQuantity::Speed, 0, 0, 2, reused);
+    fillSnapshot(dam, ColorQuantity::Speed, 0, 0, 2, fresh);
+    ASSERT_TRUE(reused.solidMeshes && fresh.solidMeshes);
+    ASSERT_EQ(reused.solidMeshes->size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k) {
+        EXPECT_EQ((*reused.solidMeshes)[k].vertices, (*fresh.solidMeshes)[k].vertices) << "solid " << k;
+        EXPECT_EQ(reused.solidNames[k], fresh.solidNames[k]);
+    }
+    const glm::vec3 box = reused.solids[0].position;
+    glm::vec3 hit(0.0f);
+    EXPECT_EQ(pickObstacle(reused, Ray{box + glm::vec3(0.0f, 0.0f, 1.0f), {0.0f, 0.0f, -1.0f}}, {true, false}, hit), 0);
+    EXPECT_NEAR(hit.z, box.z + 0.1f, 1e-4f) << "on the box's top face, not a ball's";
+}
+
 TEST(PlayInput, ArrowKeysTiltGravityUpToThirtyDegreesAndGLevelsIt) {
     PlaySettings play;
     SolverParams p;
