@@ -118,6 +118,11 @@ add_test(NAME Study.TinyStudyTradesGoTheExpectedWay COMMAND study_tests)
 set_tests_properties(Study.TinyStudyTradesGoTheExpectedWay PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
                      ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=1")
 
+# The validation page against a fresh quick run of its checks (about 2.5 minutes on 2 cores): one
+# process, the page's checks once.
+sphdemo_tests(validation_tests SOURCES app/batch/validation_test.cpp)
+target_compile_definitions(validation_tests PRIVATE SPHDEMO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 if(SPHDEMO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

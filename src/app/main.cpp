@@ -7,6 +7,7 @@
 #include "app/batch/compare.hpp"
 #include "app/batch/headless.hpp"
 #include "app/batch/study.hpp"
+#include "app/batch/validation.hpp"
 #include "app/cli/command_line.hpp"
 #include "app/runtime/allocator.hpp"
 #include "app/runtime/assets.hpp"
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
             return runCompare(cmd->compare);
         case Command::Kind::Study:
             if (cmd->study.threads > 0) omp_set_num_threads(cmd->study.threads);
-            return runStudy(cmd->study);
+            return cmd->study.study == "validation" ? runValidationStudy(cmd->study) : runStudy(cmd->study);
         case Command::Kind::Run: break;
     }
     if (cmd->run.threads > 0) omp_set_num_threads(cmd->run.threads);

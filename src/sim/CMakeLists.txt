@@ -8,8 +8,8 @@
 #   scene/      scene files: reading, overrides, elements, building, set-up, describe
 #   play/       obstacles and bodies, sources, the player's input
 #   io/         files: atomic writes, PLY export
-#   validation/ published reference data and the checks with known answers (capillary.hpp) that the
-#               study and the tests run
+#   validation/ published reference data and the checks with known answers (capillary.hpp, checks.hpp)
+#               that the studies (and docs/validation.md) and the tests run
 add_library(sphsim STATIC
   kernels.cpp
   solver.cpp
@@ -53,6 +53,7 @@ add_library(sphsim STATIC
   io/atomic_file.cpp
   validation/dam_break_reference.cpp
   validation/capillary.cpp
+  validation/checks.cpp
 )
 target_include_directories(sphsim PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sphsim PUBLIC glm::glm OpenMP::OpenMP_CXX PRIVATE tomlplusplus::tomlplusplus)

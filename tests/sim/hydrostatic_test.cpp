@@ -13,6 +13,7 @@
 #include "sim/frame_stats.hpp"
 #include "sim/kernels.hpp"
 #include <glm/geometric.hpp>
+#include "sim/validation/checks.hpp"
 #include "support/sim_support.hpp"
 
 using namespace sph;
@@ -25,71 +26,13 @@ Scene smallTank() {
     return test::shippedScene("hydrostatic", {"domain.max=[0.1, 0.1, 0.3]", "fluid.0.max=[0.1, 0.1, 0.2]"});
 }
 
-/// 1-D cubic spline weight (unnormalised; only ratios are used).
-double spline1d(double d, double h) {
-    const double q = std::abs(d) / h;
-    if (q < 1.0) return 2.0 / 3.0 - q * q + 0.5 * q * q * q;
-    if (q < 2.0) return (2.0 - q) * (2.0 - q) * (2.0 - q) / 6.0;
-    return 0.0;
-}
+using validation::SettledTank;
 
-/// What a tank settles to: the layers' heights and pressures averaged over the last frames, the
-/// kinetic energy early and late, and the average compression at the end.
-struct Settled {
-    std::vector<double> layerZ, layerP;
-    double keEarly = 0.0, keLate = 0.0, compressionAvgPct = 0.0, compressionMaxPct = 0.0;
-    std::uint64_t clamps = 0;
-    bool inside = true;
-};
-
-Settled settle(const Scene& scene, int frames, int averaged) {
-    Solver s(scene.setup());
-    constexpr int kLayers = 20, kPerLayer = 100;  // 10 x 10 particles per layer
-    const double h = scene.params.h;
-    Settled out;
-    out.layerZ.assign(kLayers, 0.0);
-    out.layerP.assign(kLayers, 0.0);
-    for (int f = 1; f <= frames; ++f) {
-        s.advance(1.0 / 60.0);
-        const FrameStats st = measure(s);
-        if (f <= 30) out.keEarly = std::max(out.keEarly, st.kineticEnergyJ);
-        if (f <= frames - averaged) continue;
-        out.keLate = std::max(out.keLate, st.kineticEnergyJ);
-        out.compressionAvgPct = *st.compressionAvgPct;
-        out.compressionMaxPct = *st.compressionMaxPct;
-        // Particle layers: the 100 lowest particles, the next 100, ... Each layer's pressure is the SPH
-        // estimate at its mean height, p(z) = sum_j p_j w(z - z_j) / sum_j w(z - z_j), with the
-        // scene's kernel along z: particle pressures carry noise at the particle scale (near the
-        // surface the top rows interleave and neighbouring rows swing +-15 % in opposite directions),
-        // the pressure field is their kernel average.
-        const ParticleState& ps = s.state();
-        std::vector<std::size_t> byZ(ps.size());
-        for (std::size_t i = 0; i < byZ.size(); ++i) byZ[i] = i;
-        std::sort(byZ.begin(), byZ.end(), [&](std::size_t a, std::size_t b) {
-            return ps.position[a].z < ps.position[b].z || (ps.position[a].z == ps.position[b].z && ps.id[a] < ps.id[b]);
-        });
-        for (int k = 0; k < kLayers; ++k) {
-            double z = 0.0;
-            for (int m = 0; m < kPerLayer; ++m) z += ps.position[byZ[static_cast<std::size_t>(k * kPerLayer + m)]].z;
-            z /= kPerLayer;
-            double num = 0.0, den = 0.0;
-            for (std::size_t i = 0; i < ps.size(); ++i) {
-                const double w = spline1d(z - ps.position[i].z, h);
-                num += w * ps.pressure[i];
-                den += w;
-            }
-            out.layerZ[static_cast<std::size_t>(k)] += z / averaged;
-            out.layerP[static_cast<std::size_t>(k)] += num / den / averaged;
-        }
-    }
-    for (const glm::vec3& x : s.state().position) out.inside = out.inside && scene.domain.contains(x);
-    out.clamps = s.clampCount();
-    return out;
-}
+SettledTank settle(const Scene& scene, int frames, int averaged) { return validation::settleTank(scene, frames, averaged, 100); }
 
 /// Checks the settled profile: p = rho0 g (H - z) within `tolerance` below the top two layers, whose
 /// kernels reach past the free surface, and the bottom layer half a spacing above the floor.
-void expectHydrostatic(const Scene& scene, const Settled& r, double tolerance) {
+void expectHydrostatic(const Scene& scene, const SettledTank& r, double tolerance) {
     const double H = 0.2, g = 9.81, rho0 = scene.params.rho0, spacing = scene.params.spacing;
     const int layers = static_cast<int>(r.layerZ.size());
     for (int k = 0; k < layers; ++k) {
@@ -109,23 +52,12 @@ void expectHydrostatic(const Scene& scene, const Settled& r, double tolerance) {
 
 /// Prints the layer profile of the current state (no assertion: see the DFSPH test).
 void expectHydrostaticProfilePrinted(const Scene& scene, const Solver& s) {
-    const ParticleState& ps = s.state();
-    std::vector<std::size_t> byZ(ps.size());
-    for (std::size_t i = 0; i < byZ.size(); ++i) byZ[i] = i;
-    std::sort(byZ.begin(), byZ.end(), [&](std::size_t a, std::size_t b) { return ps.position[a].z < ps.position[b].z; });
-    for (int k = 0; k < 20; ++k) {
-        double z = 0.0;
-        for (int m = 0; m < 100; ++m) z += ps.position[byZ[static_cast<std::size_t>(k * 100 + m)]].z;
-        z /= 100;
-        double num = 0.0, den = 0.0;
-        for (std::size_t i = 0; i < ps.size(); ++i) {
-            const double w = spline1d(z - ps.position[i].z, scene.params.h);
-            num += w * ps.pressure[i];
-            den += w;
-        }
-        const double expected = scene.params.rho0 * 9.81 * (0.2 - z);
-        std::printf("layer %2d  z = %.4f m  p = %7.1f Pa  rho0 g (H - z) = %7.1f Pa  (%+.1f %%)\n", k, z, num / den, expected,
-                    100.0 * (num / den - expected) / expected);
+    std::vector<double> z, p;
+    validation::tankLayers(s, 100, z, p);
+    for (std::size_t k = 0; k < z.size(); ++k) {
+        const double expected = scene.params.rho0 * 9.81 * (0.2 - z[k]);
+        std::printf("layer %2zu  z = %.4f m  p = %7.1f Pa  rho0 g (H - z) = %7.1f Pa  (%+.1f %%)\n", k, z[k], p[k], expected,
+                    100.0 * (p[k] - expected) / expected);
     }
 }
 
@@ -133,7 +65,7 @@ void expectHydrostaticProfilePrinted(const Scene& scene, const Solver& s) {
 
 TEST(Hydrostatic, SettledPressureMatchesRhoGDepthAndNothingLeaks) {
     const Scene scene = smallTank();
-    const Settled r = settle(scene, 180, 15);  // 3 s at 60 fps; the profile is averaged over the last 0.25 s
+    const SettledTank r = settle(scene, 180, 15);  // 3 s at 60 fps; the profile is averaged over the last 0.25 s
     // No particle left the tank, and none even reached a wall plane: the wall particles alone held
     // the fluid, the clamp never had to act.
     EXPECT_TRUE(r.inside);
@@ -198,7 +130,7 @@ TEST(Hydrostatic, DfsphSettlesBelowItsToleranceAndItsPressureHoldsTheWeight) {
 // study's sweep shows the whole curve).
 TEST(Hydrostatic, PbfHoldsTheTankBelowOnePercentCompressionWithThirtyTwoIterations) {
     const Scene scene = test::shippedScene("hydrostatic", {"domain.max=[0.1, 0.1, 0.3]", "fluid.0.max=[0.1, 0.1, 0.2]", "method=pbf", "pbf.iterations=32"});
-    const Settled r = settle(scene, 120, 15);
+    const SettledTank r = settle(scene, 120, 15);
     EXPECT_TRUE(r.inside);
     EXPECT_LT(r.keLate, 0.1 * r.keEarly) << "early " << r.keEarly << " J, late " << r.keLate << " J";
     EXPECT_LT(r.compressionAvgPct, 1.0) << "max " << r.compressionMaxPct << " %";

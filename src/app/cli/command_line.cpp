@@ -25,7 +25,7 @@ constexpr const char* kRunHelp =
     "                  [--export-every K] [--threads T] [--set KEY=VALUE]...\n"
     "  sphdemo --check SCENE\n"
     "  sphdemo compare SCENE --left KEY=VALUE... --right KEY=VALUE...   (sphdemo compare --help)\n"
-    "  sphdemo study accuracy [--quick|--full]                            (sphdemo study --help)\n"
+    "  sphdemo study accuracy|validation [--quick|--full]                 (sphdemo study --help)\n"
     "SCENE is a file or the name of a shipped scene (assets/scenes/NAME.toml).";
 
 /// "WxH" within the bounds, or a ValidationError naming the option.
@@ -242,7 +242,10 @@ struct StudyParse {
 };
 
 void addStudyOptions(CLI::App& app, StudyParse& s) {
-    app.add_option("study", s.o.study, "Which study: accuracy")->required()->check(CLI::IsMember({"accuracy"}));
+    app.add_option("study", s.o.study, "Which study: accuracy (what accuracy costs in time) or validation (the physical claims, checked)")
+        ->required()
+        ->check(CLI::IsMember({"accuracy", "validation"}));
+    app.add_option("--only", s.o.only, "validation: only the checks whose id starts with this (hydrostatic, martin_moyce, archimedes, ...)");
     app.add_flag("--quick", s.quick, "The docs' sweeps: fewer values, shorter runs (under 10 minutes on 2 cores)");
     app.add_flag("--full", s.full, "More values and longer settling (the default; takes longer)");
     app.add_flag("--tiny", s.tiny, "A seconds-long smoke run of every sweep (for tests)");
@@ -254,6 +257,8 @@ void addStudyOptions(CLI::App& app, StudyParse& s) {
 void checkStudy(StudyParse& s) {
     if (s.quick + s.full + s.tiny > 1) throw CLI::ValidationError("--quick/--full/--tiny", "choose one of --quick, --full and --tiny");
     s.o.size = s.tiny ? "tiny" : (s.quick ? "quick" : "full");
+    if (!s.o.only.empty() && s.o.study != "validation") throw CLI::ValidationError("--only", "applies to sphdemo study validation only");
+    if (s.tiny && s.o.study == "validation") throw CLI::ValidationError("--tiny", "sphdemo study validation has --quick and --full");
 }
 
 /// `sphdemo ... --compare ...` is `sphdemo compare --window ...`: the flag anywhere, the rest compare's.
@@ -289,7 +294,8 @@ std::optional<Command> parseCommandLine(int argc, char** argv, int& exitCode) {
     addCompareOptions(*compareCmd, compare);
     CLI::App* studyCmd = app.add_subcommand("study",
                                             "Measured trade-offs between accuracy and time.\n"
-                                            "  sphdemo study accuracy [--quick|--full] [--out DIR] [--threads T] [--no-plots]");
+                                            "  sphdemo study accuracy [--quick|--full] [--out DIR] [--threads T] [--no-plots]\n"
+                                            "  sphdemo study validation [--quick|--full] [--only ID] [--out DIR] [--threads T] [--no-plots]");
     addStudyOptions(*studyCmd, study);
     // one line naming the program (and the subcommand) for every refusal
     const auto program = [&] {

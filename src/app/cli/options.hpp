@@ -69,6 +69,7 @@ struct StudyOptions {
     std::string out = "out/study";
     int threads = 0;
     bool noPlots = false;
+    std::string only;  ///< validation: the checks whose id starts with this ("" = all)
 };
 
 }  // namespace sph::app

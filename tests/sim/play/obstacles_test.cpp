@@ -15,6 +15,7 @@
 #include "sim/frame_stats.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
+#include "sim/validation/checks.hpp"
 #include "support/sim_support.hpp"
 #include "support/play_support.hpp"
 
@@ -24,43 +25,11 @@ using ::testing::HasSubstr;
 
 TEST(Obstacles, NoParticleGetsThroughAThinWallAtFiveMetresPerSecond) {
     for (const std::string method : {"pbf", "dfsph", "wcsph"}) {
-        const Scene sc = parseScene(R"(
-effects = ["pressure", "viscosity"]
-[domain]
-min = [0.0, 0.0, 0.0]
-max = [0.6, 0.2, 0.2]
-[particles]
-spacing = 0.02
-[[fluid]]
-min = [0.0, 0.0, 0.0]
-max = [0.2, 0.2, 0.2]
-velocity = [5.0, 0.0, 0.0]
-[solver]
-method = ")" + method + R"("
-h = 0.02
-B = 50000
-mu = 0.1
-[boundary]
-method = "particles"
-[[obstacle]]
-shape = "box"
-center = [0.4, 0.1, 0.1]
-size = [0.006, 0.2, 0.2]
-)",
-                                    "thin.toml");
-        Solver s(sc.setup());
-        std::size_t inside = 0, through = 0;
-        for (int f = 0; f < 30; ++f) {
-            s.advance(1.0 / 60.0);
-            for (const glm::vec3& x : s.state().position) {
-                inside += s.solids()[0].distance(x) < 0.0f ? 1 : 0;
-                through += x.x > 0.4f ? 1 : 0;
-            }
-        }
-        ASSERT_FALSE(s.failed()) << method << ": " << s.failure();
-        EXPECT_EQ(inside, 0u) << method;
-        EXPECT_EQ(through, 0u) << method;
-        EXPECT_GT(s.solidContacts(), 0u) << method << ": the fluid did reach the wall";
+        const validation::ThinWall r = validation::thinWallAtFiveMetresPerSecond(method);
+        ASSERT_FALSE(r.failed) << method << ": " << r.failure;
+        EXPECT_EQ(r.inside, 0u) << method;
+        EXPECT_EQ(r.through, 0u) << method;
+        EXPECT_GT(r.contacts, 0u) << method << ": the fluid did reach the wall";
     }
 }
 

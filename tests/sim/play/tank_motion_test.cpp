@@ -15,6 +15,7 @@
 #include "sim/frame_stats.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
+#include "sim/validation/checks.hpp"
 #include "support/sim_support.hpp"
 #include "support/play_support.hpp"
 
@@ -26,38 +27,9 @@ namespace {
 
 /// Peak surface rise at the tank's end walls over `seconds` with the tank shaken at `hz`.
 double sloshHeight(float hz, double seconds) {
-    char motion[160];
-    std::snprintf(motion, sizeof motion, "[motion]\namplitude = 0.004\nfrequency = %g\naxis = [1.0, 0.0, 0.0]\n", static_cast<double>(hz));
-    const Scene sc = parseScene(std::string(R"(
-effects = ["gravity", "pressure", "viscosity"]
-[domain]
-min = [0.0, 0.0, 0.0]
-max = [0.4, 0.06, 0.4]
-[particles]
-spacing = 0.01
-[[fluid]]
-min = [0.0, 0.0, 0.0]
-max = [0.4, 0.06, 0.15]
-[solver]
-method = "pbf"
-h = 0.01
-mu = 0.1
-[pbf]
-iterations = 8
-max_dt = 0.008333
-[boundary]
-method = "particles"
-)") + motion,
-                                "slosh.toml");
-    Solver s(sc.setup());
-    double peak = 0.0;
-    for (int f = 0; f < static_cast<int>(seconds * 60); ++f) {
-        s.advance(1.0 / 60.0);
-        for (const glm::vec3& x : s.state().position)
-            if (x.x < 0.03f || x.x > 0.37f) peak = std::max(peak, static_cast<double>(x.z) + 0.005 - 0.15);
-    }
-    EXPECT_FALSE(s.failed()) << s.failure();
-    return peak;
+    const validation::Slosh r = validation::sloshRise(hz, seconds);
+    EXPECT_FALSE(r.failed) << r.failure;
+    return r.peakRiseM;
 }
 
 }  // namespace
@@ -65,8 +37,7 @@ method = "particles"
 // A tank shaken at its first sloshing mode, omega^2 = g k tanh(k H) with k = pi / L, sloshes at least
 // three times higher than at half that frequency.
 TEST(TankMotion, ShakenAtTheFirstModeSloshesThreeTimesHigherThanAtHalfIt) {
-    const double L = 0.4, H = 0.15, k = std::acos(-1.0) / L;
-    const double f1 = std::sqrt(9.81 * k * std::tanh(k * H)) / (2.0 * std::acos(-1.0));
+    const double f1 = validation::firstSloshModeHz(validation::kSloshTankLengthM, validation::kSloshTankDepthM);
     const double resonant = sloshHeight(static_cast<float>(f1), 4.0);
     const double half = sloshHeight(static_cast<float>(0.5 * f1), 4.0);
     std::printf("first mode %.3f Hz: rise %.1f mm; at %.3f Hz: %.1f mm\n", f1, 1e3 * resonant, 0.5 * f1, 1e3 * half);
