@@ -126,6 +126,19 @@ std::string keepDtStable(SolverParams& p, const std::vector<Effect>& effects) {
     return b;
 }
 
+std::string keepStiffnessAboveEffects(SolverParams& p, const std::vector<Effect>& effects) {
+    if (p.method != PressureMethod::Wcsph) return "";
+    const float floor = wcsphStiffnessFloor(p, effects);
+    if (p.B >= floor * 0.9999f) return "";
+    char b[200];
+    std::snprintf(b, sizeof b, "B raised to %.3g Pa: surface tension sigma = %.3g N/m pulls with about sigma / h = %.3g Pa, which a softer fluid "
+                  "cannot hold (%.0f %% compression at most)",
+                  floor, effectParamValue(p, Effect::SurfaceTension, "sigma"), effectParamValue(p, Effect::SurfaceTension, "sigma") / p.h,
+                  100.0 * kStiffnessFloorCompression);
+    p.B = floor;
+    return b;
+}
+
 std::string keepSupportValid(SolverParams& p, float spacing) {
     const float perH = kernelSupport(p.kernel, 1.0f);  // support / h of the kernel family
     const float lo = kMinSupportSpacings * spacing / perH, hi = kMaxSupportSpacings * spacing / perH;

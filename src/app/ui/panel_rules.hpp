@@ -81,6 +81,10 @@ struct SettingCost {
 
 /// Lowers dt to the stability limits of the other parameters. Returns the notice ("" if unchanged).
 [[nodiscard]] std::string keepDtStable(SolverParams& p, const std::vector<Effect>& effects);
+/// WCSPH: raises B to the listed effects' stiffness floor (wcsphStiffnessFloor: surface tension's
+/// cohesion collapses a softer fluid and the step shrinks without end). Returns the notice ("" if
+/// unchanged, and always for DFSPH and PBF).
+[[nodiscard]] std::string keepStiffnessAboveEffects(SolverParams& p, const std::vector<Effect>& effects);
 /// Keeps h's kernel support within kMinSupportSpacings .. kMaxSupportSpacings of `spacing` (a kernel
 /// switch to Mueller's, whose support is h, not 2h, would otherwise leave a particle without neighbours).
 /// Returns the notice ("" if unchanged).

@@ -147,7 +147,12 @@ void Demo::setDraggable(const Scene& s) {
     for (std::size_t k = 0; k < s.bodies.size(); ++k) draggable.push_back(false);
 }
 
-std::string Demo::stableStart(Scene& s) { return s.params.adaptiveDt ? "" : keepDtStable(s.params, s.effects); }
+std::string Demo::stableStart(Scene& s) {
+    std::string notice = keepStiffnessAboveEffects(s.params, s.effects);
+    if (!s.params.adaptiveDt)
+        if (std::string dt = keepDtStable(s.params, s.effects); !dt.empty()) notice += (notice.empty() ? "" : "; ") + dt;
+    return notice;
+}
 
 void Demo::toggleRecording() {
     if (recorder) {

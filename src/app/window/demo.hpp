@@ -71,8 +71,9 @@ struct Demo final : ScriptTarget {
     Snapshot snap2;
     StepCost cost1, cost2;
 
-    /// The panel never runs a fixed dt past the stability limit (keepDtStable); a scene that asks for
-    /// one starts at the limit instead of blowing up in its first frames. Returns the notice, or "".
+    /// The panel never runs a fixed dt past the stability limit (keepDtStable) nor WCSPH below its
+    /// effects' stiffness floor (keepStiffnessAboveEffects); a scene that asks for either starts at the
+    /// limit instead of blowing up or collapsing in its first frames. Returns the notice, or "".
     static std::string stableStart(Scene& s);
 
     void pin(std::optional<std::uint32_t> id);

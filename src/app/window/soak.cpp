@@ -22,7 +22,9 @@ namespace {
 std::string unitOf(const SoakAction& a) {
     const std::vector<EffectParam> ps = soakParams();
     const auto k = static_cast<std::size_t>(a.index);
-    return k < ps.size() && !ps[k].spec->unit.empty() ? " " + std::string(ps[k].spec->unit) : "";
+    std::string unit;
+    if (k < ps.size() && !ps[k].spec->unit.empty()) unit.append(" ").append(ps[k].spec->unit);
+    return unit;
 }
 
 }  // namespace
@@ -167,6 +169,7 @@ MemorySample sampleMemory() {
     const struct mallinfo2 mi = mallinfo2();
     m.allocatorFree = mi.fordblks;
     m.heapInUse = mi.uordblks + mi.hblkhd;
+    m.mappedBlocks = mi.hblkhd;
     return m;
 }
 

@@ -80,6 +80,7 @@ struct MemorySample {
     std::size_t own = 0;            ///< anonymous pages of the mappings of no file ([heap], [stack], unnamed)
     std::size_t allocatorFree = 0;  ///< freed memory glibc keeps in its arenas (mallinfo2's fordblks; not all resident)
     std::size_t heapInUse = 0;      ///< what the program holds from the allocator (uordblks + hblkhd), the driver's included
+    std::size_t mappedBlocks = 0;   ///< of it, the blocks of 1 MB and more that glibc maps on their own (hblkhd)
 };
 [[nodiscard]] MemorySample sampleMemory();
 

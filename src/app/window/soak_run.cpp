@@ -33,10 +33,9 @@ struct SoakRun::State {
         // there (a new generation, and its frame). A long frame of the scene before (a viscous one at a
         // tiny step) can hold the solver thread for seconds after the home action; sampled then, the old
         // scene's arrays counted as memory kept at home (17 MB on seed 7's fourth visit). Sampled while
-        // it ran, the home scene's own foam counted: splash makes about 35,000 diffuse particles in its
-        // first second, and how many frames had run when the samples were taken depended on the walk's
-        // pace, so the foam's arrays crossed a doubling of their capacity at some visits and not at
-        // others (2.0 MB more on seed 11's visits 15, 17, 18, 21 and 22). The plan's actions wait.
+        // it ran, how far home had got when the samples were taken depended on the walk's pace (its
+        // foam, the solver's scratch of a step in flight); paused at one frame, every visit is the
+        // same state. The plan's actions wait.
         if (waitingHome_ >= 0 && d.snap.generation != homeGeneration_ && d.snap.frame == kSettleFrames) {
             if (drawn - waitingHome_ > 2 * SoakPlan::kActionEvery)
                 std::printf("soak: frame %d: the home scene ran its first %d frames %d drawn frames after the home action\n", drawn,
@@ -54,10 +53,10 @@ struct SoakRun::State {
             if (sampleAt_ < 0) {
                 d.runner->setPaused(false);  // the visit's state was sampled: the walk goes on from it
                 visits_.push_back(visit_);
-                std::printf("soak: frame %d home visit %zu: own %.1f MB, heap in use %.1f MB (resident %.1f MB: libraries %.1f, allocator's "
-                            "free %.1f; least of %d samples)\n",
-                            drawn, visits_.size(), mb(visit_.own), mb(visit_.heapInUse), mb(visit_.resident), mb(visit_.libraries),
-                            mb(visit_.allocatorFree), kSamples);
+                std::printf("soak: frame %d home visit %zu: own %.1f MB, heap in use %.1f MB (%.1f in blocks of 1 MB and more; resident %.1f MB: "
+                            "libraries %.1f, allocator's free %.1f; least of %d samples)\n",
+                            drawn, visits_.size(), mb(visit_.own), mb(visit_.heapInUse), mb(visit_.mappedBlocks), mb(visit_.resident),
+                            mb(visit_.libraries), mb(visit_.allocatorFree), kSamples);
             }
         }
         for (SoakAction& a : plan_.at(drawn)) deferred_.push_back(std::move(a));
@@ -151,6 +150,7 @@ struct SoakRun::State {
     /// A live change as the panel makes it: its rules for h's support and a fixed dt apply.
     void live(Demo& d) {
         if (const std::string n = keepSupportValid(d.params, d.scene.params.spacing); !n.empty()) d.say(n);
+        if (const std::string n = keepStiffnessAboveEffects(d.params, d.effects); !n.empty()) d.say(n);
         if (d.params.method == PressureMethod::Wcsph && !d.params.adaptiveDt) {
             if (const std::string n = keepDtStable(d.params, d.effects); !n.empty()) d.say(n);
         }

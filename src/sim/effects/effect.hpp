@@ -184,6 +184,11 @@ struct EffectInfo {
     /// The speed its forces can give a particle, m/s (the blow-up guard's speed bound adds it twice, as
     /// it does the play inputs'); null for an effect that only damps or pushes as gravity does.
     std::function<float(const SolverParams&)> speedScale;
+    /// WCSPH: the least stiffness B, Pa, whose EOS holds this effect's bulk stress at a compression of
+    /// at most kStiffnessFloorCompression (surface tension's cohesion pulls the fluid together with
+    /// about sigma / h); null for an effect without one. Below it the fluid collapses on itself and the
+    /// step shrinks without bound (see wcsphStiffnessFloor).
+    std::function<float(const SolverParams&)> stiffnessFloor;
     /// --check's line for it (after its name), "" for none.
     std::function<std::string(const SolverParams&)> describe;
     glm::vec3 colour{1.0f};    ///< the inspector's row and arrow (RGB, 0..1)
@@ -202,6 +207,11 @@ struct EffectInfo {
 Effect registerEffect(EffectInfo info);
 
 [[nodiscard]] std::string_view effectName(Effect e);
+/// The compression at which an effect's bulk stress must be held (EffectInfo::stiffnessFloor).
+inline constexpr float kStiffnessFloorCompression = 0.1f;
+/// The largest of the listed effects' stiffness floors, Pa (0 if none has one). For WCSPH only: the
+/// incompressible solvers hold any stress at their tolerance.
+[[nodiscard]] float wcsphStiffnessFloor(const SolverParams& p, const std::vector<Effect>& effects);
 /// The value of effect e's parameter `key` (0 if it has none of that name).
 [[nodiscard]] float effectParamValue(const SolverParams& p, Effect e, std::string_view key);
 /// A listed effect by its name (nullopt for an unknown one or one that no scene lists).

@@ -137,6 +137,13 @@ float effectParamValue(const SolverParams& p, Effect e, std::string_view key) {
     return 0.0f;
 }
 
+float wcsphStiffnessFloor(const SolverParams& p, const std::vector<Effect>& effects) {
+    float floor = 0.0f;
+    for (Effect e : effects)
+        if (const EffectInfo& info = effectInfo(e); info.stiffnessFloor) floor = std::max(floor, info.stiffnessFloor(p));
+    return floor;
+}
+
 ParamSpec tableParam(std::string_view table, std::string_view key, std::string_view unit, std::string_view help, double lo, double hi,
                      double def, PanelSlider panel, ParamKind kind) {
     ParamSpec s;

@@ -119,6 +119,17 @@ EffectInfo surfaceTensionEffect() {
         const float sigma = effectParamValue(p, Effect::SurfaceTension, "sigma");
         return std::sqrt(2.0f * std::numbers::pi_v<float> * sigma / (p.rho0 * 2.0f * p.spacing));
     };
+    // The cohesion pulls the fluid together with a stress of about sigma / h (its pair force over the
+    // support); WCSPH's EOS gives B gamma x at a small compression x (B x for the ideal-gas form), so
+    // holding it at 10 % needs B >= sigma / (gamma 0.1 h). Measured on a 10 cm drop (1,000 particles at 1 cm, h = 1.2 cm,
+    // sigma = 20 N/m, adhesion 40, falling from a plate): the floor is 2,381 Pa, and B = 3,000 Pa holds it
+    // at 8.9 % at most, 1,000 Pa at 21 %, 100 Pa at 73 %; at 30 Pa and below (the lecture's B = 3 Pa)
+    // it collapses to 40-85 rho0 and a frame never finishes.
+    e.stiffnessFloor = [](const SolverParams& p) {
+        const float sigma = effectParamValue(p, Effect::SurfaceTension, "sigma");
+        const float slope = p.eos == Eos::Tait ? p.gamma : 1.0f;  // dp/dx at rest, in units of B
+        return sigma / (slope * kStiffnessFloorCompression * p.h);
+    };
     e.describe = [](const SolverParams& p) {
         char b[160];
         std::snprintf(b, sizeof b, "sigma = %g N/m, adhesion beta = %g", static_cast<double>(effectParamValue(p, Effect::SurfaceTension, "sigma")),

@@ -113,6 +113,13 @@ std::string Scene::setupWarning() const {
                   " (particles.outside)";
     const std::string dt = fixedDtWarning(params, effects);
     if (!dt.empty()) warning += (warning.empty() ? "" : "; ") + dt;
+    if (const float floor = wcsphStiffnessFloor(params, effects); params.method == PressureMethod::Wcsph && params.B < floor) {
+        char b[240];
+        std::snprintf(b, sizeof b, "solver.B = %g Pa is below %.4g Pa, the least that holds surface tension's pull at 10 %% compression: the fluid "
+                      "may collapse on itself and the step shrink without end (the window raises B)",
+                      static_cast<double>(params.B), static_cast<double>(floor));
+        warning += (warning.empty() ? "" : "; ") + std::string(b);
+    }
     return warning;
 }
 

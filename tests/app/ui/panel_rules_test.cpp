@@ -37,6 +37,31 @@ TEST(PanelRules, KeepDtStableLowersDtToTheTightestLimitAndSaysWhy) {
 // A kernel switch keeps h's support inside what a particle set can use (found by the soak test:
 // splash's h = 1 spacing with Mueller's kernel, support h, left particles without neighbours and PBF
 // threw one at 1e5 m/s).
+// WCSPH under surface tension: B is kept at least at the cohesion's floor, sigma / (gamma 0.1 h)
+// (2,381 Pa for sigma = 20 N/m, h = 1.2 cm, gamma = 7: SurfaceTension.WcsphAtTheStiffnessFloor* runs
+// it); the incompressible solvers and a fluid without surface tension are left alone.
+TEST(PanelRules, KeepStiffnessAboveEffectsRaisesBUnderSurfaceTension) {
+    SolverParams p;
+    p.method = PressureMethod::Wcsph;
+    p.h = 0.012f;
+    p.gamma = 7.0f;
+    p.B = 3.0f;
+    for (const EffectParam& e : effectParams())
+        if (e.effect == Effect::SurfaceTension && e.spec->key == "sigma") setParamValue(p, *e.spec, 20.0f);
+    const std::vector<Effect> st{Effect::Gravity, Effect::Pressure, Effect::Viscosity, Effect::SurfaceTension};
+    const std::string why = keepStiffnessAboveEffects(p, st);
+    EXPECT_NEAR(p.B, 20.0f / (7.0f * 0.1f * 0.012f), 1.0f);
+    EXPECT_NE(why.find("B raised to 2.38e+03 Pa: surface tension sigma = 20 N/m"), std::string::npos) << why;
+    EXPECT_EQ(keepStiffnessAboveEffects(p, st), "") << "at the floor: nothing to do";
+    SolverParams soft = p;
+    soft.B = 3.0f;
+    EXPECT_EQ(keepStiffnessAboveEffects(soft, {Effect::Gravity, Effect::Pressure, Effect::Viscosity}), "") << "no surface tension";
+    EXPECT_FLOAT_EQ(soft.B, 3.0f);
+    soft.method = PressureMethod::Pbf;
+    EXPECT_EQ(keepStiffnessAboveEffects(soft, st), "") << "PBF holds any stress at its tolerance";
+    EXPECT_FLOAT_EQ(soft.B, 3.0f);
+}
+
 TEST(PanelRules, KeepSupportValidKeepsTheKernelsSupportBetweenItsLimits) {
     SolverParams p;
     const float spacing = 0.025f;

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/frame_stats.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
 #include "sim/validation/capillary.hpp"
@@ -202,6 +203,33 @@ TEST(SurfaceTension, AdhesionHoldsASmallDropUnderAnObstacleButNotALargeOne) {
         EXPECT_LT(dry, 0.05) << method << ": without adhesion it falls";
         EXPECT_LT(heavy, 0.05) << method << ": the large drop falls";
     }
+}
+
+// WCSPH with a soft EOS under strong surface tension: the cohesion pulls with about sigma / h, and a
+// fluid softer than B = sigma / (gamma 0.1 h) collapses on itself (the 10 cm drop below at the lecture's
+// B = 3 Pa, or 30 Pa: 40-85 rho0, and 120 frames did not finish in 100 s). The scene says so, and at
+// the floor (2,381 Pa; the window raises B to it) the drop falls from the plate and lands in bounded
+// steps: at most 60 a frame (measured 45), and after 2 s no particle more than 20 % compressed
+// (measured 15.5 %; at 1,000 Pa 21.5 %, at 3,000 Pa 8.9 %).
+TEST(SurfaceTension, WcsphAtTheStiffnessFloorHoldsAFallingDropInBoundedSteps) {
+    const std::string plate = "[[obstacle]]\nshape = \"box\"\nsize = [0.3, 0.3, 0.05]\ncenter = [0.0, 0.0, 0.275]\n";
+    const std::vector<std::string> sets{"domain.min=[-0.2, -0.2, 0.0]", "domain.max=[0.2, 0.2, 0.3]", "spacing=0.01", "fluid.0.min=[-0.05, -0.05, 0.145]",
+                                        "fluid.0.max=[0.05, 0.05, 0.245]", "method=wcsph", "h=0.012", "B=3", "surface_tension.adhesion=40"};
+    Scene sc = parseScene(kDropOnTheFloor + plate, "soft drop", sets);
+    EXPECT_NE(sc.setupWarning().find("solver.B = 3 Pa is below 2381 Pa"), std::string::npos) << sc.setupWarning();
+    sc.params.B = wcsphStiffnessFloor(sc.params, sc.effects);
+    EXPECT_NEAR(sc.params.B, 2381.0f, 1.0f);
+    EXPECT_EQ(sc.setupWarning().find("below"), std::string::npos) << sc.setupWarning();
+    Solver s(sc.setup());
+    s.prime();
+    int steps = 0;
+    for (int frame = 0; frame < 120; ++frame) steps = std::max(steps, s.advance(1.0 / 60.0));
+    ASSERT_FALSE(s.failed()) << s.failure();
+    const FrameStats st = measure(s);
+    std::printf("WCSPH at B = %.0f Pa: at most %d steps a frame, after 2 s compression at most %.1f %% (average %.1f %%)\n", sc.params.B, steps,
+                *st.compressionMaxPct, *st.compressionAvgPct);
+    EXPECT_LE(steps, 60);
+    EXPECT_LE(*st.compressionMaxPct, 20.0);
 }
 
 // The tap scene drips, and the drops leave at the size Tate's law sets: m g = 2 pi r sigma with r the
