@@ -194,10 +194,16 @@ void drawSolverSection(const PanelInput& in, SolverParams& params, const std::ve
     if (ImGui::Combo("kernel", &kernel, kKernelLabels, 3)) p.kernel = static_cast<KernelKind>(kernel);
     int boundary = static_cast<int>(p.boundary);
     if (ImGui::Combo("walls", &boundary, kBoundaryLabels, 2)) p.boundary = static_cast<BoundaryMethod>(boundary);
-    if (const std::string notice = keepStiffnessAboveEffects(p, effects); !notice.empty()) out.notice = notice;
     if (p.method == PressureMethod::Wcsph) drawWcsphKnobs(p, effects, out);
     else if (p.method == PressureMethod::Dfsph) drawDfsphKnobs(p.dfsph);
     else drawPbfKnobs(p.pbf);
+    // after the knobs, so that a B dragged below the floor never reaches the solver (a stiffer B may
+    // then need a shorter fixed dt)
+    if (const std::string notice = keepStiffnessAboveEffects(p, effects); !notice.empty()) {
+        out.notice = notice;
+        if (!p.adaptiveDt)
+            if (const std::string dt = keepDtStable(p, effects); !dt.empty()) out.notice += "; " + dt;
+    }
     if (const std::string notice = keepSupportValid(p, spacing); !notice.empty()) out.notice = notice;
     if (!(p == params)) {
         params = p;
