@@ -23,7 +23,7 @@ namespace {
 // The shipped tank, narrowed to 0.1 x 0.1 m (10 x 10 x 20 particles) so the test runs in seconds;
 // depth, spacing, kernel, stiffness and walls are the scene's.
 Scene smallTank() {
-    return test::shippedScene("hydrostatic", {"domain.max=[0.1, 0.1, 0.3]", "fluid.0.max=[0.1, 0.1, 0.2]"});
+    return test::shippedScene("hydrostatic", validation::narrowTank());
 }
 
 using validation::SettledTank;
@@ -82,7 +82,7 @@ TEST(Hydrostatic, SettledPressureMatchesRhoGDepthAndNothingLeaks) {
 // 2 %. Akinci's wall term pushes with the particle's own pressure alone, so the fluid layers on the
 // walls carry about double (README, "Pressure solvers"); the test prints the profile.
 TEST(Hydrostatic, DfsphSettlesBelowItsToleranceAndItsPressureHoldsTheWeight) {
-    const Scene scene = test::shippedScene("hydrostatic", {"domain.max=[0.1, 0.1, 0.3]", "fluid.0.max=[0.1, 0.1, 0.2]", "method=dfsph"});
+    const Scene scene = test::shippedScene("hydrostatic", validation::narrowTank({"method=dfsph"}));
     Solver s(scene.setup());
     double keEarly = 0.0, keLate = 0.0;
     for (int f = 1; f <= 120; ++f) {
@@ -129,7 +129,7 @@ TEST(Hydrostatic, DfsphSettlesBelowItsToleranceAndItsPressureHoldsTheWeight) {
 // Jacobi iterations as it is deep for that: 32 (at the default 4 it settles 6 % compressed; the
 // study's sweep shows the whole curve).
 TEST(Hydrostatic, PbfHoldsTheTankBelowOnePercentCompressionWithThirtyTwoIterations) {
-    const Scene scene = test::shippedScene("hydrostatic", {"domain.max=[0.1, 0.1, 0.3]", "fluid.0.max=[0.1, 0.1, 0.2]", "method=pbf", "pbf.iterations=32"});
+    const Scene scene = test::shippedScene("hydrostatic", validation::narrowTank({"method=pbf", "pbf.iterations=32"}));
     const SettledTank r = settle(scene, 120, 15);
     EXPECT_TRUE(r.inside);
     EXPECT_LT(r.keLate, 0.1 * r.keEarly) << "early " << r.keEarly << " J, late " << r.keLate << " J";

@@ -18,9 +18,6 @@ namespace fs = std::filesystem;
 
 namespace sph::app {
 
-namespace {
-
-/// The output folder, created and proved writable; "" or why not.
 std::string prepareFolder(const fs::path& dir) {
     std::error_code ec;
     fs::create_directories(dir, ec);
@@ -31,7 +28,9 @@ std::string prepareFolder(const fs::path& dir) {
     return "";
 }
 
-}  // namespace
+std::string writeText(const fs::path& file, const std::string& text) {
+    return writeFileAtomically(file, [&](std::FILE* f) { return std::fwrite(text.data(), 1, text.size(), f) == text.size(); });
+}
 
 int runStudy(const StudyOptions& o) {
     if (!o.noPlots && !programOnPath("gnuplot")) {
@@ -62,8 +61,7 @@ int runStudy(const StudyOptions& o) {
     std::vector<std::pair<std::string, std::string>> files = {{"study.csv", studyCsv(rows)}, {"summary.txt", summary}};
     if (!o.noPlots) files.emplace_back("study.gp", studyGnuplot(rows));
     for (const auto& [name, text] : files) {
-        const std::string err = writeFileAtomically(dir / name, [&](std::FILE* f) { return std::fwrite(text.data(), 1, text.size(), f) == text.size(); });
-        if (!err.empty()) {
+        if (const std::string err = writeText(dir / name, text); !err.empty()) {
             std::cerr << "sphdemo study: " << err << "\n";
             return 1;
         }

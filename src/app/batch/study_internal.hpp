@@ -1,10 +1,13 @@
 #pragma once
-// What the accuracy study's files share (study.cpp, study_runs.cpp, study_effects.cpp): the stopwatch every
-// run's cost is read from, the sink the rows go to, and the effect sweeps.
+// What the studies' files share (study.cpp, study_runs.cpp, study_effects.cpp, validation_report.cpp): the
+// stopwatch every run's cost is read from, the output folder's check and the whole-file writer, the sink
+// the rows go to, and the effect sweeps.
 
 #include <chrono>
 #include <ctime>
+#include <filesystem>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "app/batch/study.hpp"
@@ -30,6 +33,11 @@ struct Stopwatch {
     [[nodiscard]] double wallMs() const { return msSince(wall0); }
     [[nodiscard]] double cpuMs() const { return processCpuMs() - cpu0; }
 };
+
+/// The output folder, created and proved writable (before the first, minutes-long run); "" or why not.
+[[nodiscard]] std::string prepareFolder(const std::filesystem::path& dir);
+/// Writes `text` to `file` whole or not at all (writeFileAtomically); "" or why not.
+[[nodiscard]] std::string writeText(const std::filesystem::path& file, const std::string& text);
 
 struct RowSink {
     std::vector<StudyRow>& rows;

@@ -40,12 +40,8 @@ struct Checks {
         return loadScene(assets / "scenes" / (name + ".toml"), overrides);
     }
 
-    // The shipped tank narrowed to 0.1 x 0.1 m (10 x 10 x 20 particles), as its tests run it.
-    [[nodiscard]] Scene smallTank(const std::vector<std::string>& more = {}) const {
-        std::vector<std::string> o = {"domain.max=[0.1, 0.1, 0.3]", "fluid.0.max=[0.1, 0.1, 0.2]"};
-        o.insert(o.end(), more.begin(), more.end());
-        return shipped("hydrostatic", o);
-    }
+    // the shipped tank narrowed as its tests run it
+    [[nodiscard]] Scene smallTank(const std::vector<std::string>& more = {}) const { return shipped("hydrostatic", validation::narrowTank(more)); }
 
     /// The layer profile's worst deviation from rho0 g (H - z), % (the top two layers excluded: their
     /// kernels reach past the free surface).

@@ -24,6 +24,12 @@ double spline1d(double d, double h) {
 
 }  // namespace
 
+std::vector<std::string> narrowTank(const std::vector<std::string>& more) {
+    std::vector<std::string> o = {"domain.max=[0.1, 0.1, 0.3]", "fluid.0.max=[0.1, 0.1, 0.2]"};
+    o.insert(o.end(), more.begin(), more.end());
+    return o;
+}
+
 void tankLayers(const Solver& s, int perLayer, std::vector<double>& z, std::vector<double>& p) {
     const ParticleState& ps = s.state();
     std::vector<std::size_t> byZ(ps.size());

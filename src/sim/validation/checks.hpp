@@ -14,6 +14,10 @@ namespace sph::validation {
 
 // ---- the tank at rest: hydrostatic pressure ----
 
+/// Overrides that narrow the shipped hydrostatic scene to 0.1 x 0.1 m (10 x 10 x 20 particles, seconds
+/// to run; depth, spacing, kernel, stiffness and walls stay the scene's), followed by `more`.
+[[nodiscard]] std::vector<std::string> narrowTank(const std::vector<std::string>& more = {});
+
 /// What a tank settles to: each particle layer's mean height and pressure averaged over the last
 /// frames, the kinetic energy early (the first 30 frames) and late, the compression at the end.
 struct SettledTank {
