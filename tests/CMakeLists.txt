@@ -42,6 +42,7 @@ sphdemo_tests(sim_tests LIBS sphsim SOURCES
   sim/effects/vorticity_test.cpp
   sim/effects/viscosity_test.cpp
   sim/pressure/pressure_solvers_test.cpp
+  sim/pressure/pbf_settling_test.cpp
   sim/neighbors/spatial_hash_test.cpp
   sim/neighbors/neighbor_lists_test.cpp
   sim/scene/scenes_test.cpp

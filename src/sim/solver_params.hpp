@@ -50,7 +50,9 @@ struct DfsphParams {
 
 /// PBF's knobs (scene table [pbf]).
 struct PbfParams {
-    int iterations = 4;          ///< constraint projections per step
+    int iterations = 4;          ///< constraint projections per step; with tolerancePct > 0 the cap
+    float tolerancePct = 0.0f;   ///< iterate until the average compression is below this, % (0: always `iterations`)
+    bool warmStart = false;      ///< start from the last step's multipliers where a particle is compressed (pbf.cpp)
     float epsilon = 0.01f;       ///< relaxation, as a fraction of the constraint's gradient norm at rest
     float scorrK = 0.0f;         ///< tensile correction strength k (0: off; see pressure_pbf.cpp)
     float scorrN = 4.0f;         ///< its exponent n

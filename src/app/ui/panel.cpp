@@ -159,7 +159,13 @@ void drawDfsphKnobs(DfsphParams& d) {
 }
 
 void drawPbfKnobs(PbfParams& b) {
-    ImGui::SliderInt("iterations", &b.iterations, 1, 100, "%d", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("tolerance", &b.tolerancePct, 0.0f, 5.0f, b.tolerancePct > 0.0f ? "%.3g %% avg compression" : "off (fixed iterations)",
+                       ImGuiSliderFlags_Logarithmic);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Iterate until the average compression is below this (iterations below is then the cap); 0: always the iterations");
+    ImGui::SliderInt(b.tolerancePct > 0.0f ? "max iterations##pbf" : "iterations", &b.iterations, 1, 1000, "%d", ImGuiSliderFlags_Logarithmic);
+    ImGui::Checkbox("warm start##pbf", &b.warmStart);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Start each projection from half the last step's multipliers: fewer iterations at rest");
     ImGui::SliderFloat("relaxation eps", &b.epsilon, 1e-4f, 1.0f, "%.3g", ImGuiSliderFlags_Logarithmic);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("epsilon: a fraction of the constraint gradient's norm at rest; larger is softer");
     ImGui::SliderFloat("s_corr k", &b.scorrK, 0.0f, 0.5f, "%.3f");

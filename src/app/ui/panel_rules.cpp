@@ -66,6 +66,8 @@ std::string TriedSetting::label() const {
     char b[320], m[96] = "";
     if (params.method == PressureMethod::Dfsph)
         std::snprintf(m, sizeof m, "dfsph (tolerance %.3g %%), ", params.dfsph.tolerancePct);
+    else if (params.method == PressureMethod::Pbf && params.pbf.tolerancePct > 0.0f)
+        std::snprintf(m, sizeof m, "pbf (to %.3g %%, at most %d iterations), ", static_cast<double>(params.pbf.tolerancePct), params.pbf.iterations);
     else if (params.method == PressureMethod::Pbf)
         std::snprintf(m, sizeof m, "pbf (%d iterations), ", params.pbf.iterations);
     std::snprintf(b, sizeof b, "%s: %sh %.3g mm, B %.3g Pa, mu %.3g Pa s, dt %s %.3g ms, %s, %s walls, spacing %.3g mm", scene.c_str(), m,

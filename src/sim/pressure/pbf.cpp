@@ -3,7 +3,8 @@
 // ../shared/reference/solvers.md.
 //
 // The controller has already drifted the particles, x* = x + dt (v + dt a_ext), and found the
-// neighbours and densities of x*. Then, `iterations` times (Jacobi, on the neighbours of x*):
+// neighbours and densities of x*. Then, `iterations` times (Jacobi, on the neighbours of x*; with
+// tolerance_pct, until the average compression is below it, `iterations` the cap):
 //   C_i = max(rho_i / rho0 - 1, 0)   (only compression: the constraint is one-sided, as in FleX and
 //                                     SPlisHSPlasH, so the free surface is not pulled together)
 //   lambda_i = -C_i / (|sum_j (m/rho0) grad W_ij + sum_b (Psi_b/rho0) grad W_ib|^2
@@ -83,6 +84,9 @@ Vec3Sum xsphSpan(const K k, const std::uint32_t* __restrict idx, std::uint32_t b
     return {sx, sy, sz};
 }
 
+/// The share of the last step's multipliers the warm start applies (see warmPass).
+constexpr float kWarmShare = 0.5f;
+
 /// The longest shift of one projection iteration, spacings (see solve(); also bounded by a speed).
 constexpr float kMaxShift = 0.5f;
 
@@ -118,16 +122,12 @@ public:
         if (std::exchange(projected_, false)) startDensity_.assign(rho, rho + n);
     }
     void reorder(const std::vector<std::uint32_t>& order) override {
-        if (startDensity_.size() != order.size()) {
-            startDensity_.clear();
-            return;
-        }
-        scratch_.resize(order.size());
-        for (std::size_t k = 0; k < order.size(); ++k) scratch_[k] = startDensity_[order[k]];
-        startDensity_.swap(scratch_);
+        permuteKept(startDensity_, order);
+        permuteKept(warmLambda_, order);
     }
     void forget() override {
         startDensity_.clear();
+        warmLambda_.clear();
         projected_ = false;
     }
     void addForces(Context&, PairTerm) override {}
@@ -230,12 +230,26 @@ private:
     template <class K>
     void solve(Context& c, const K& k, float dt, float settle) {
         const Solve v = prepare(c, k, dt, settle);
-        for (int it = 0; it < v.iterations; ++it) {
-            lambdaPass(v, k, it == 0);
+        const float tolerance = 0.01f * c.params.pbf.tolerancePct;
+        const bool warm = c.params.pbf.warmStart && warmLambda_.size() == v.n && warmDt_ > 0.0f;
+        if (warm) warmPass(c, v, k);
+        int done = 0;
+        for (; done < v.iterations; ++done) {
+            lambdaPass(v, k, done == 0 && !warm);
+            // iterate-to-tolerance: stop once the positions' average compression is below it (at least
+            // one projection; the multipliers of the pass that found it are not applied)
+            if (tolerance > 0.0f && (done > 0 || warm) && averageCompression(v) <= tolerance) break;
             displacementPass(v, k);
             shiftPass(c, v);
         }
-        last_.iterations = v.iterations;
+        last_.iterations = done + (warm ? 1 : 0);  // the warm pass costs an iteration
+        last_.capped = tolerance > 0.0f && done == v.iterations;
+        if (c.params.pbf.warmStart) {
+            warmLambda_ = lambdaSum_;
+            warmDt_ = v.dt;
+        } else {
+            warmLambda_.clear();
+        }
         const bool split = v.settle > v.dt && startDensity_.size() == v.n;
         if (split) startSharePass(c, v, k);
         updateVelocities(c, v, split);
@@ -339,9 +353,45 @@ private:
                 }
             }
             lambda[i] = -std::max(rho / rho0 - 1.0f, 0.0f) * scale_[i];
-            lambdaSum_[i] += lambda[i];
             rhoOut[i] = rho;
         }
+    }
+
+    /// Permutes a kept per-particle array with the particles (new index k holds old order[k]); one of
+    /// another length (particles added or removed since) is dropped.
+    void permuteKept(std::vector<float>& kept, const std::vector<std::uint32_t>& order) {
+        if (kept.size() != order.size()) {
+            kept.clear();
+            return;
+        }
+        scratch_.resize(order.size());
+        for (std::size_t k = 0; k < order.size(); ++k) scratch_[k] = kept[order[k]];
+        kept.swap(scratch_);
+    }
+
+    /// The warm start (DFSPH's rule): one projection with half the last step's summed multipliers,
+    /// scaled by the squared ratio of the steps (a displacement's dependence on dt under a steady load),
+    /// where a particle is compressed at x* (elsewhere a kept push would only spread the fluid: the
+    /// constraint is one-sided, nothing pulls it back). At rest the last step's correction is this
+    /// step's, which Jacobi iterations otherwise carry up from the floor a neighbourhood at a time.
+    /// Measured on tanks 15 and 30 layers deep at 1 % (docs/performance.md): 67 -> 42 and 162 -> 92
+    /// iterations a step; with 0.75 and more of the multipliers the tank at rest starts to move.
+    template <class K>
+    void warmPass(Context& c, const Solve& v, const K& k) {
+        lambdaPass(v, k, true);
+        const float r = v.dt / warmDt_;
+        const float w = kWarmShare * r * r;
+        for (std::size_t i = 0; i < v.n; ++i) v.lambda[i] = v.lambda[i] < 0.0f ? w * warmLambda_[i] : 0.0f;
+        displacementPass(v, k);
+        shiftPass(c, v);
+    }
+
+    /// The average of max(rho_i / rho0 - 1, 0) over the particles at the last lambda pass's positions
+    /// (summed serially in double: the same for any thread count).
+    static double averageCompression(const Solve& v) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < v.n; ++i) sum += std::max(static_cast<double>(v.rho[i]) / v.rho0 - 1.0, 0.0);
+        return v.n > 0 ? sum / static_cast<double>(v.n) : 0.0;
     }
 
     /// Pass 2: each particle's shift from the multipliers (and the tensile correction, when on).
@@ -364,6 +414,7 @@ private:
                 g.y += d.y;
                 g.z += d.z;
             });
+            lambdaSum_[i] += li;
             dx_[i] = mr * g.x + li * nx_[i];
             dy_[i] = mr * g.y + li * ny_[i];
             dz_[i] = mr * g.z + li * nz_[i];
@@ -473,6 +524,8 @@ private:
     std::vector<float> startDensity_;  // the densities after the last projection, in the particles' order
     std::vector<float> scratch_, old_, share_;
     std::vector<float> lambdaSum_;  // sum of lambda_i over the iterations (a body's force)
+    std::vector<float> warmLambda_;  // the last step's lambdaSum_, in the particles' order (warm start)
+    float warmDt_ = 0.0f;            // that step's length
     std::vector<float> x_, y_, z_, x0_, y0_, z0_, lambda_, scale_, rho_, nx_, ny_, nz_, dx_, dy_, dz_, vx_, vy_, vz_, vol_;
 };
 

@@ -118,7 +118,9 @@ void readPbf(const Reader& r, const toml::table& root, PbfParams& b) {
     const toml::table* t = r.table(root, "pbf");
     if (!t) return;
     r.checkKeys(*t, "pbf", "pbf");
-    b.iterations = static_cast<int>(r.integer(*t, "pbf", "iterations", b.iterations, 1, 100));
+    b.iterations = static_cast<int>(r.integer(*t, "pbf", "iterations", b.iterations, 1, 1000));
+    b.tolerancePct = static_cast<float>(r.number(*t, "pbf", "tolerance_pct", b.tolerancePct, 0.0, 10.0, "% (0: a fixed iteration count)"));
+    b.warmStart = r.boolean(*t, "pbf", "warm_start", b.warmStart);
     b.epsilon = static_cast<float>(r.number(*t, "pbf", "epsilon", b.epsilon, 1e-6, 10.0, "(of the rest gradient norm)"));
     b.scorrK = static_cast<float>(r.number(*t, "pbf", "scorr_k", b.scorrK, 0.0, 1.0, ""));
     b.scorrN = static_cast<float>(r.integer(*t, "pbf", "scorr_n", static_cast<std::int64_t>(b.scorrN), 1, 15));

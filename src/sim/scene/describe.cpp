@@ -39,7 +39,9 @@ void describeMethod(std::ostream& o, const SolverParams& p) {
           << fmt(p.dfsph.divergenceTolerancePct) << " %, at most " << p.dfsph.maxIterations << " iterations, warm start "
           << (p.dfsph.warmStart ? "on" : "off") << ")\n";
     else
-        o << " (position-based fluids: " << p.pbf.iterations << " iterations, epsilon " << fmt(p.pbf.epsilon) << ", s_corr k " << fmt(p.pbf.scorrK)
+        o << " (position-based fluids: "
+          << (p.pbf.tolerancePct > 0.0f ? "iterations until the average compression is below " + fmt(p.pbf.tolerancePct) + " %, at most " : "")
+          << p.pbf.iterations << " iterations" << (p.pbf.warmStart ? ", warm start" : "") << ", epsilon " << fmt(p.pbf.epsilon) << ", s_corr k " << fmt(p.pbf.scorrK)
           << " n " << fmt(p.pbf.scorrN) << " dq " << fmt(p.pbf.scorrDq) << ", XSPH c " << fmt(p.pbf.xsph) << ")\n";
     o << "eos         " << eosName(p.eos) << ", B = " << fmt(p.B) << " Pa, gamma = " << fmt(p.gamma) << ", rho0 = " << fmt(p.rho0)
       << " kg/m^3, sound speed " << fmt(soundSpeed(p)) << " m/s, negative pressure " << (p.clampNegativePressure ? "clamped to 0" : "kept")

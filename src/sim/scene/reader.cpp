@@ -27,7 +27,7 @@ std::map<std::string, std::vector<std::string>, std::less<>> allowedKeys() {
         {"solver", {"h", "B", "gamma", "rho0", "mu", "dt", "kernel", "eos", "clamp_negative_pressure", "gravity", "adaptive_dt", "cfl",
                     "max_retries", "neighbor_form", "method"}},
         {"dfsph", {"tolerance_pct", "divergence_tolerance_pct", "max_iterations", "warm_start", "cfl", "max_dt"}},
-        {"pbf", {"iterations", "epsilon", "scorr_k", "scorr_n", "scorr_dq", "xsph", "cfl", "max_dt"}},
+        {"pbf", {"iterations", "tolerance_pct", "warm_start", "epsilon", "scorr_k", "scorr_n", "scorr_dq", "xsph", "cfl", "max_dt"}},
         {"boundary", {"method", "restitution", "layers"}},
         {"camera", {"eye", "target", "up", "fov_deg"}},
     };
