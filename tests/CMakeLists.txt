@@ -95,6 +95,7 @@ sphdemo_tests(app_unit_tests LIBS sphapp SOURCES
   app/ui/panel_rules_test.cpp
   app/ui/inspector_test.cpp
   app/batch/compare_test.cpp
+  app/batch/bench_test.cpp
   app/window/soak_plan_test.cpp
 )
 

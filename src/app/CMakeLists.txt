@@ -4,7 +4,7 @@
 #   runtime/  what every front end runs on: the solver thread, snapshots, drawing a snapshot, scripts, EGL
 #   ui/       the Dear ImGui panel (one function per section), its rules, the teaching views
 #   window/   the GLFW window: its frame loop, input, the soak test's driver
-#   batch/    runs without a window: headless, compare, the accuracy and validation studies
+#   batch/    runs without a window: headless, compare, bench, the accuracy and validation studies
 #   record/   files a run writes: PNG and video frames, stats.csv, inspect.csv
 add_library(sphapp STATIC
   cli/command_line.cpp
@@ -30,6 +30,7 @@ add_library(sphapp STATIC
   window/soak_run.cpp
   batch/headless.cpp
   batch/compare.cpp
+  batch/bench.cpp
   batch/study.cpp
   batch/study_runs.cpp
   batch/study_report.cpp

@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include "app/batch/bench.hpp"
 #include "app/batch/compare.hpp"
 #include "app/batch/headless.hpp"
 #include "app/batch/study.hpp"
@@ -56,6 +57,9 @@ int main(int argc, char** argv) {
         case Command::Kind::Study:
             if (cmd->study.threads > 0) omp_set_num_threads(cmd->study.threads);
             return cmd->study.study == "validation" ? runValidationStudy(cmd->study) : runStudy(cmd->study);
+        case Command::Kind::Bench:
+            if (cmd->bench.threads > 0) omp_set_num_threads(cmd->bench.threads);
+            return runBench(cmd->bench);
         case Command::Kind::Run: break;
     }
     if (cmd->run.threads > 0) omp_set_num_threads(cmd->run.threads);

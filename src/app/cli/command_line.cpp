@@ -26,6 +26,7 @@ constexpr const char* kRunHelp =
     "  sphdemo --check SCENE\n"
     "  sphdemo compare SCENE --left KEY=VALUE... --right KEY=VALUE...   (sphdemo compare --help)\n"
     "  sphdemo study accuracy|validation [--quick|--full]                 (sphdemo study --help)\n"
+    "  sphdemo bench SCENE [--seconds S] [--threads T] [--set KEY=VALUE]...  (how many particles play at real time)\n"
     "SCENE is a file or the name of a shipped scene (assets/scenes/NAME.toml).";
 
 /// "WxH" within the bounds, or a ValidationError naming the option.
@@ -261,6 +262,13 @@ void checkStudy(StudyParse& s) {
     if (s.tiny && s.o.study == "validation") throw CLI::ValidationError("--tiny", "sphdemo study validation has --quick and --full");
 }
 
+void addBenchOptions(CLI::App& app, BenchOptions& b) {
+    app.add_option("scene", b.scene, "Scene file or shipped scene name (default: the demo's default scene)");
+    app.add_option("--seconds", b.seconds, "Simulated seconds timed at each resolution, from the scene's start")->check(CLI::Range(0.05, 60.0));
+    app.add_option("--threads", b.threads, "Solver threads (default: OMP_NUM_THREADS, else all cores)")->check(CLI::Range(1, 256));
+    addSets(app, b.sets, "Override a scene key before the resolutions are scaled (as for a run)");
+}
+
 /// `sphdemo ... --compare ...` is `sphdemo compare --window ...`: the flag anywhere, the rest compare's.
 std::vector<std::string> arguments(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
@@ -297,9 +305,19 @@ std::optional<Command> parseCommandLine(int argc, char** argv, int& exitCode) {
                                             "  sphdemo study accuracy [--quick|--full] [--out DIR] [--threads T] [--no-plots]\n"
                                             "  sphdemo study validation [--quick|--full] [--only ID] [--out DIR] [--threads T] [--no-plots]");
     addStudyOptions(*studyCmd, study);
+    CLI::App* benchCmd = app.add_subcommand("bench",
+                                            "How many particles of a scene this machine plays at real time: the scene's opening\n"
+                                            "timed at its own spacing and at 2^(1/3) coarser and finer (half and twice the particles),\n"
+                                            "the cost fitted as a power of the particle count (solver only, no drawing).\n"
+                                            "  sphdemo bench SCENE [--seconds S] [--threads T] [--set KEY=VALUE]...");
+    benchCmd->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    addBenchOptions(*benchCmd, cmd.bench);
     // one line naming the program (and the subcommand) for every refusal
     const auto program = [&] {
-        return compareCmd->parsed() ? std::string("sphdemo compare") : studyCmd->parsed() ? std::string("sphdemo study") : std::string("sphdemo");
+        return compareCmd->parsed() ? std::string("sphdemo compare")
+               : studyCmd->parsed() ? std::string("sphdemo study")
+               : benchCmd->parsed() ? std::string("sphdemo bench")
+                                    : std::string("sphdemo");
     };
     app.failure_message([program](const CLI::App*, const CLI::Error& e) { return failureLine(program(), e.what()); });
     std::vector<std::string> args = arguments(argc, argv);
@@ -312,6 +330,8 @@ std::optional<Command> parseCommandLine(int argc, char** argv, int& exitCode) {
         } else if (studyCmd->parsed()) {
             checkStudy(study);
             cmd.kind = Command::Kind::Study;
+        } else if (benchCmd->parsed()) {
+            cmd.kind = Command::Kind::Bench;
         } else {
             checkRun(run);
         }

@@ -1,6 +1,6 @@
 #pragma once
 // The command line: one CLI11 parser for the run (`sphdemo [SCENE] ...`) and its subcommands
-// (`sphdemo compare ...`, `sphdemo study ...`); `sphdemo --compare ...` is compare's window form.
+// (`sphdemo compare ...`, `sphdemo study ...`, `sphdemo bench ...`); `sphdemo --compare ...` is compare's window form.
 
 #include <optional>
 
@@ -9,10 +9,11 @@
 namespace sph::app {
 
 struct Command {
-    enum class Kind { Run, Compare, Study } kind = Kind::Run;
+    enum class Kind { Run, Compare, Study, Bench } kind = Kind::Run;
     Options run;
     CompareOptions compare;
     StudyOptions study;
+    BenchOptions bench;
 };
 
 /// Parses argv. Returns the command, or the exit code to leave with (0 after --help/--version, 2 for a

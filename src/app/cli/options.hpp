@@ -72,4 +72,12 @@ struct StudyOptions {
     std::string only;  ///< validation: the checks whose id starts with this ("" = all)
 };
 
+/// `sphdemo bench SCENE`: how many particles of a scene this machine plays at real time.
+struct BenchOptions {
+    std::string scene;
+    std::vector<std::string> sets;  ///< --set, applied before the resolutions are scaled
+    double seconds = 1.0;           ///< simulated seconds timed at each resolution (the scene's opening)
+    int threads = 0;
+};
+
 }  // namespace sph::app

@@ -54,6 +54,15 @@ void drawSceneSection(const PanelInput& in, PanelActions& out) {
     ImGui::Text("t = %.3f s   frame %d   %d steps/frame", s.time_s, s.frame, s.steps);
     ImGui::Text("%.0f fps   %.2f\u00d7 real time%s", in.fps, in.realTimeRatio, in.paused ? "  (paused)" : "");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("simulated seconds per wall second: 1\u00d7 plays at the true speed");
+    if (in.history && in.history->solverMsPerFrame() > 0.0) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+        ImGui::TextWrapped("%s", frameBudget(in.history->solverMsPerFrame(), in.frameSeconds, in.drawMs).c_str());
+        ImGui::PopStyleColor();
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("The solver's wall time per simulated frame against the frame's real-time budget, and the drawing's per drawn\n"
+                              "frame against 30 fps: the one over its budget is the one to make cheaper (sphdemo bench SCENE: how many\n"
+                              "particles of this scene the machine plays at real time)");
+    }
     if (!in.recording.empty()) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "REC %s", in.recording.c_str());
     if (!in.message.empty()) ImGui::TextWrapped("%s", in.message.c_str());
     if (!in.description.empty()) {

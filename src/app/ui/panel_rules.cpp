@@ -26,6 +26,8 @@ void PanelHistory::push(const Snapshot& s, const std::string& scene, double fram
     add(compression_, static_cast<float>(s.stats.compressionAvgPct.value_or(0.0)));
     add(msPerStep_, static_cast<float>(s.msPerStep));
     msPerSimS_ = frameSeconds > 0.0 ? s.msPerStep * s.steps / frameSeconds : 0.0;
+    const double frameMs = s.msPerStep * s.steps;
+    solverMsPerFrame_ = solverMsPerFrame_ > 0.0 ? 0.9 * solverMsPerFrame_ + 0.1 * frameMs : frameMs;
     // The setting this frame ran with: a known one gets the frame, a new one is appended (the oldest
     // dropped beyond kMaxTried).
     int k = -1;
@@ -54,6 +56,7 @@ void PanelHistory::push(const Snapshot& s, const std::string& scene, double fram
 void PanelHistory::clear() {
     compression_.clear();
     msPerStep_.clear();
+    solverMsPerFrame_ = 0.0;
     haveEnergy0_ = false;
 }
 
@@ -158,6 +161,21 @@ bool applyTilt(const PlaySettings& play, SolverParams& p) {
     if (g == p.gravity) return false;
     p.gravity = g;
     return true;
+}
+
+std::string frameBudget(double solverMsPerFrame, double frameSeconds, double drawMs) {
+    const double budget = 1e3 * frameSeconds, drawBudget = 1e3 / 30.0;
+    char b[256];
+    int n = std::snprintf(b, sizeof b, "solver %.1f of %.1f ms a frame", solverMsPerFrame, budget);
+    if (drawMs > 0.0) n += std::snprintf(b + n, sizeof b - n, ", drawing %.1f ms", drawMs);
+    const bool slowSolver = solverMsPerFrame > budget, slowDrawing = drawMs > drawBudget;
+    const char* verdict = slowSolver && slowDrawing ? ": both hold the demo back (fewer particles, a cheaper setting or view)"
+                          : slowSolver              ? ": the solver holds the speed below real time"
+                          : slowDrawing             ? ": the drawing holds the frame rate"
+                          : drawMs > 0.0            ? ": both within budget"
+                                                    : "";
+    std::snprintf(b + n, sizeof b - n, "%s", verdict);
+    return b;
 }
 
 }  // namespace sph::app

@@ -55,6 +55,9 @@ public:
     /// Total energy change since the current setting started, % of its energy then per simulated second.
     [[nodiscard]] std::optional<double> energyDriftPctPerS() const;
     [[nodiscard]] double msPerSimSecond() const { return msPerSimS_; }
+    /// The solver's wall ms per simulated frame, smoothed over about ten frames (one frame's figure
+    /// jumps with what else ran on the cores meanwhile); 0 before the first frame.
+    [[nodiscard]] double solverMsPerFrame() const { return solverMsPerFrame_; }
 
 private:
     std::vector<float> compression_, msPerStep_;
@@ -63,6 +66,7 @@ private:
     double energy0_ = 0.0, time0_ = 0.0, energy_ = 0.0, time_ = 0.0;
     bool haveEnergy0_ = false;
     double msPerSimS_ = 0.0;
+    double solverMsPerFrame_ = 0.0;
 };
 
 /// What a parameter set costs before it runs: the step the limits allow, the steps a frame needs for it
@@ -78,6 +82,12 @@ struct SettingCost {
 /// (WCSPH and DFSPH; "" until both ran): "for a live demo pick DFSPH: 14x less time per simulated
 /// second, compression 0.1 % vs 2.3 %".
 [[nodiscard]] std::string liveDemoAdvice(const PanelHistory& h, const std::string& scene);
+
+/// Which of the two holds the window back: the solver's wall ms per simulated frame against the frame's
+/// real-time budget (frameSeconds), and the drawing's ms per drawn frame against 30 fps. The panel's
+/// line under the frame rate: "solver 9.8 of 16.7 ms a frame, drawing 31.0 ms: the drawing holds the
+/// frame rate". drawMs 0: not measured yet ("solver ... ms a frame" only).
+[[nodiscard]] std::string frameBudget(double solverMsPerFrame, double frameSeconds, double drawMs);
 
 /// Lowers dt to the stability limits of the other parameters. Returns the notice ("" if unchanged).
 [[nodiscard]] std::string keepDtStable(SolverParams& p, const std::vector<Effect>& effects);

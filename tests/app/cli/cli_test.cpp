@@ -221,6 +221,9 @@ TEST(Cli, EachKindOfBadInputExitsTwo) {
         {"compare splash --left kernel=muller", "--left: "},
         {"compare splash --right kernel=muller", "is 1 particle spacings; allowed: 1.2 .. 12 spacings"},
         {"study accuracy --bogus", "The following argument was not expected: --bogus"},
+        {"bench no_such_scene", "sphdemo bench: "},
+        {"bench splash --seconds 0", "--seconds"},
+        {"bench splash --set spacing=-1", "particles.spacing"},
     };
     // in an empty working folder: a refusal writes nothing, not even the default out/
     const fs::path cwd = tempDir("badinput");
@@ -474,3 +477,19 @@ TEST(Cli, TinyStudyWritesCsvSummaryAndPlots) {
     fs::remove_all(dir);
 }
 
+
+// sphdemo bench: the scene at its own spacing and at 2^(1/3) coarser and finer, timed, and the fitted
+// real-time count (its value is the machine's; the fit itself: Bench.* in app_unit_tests). Writes nothing.
+TEST(Cli, BenchTimesThreeResolutionsAndPrintsTheRealTimeCount) {
+    const fs::path cwd = tempDir("bench");
+    fs::create_directories(cwd);
+    const Result r = sph::test::runCommand("cd " + cwd.string() + " && " + SPHDEMO_BIN + " bench splash --seconds 0.1 --threads 1");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("sphdemo bench: splash, 1 thread(s)"));
+    EXPECT_THAT(r.output, ::testing::ContainsRegex("5760 +25.00 mm .*\\(the scene's own\\)"));
+    EXPECT_THAT(r.output, HasSubstr("31.50 mm")) << "2^(1/3) coarser";
+    EXPECT_THAT(r.output, HasSubstr("19.84 mm")) << "2^(1/3) finer";
+    EXPECT_THAT(r.output, ::testing::AnyOf(HasSubstr("particles of splash play at real time"), HasSubstr("does not grow")));
+    EXPECT_TRUE(fs::is_empty(cwd));
+    fs::remove_all(cwd);
+}

@@ -78,3 +78,14 @@ TEST(PanelRules, KeepSupportValidKeepsTheKernelsSupportBetweenItsLimits) {
     EXPECT_NE(keepSupportValid(p, spacing).find("lowered"), std::string::npos);
     EXPECT_NEAR(kernelSupport(p.kernel, p.h), 12.0f * spacing, 1e-5f);
 }
+
+// The panel's line under the frame rate names which of the two is over its budget (the solver's wall
+// time per simulated frame against the frame, the drawing's against 30 fps).
+TEST(PanelRules, FrameBudgetNamesWhatHoldsTheDemoBack) {
+    const double frame = 1.0 / 60.0;
+    EXPECT_EQ(frameBudget(9.84, frame, 31.0), "solver 9.8 of 16.7 ms a frame, drawing 31.0 ms: both within budget");
+    EXPECT_EQ(frameBudget(9.84, frame, 40.0), "solver 9.8 of 16.7 ms a frame, drawing 40.0 ms: the drawing holds the frame rate");
+    EXPECT_EQ(frameBudget(25.0, frame, 20.0), "solver 25.0 of 16.7 ms a frame, drawing 20.0 ms: the solver holds the speed below real time");
+    EXPECT_NE(frameBudget(25.0, frame, 40.0).find("both hold the demo back"), std::string::npos);
+    EXPECT_EQ(frameBudget(25.0, 1.0 / 30.0, 0.0), "solver 25.0 of 33.3 ms a frame") << "a 30 fps scene's budget; drawing not measured";
+}
