@@ -52,6 +52,7 @@ sphdemo_tests(sim_tests LIBS sphsim SOURCES
   sim/play/mouse_force_test.cpp
   sim/play/obstacles_test.cpp
   sim/play/play_scenes_test.cpp
+  sim/play/pool_test.cpp
   sim/play/sources_test.cpp
   sim/play/tank_motion_test.cpp
   sim/io/atomic_file_test.cpp

@@ -15,12 +15,21 @@
 //   Step/Form/<lists|ranges>/support:<S>   the lecture block (cubic spline, B = 5e4, fixed dt) with the
 //       support at S spacings (26 to ~800 neighbours), each neighbour form forced: the measurement behind
 //       kListNeighborLimit, the neighbour count where ranges start to win.
+//   Scale/<Pbf|Dfsph>/n:<N>   the lecture's 0.72 m block at the spacing that gives N = 8k, 32k, 128k,
+//       512k and 1M particles (h = spacing, wall particles, dt 1 ms x spacing / 0.018 m: the same step in
+//       spacings), for the cost per particle-step as the scene grows (issue 24: within 1.3x of 32k at
+//       1M) and the memory: ns_per_particle_step (wall x threads / N), bytes_per_particle (the peak
+//       resident set over the resident set before the scene, per particle) and peak_rss_mb.
 //   Every Step/ benchmark reports ns_per_pair_step = wall time x threads / (fluid particles x average
 //   fluid neighbours): the core time one fluid pair costs in one whole step.
 // Run: build/sphbench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <omp.h>
 
+#include <malloc.h>
+
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -232,6 +241,61 @@ void step(benchmark::State& state, const std::vector<std::string>& overrides, in
     state.counters["compression_avg_pct"] = measure(solver).compressionAvgPct.value_or(0.0);
 }
 
+/// A field of /proc/self/status in kB ("VmRSS", "VmHWM"); 0 if absent.
+double procStatusKb(const char* field) {
+    std::FILE* f = std::fopen("/proc/self/status", "r");
+    if (!f) return 0.0;
+    char line[256];
+    double kb = 0.0;
+    const std::size_t n = std::strlen(field);
+    while (std::fgets(line, sizeof line, f))
+        if (std::strncmp(line, field, n) == 0 && line[n] == ':') kb = std::atof(line + n + 1);
+    std::fclose(f);
+    return kb;
+}
+
+/// Resets the peak resident set (VmHWM) to the current one (Linux's clear_refs, "5").
+void resetPeakRss() {
+    if (std::FILE* f = std::fopen("/proc/self/clear_refs", "w")) {
+        std::fputs("5", f);
+        std::fclose(f);
+    }
+}
+
+void scale(benchmark::State& state, const std::string& method, int count, int threads) {
+    omp_set_num_threads(threads);
+    malloc_trim(0);  // what the last benchmark freed goes back before this one is measured
+    const double before = procStatusKb("VmRSS");
+    resetPeakRss();
+    const double spacing = 0.72 / std::cbrt(static_cast<double>(count));
+    char sp[64], hs[64], dts[64];
+    std::snprintf(sp, sizeof sp, "spacing=%.9g", spacing);
+    std::snprintf(hs, sizeof hs, "h=%.9g", spacing);
+    std::snprintf(dts, sizeof dts, "dt=%.9g", 0.001 * spacing / 0.018);
+    {
+        const Scene scene = loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/lecture.toml",
+                                      {sp, hs, dts, "B=50000", "mu=0.01", "boundary=particles", "solver.adaptive_dt=false", "method=" + method,
+                                       "particles.max_count=2000000"});
+        Solver solver(scene.setup());
+        const float dt = scene.params.dt;
+        for (int k = 0; k < 3; ++k) solver.step(dt);  // warm up: first sort, page faults
+        solver.resetTimers();
+        const auto t0 = std::chrono::steady_clock::now();
+        for (auto _ : state) solver.step(dt);
+        const double wallNs = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+        const double n = std::max(1, solver.timedSteps());
+        const double particles = static_cast<double>(solver.state().size());
+        state.counters["particles"] = particles;
+        state.counters["ns_per_particle_step"] = wallNs / n * threads / particles;
+        state.counters["iterations"] = static_cast<double>(solver.solveTotals().iterations) / n;
+        state.counters["neighbor_bytes_per_particle"] = static_cast<double>(solver.neighborBytes()) / particles;
+        for (Stage st : solver.stages()) state.counters["ms_" + std::string(stageName(st))] = solver.stageMs(st) / n;
+        const double peak = procStatusKb("VmHWM");
+        state.counters["peak_rss_mb"] = peak / 1024.0;
+        state.counters["bytes_per_particle"] = (peak - before) * 1024.0 / particles;
+    }
+}
+
 // The lecture's 64,000 particles at rest (its initial lattice), surface at grid step h / divisor.
 void marchingCubes(benchmark::State& state, float divisor, int threads) {
     omp_set_num_threads(threads);
@@ -321,6 +385,12 @@ void registerAll() {
                 ->Unit(benchmark::kMillisecond)->UseRealTime();
         }
     }
+    // the growth sweep, smallest first per method (each measures its own peak); 2 threads, the machine's
+    for (const char* method : {"pbf", "dfsph"})
+        for (const int n : {8000, 32768, 125000, 512000, 1000000}) {
+            const std::string name = std::string("Scale/") + (method[0] == 'p' ? "Pbf" : "Dfsph") + "/n:" + std::to_string(n) + "/threads:2";
+            benchmark::RegisterBenchmark(name.c_str(), scale, std::string(method), n, 2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+        }
 }
 
 }  // namespace
