@@ -141,7 +141,11 @@ private:
     RestLattice rest_;  // the relaxation and the lattice constants, per kernel, h and spacing
     /// Each pair's grad W_ij of the step (lists form), read by every iteration: offset_[i] is where
     /// particle i's list starts in cgx_, cgy_, cgz_.
+    /// Cached up to 256 MB, or up to 512 bytes a particle (about 42 neighbours) whatever the total: the
+    /// bound is against large neighbourhoods (the lecture's 795 would take 610 MB), not large scenes
+    /// (a fixed total left the million-particle block uncached: 1.5x the cost per particle at 32k).
     static constexpr std::size_t kCacheBytes = std::size_t{256} << 20;
+    static constexpr std::size_t kCacheBytesPerParticle = 512;
     bool cached_ = false;
     std::vector<std::size_t> offset_;
     std::vector<float> cgx_, cgy_, cgz_;
@@ -180,7 +184,7 @@ private:
         const int enough = lattice / 2;
         const std::uint16_t* nb = c.state.neighbors.data();
         // The positions do not move during the two solves: with exact lists each pair's gradient is
-        // computed here once and read by every iteration (12 bytes a pair; not beyond kCacheBytes).
+        // computed here once and read by every iteration (12 bytes a pair; see kCacheBytes).
         cached_ = false;
         if (fluid.form() == NeighborForm::Lists) {
             const NeighborLists& l = fluid.lists();
@@ -188,7 +192,7 @@ private:
             offset_[0] = 0;
             for (std::size_t i = 0; i < n; ++i) offset_[i + 1] = offset_[i] + (l.end(i) - l.begin(i));
             const std::size_t pairs = offset_[n];
-            cached_ = pairs * 3 * sizeof(float) <= kCacheBytes;
+            cached_ = pairs * 3 * sizeof(float) <= std::max(kCacheBytes, kCacheBytesPerParticle * n);
             if (cached_) {
                 cgx_.resize(pairs);
                 cgy_.resize(pairs);
