@@ -194,24 +194,43 @@ std::size_t collideWithSolids(const std::vector<Solid>& solids, std::vector<glm:
     std::size_t moved = 0;
     glm::vec3* xs = position.data();
     glm::vec3* vs = velocity.data();
+    // what every particle asks of each solid, once: its inverse orientation (toLocal's), bounding
+    // radius (a mesh's walks its vertices) and how fast its distance can change along a path
+    struct Frame {
+        glm::quat inverse;
+        float bound, lipschitz;
+    };
+    std::vector<Frame> frames;
+    frames.reserve(solids.size());
+    for (const Solid& s : solids)
+        frames.push_back(Frame{glm::inverse(s.orientation), s.shape.boundingRadius(), s.shape.kind == ShapeKind::Mesh ? 1.7320508f : 1.0f});
 #pragma omp parallel for schedule(static) reduction(+ : moved)
     for (std::size_t i = 0; i < n; ++i) {
         glm::vec3 x = xs[i], v = vs[i];
         bool hit = false;
-        for (const Solid& s : solids) {
+        for (std::size_t k = 0; k < solids.size(); ++k) {
+            const Solid& s = solids[k];
+            const Frame& f = frames[k];
+            const auto distance = [&](glm::vec3 p) { return s.shape.distance(f.inverse * (p - s.position)); };
             const float travel = glm::length(v) * dt;
-            const float reach = s.shape.boundingRadius() + margin + travel;
+            const float reach = f.bound + margin + travel;
             const glm::vec3 off = x - s.position;
             if (glm::dot(off, off) > reach * reach) continue;
+            // Nearer than the bounding sphere: the distance at the end of the step bounds every point
+            // of its path (a distance changes no faster than the point moves; a mesh's sampled field
+            // by up to sqrt 3 as fast), so a particle that ends further than margin + travel from the
+            // solid touched nothing. Most of the fluid in reach of a large solid (a beach slab's 1.1 m
+            // sphere) is skipped here instead of swept in quarter-margin pieces.
+            if (distance(x) - f.lipschitz * travel >= margin) continue;
             // Sweep the step's path (x - v dt .. x) in pieces shorter than the margin: a particle that
             // crossed into (or through) the solid stops at the last point outside it.
             if (travel > 0.5f * margin) {
                 const glm::vec3 x0 = x - v * dt;
                 const int pieces = std::min(256, static_cast<int>(std::ceil(travel / (0.5f * margin))));
                 glm::vec3 prev = x0;
-                for (int k = 1; k <= pieces; ++k) {
-                    const glm::vec3 p = x0 + (static_cast<float>(k) / static_cast<float>(pieces)) * (x - x0);
-                    if (s.distance(p) < 0.0f) {
+                for (int q = 1; q <= pieces; ++q) {
+                    const glm::vec3 p = x0 + (static_cast<float>(q) / static_cast<float>(pieces)) * (x - x0);
+                    if (distance(p) < 0.0f) {
                         x = prev;
                         break;
                     }
@@ -221,7 +240,7 @@ std::size_t collideWithSolids(const std::vector<Solid>& solids, std::vector<glm:
             glm::bvec3 blocked(false);  // axes along which a wall stops the push
             bool squeezed = false;
             for (int it = 0; it < 4; ++it) {
-                const glm::vec3 local = s.toLocal(x);
+                const glm::vec3 local = f.inverse * (x - s.position);
                 const float d = s.shape.distance(local);
                 if (d >= margin) break;
                 glm::vec3 nrm = s.orientation * s.shape.normal(local);
@@ -236,10 +255,10 @@ std::size_t collideWithSolids(const std::vector<Solid>& solids, std::vector<glm:
                         if (blocked[a]) nrm[a] = 0.0f;
                     if (glm::dot(nrm, nrm) < 1e-12f) nrm = blocked.x ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
                     nrm = glm::normalize(nrm);
-                    float lo = 0.0f, hi = 2.0f * s.shape.boundingRadius() + margin;
+                    float lo = 0.0f, hi = 2.0f * f.bound + margin;
                     for (int b = 0; b < 20; ++b) {
                         const float mid = 0.5f * (lo + hi);
-                        (s.distance(x + mid * nrm) >= margin ? hi : lo) = mid;
+                        (distance(x + mid * nrm) >= margin ? hi : lo) = mid;
                     }
                     push = hi;
                     squeezed = true;
