@@ -30,6 +30,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -215,28 +216,39 @@ double averageFluidNeighbors(const std::vector<glm::vec3>& x, const Box& domain,
     return x.empty() ? 0.0 : pairs / static_cast<double>(x.size()) - 1.0;
 }
 
+/// The lecture scene with `overrides`, stepped at its dt: three warm-up steps (first sort, page
+/// faults), then the benchmark's; each stage's ms a step and the iterations a step as counters.
+/// Returns the wall ns of one step.
+double timeLectureSteps(benchmark::State& state, const std::vector<std::string>& overrides, std::optional<Solver>& solver) {
+    const Scene scene = loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/lecture.toml", overrides);
+    solver.emplace(scene.setup());
+    const float dt = scene.params.dt;
+    for (int k = 0; k < 3; ++k) solver->step(dt);
+    solver->resetTimers();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (auto _ : state) solver->step(dt);
+    const double wallNs = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+    const double n = std::max(1, solver->timedSteps());
+    for (Stage s : solver->stages()) state.counters["ms_" + std::string(stageName(s))] = solver->stageMs(s) / n;
+    state.counters["iterations"] = static_cast<double>(solver->solveTotals().iterations) / n;
+    state.counters["neighbor_bytes_per_particle"] = static_cast<double>(solver->neighborBytes()) / static_cast<double>(solver->state().size());
+    return wallNs / n;
+}
+
 void step(benchmark::State& state, const std::vector<std::string>& overrides, int threads) {
     omp_set_num_threads(threads);
-    const Scene scene = loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/lecture.toml", overrides);
-    Solver solver(scene.setup());
-    const float dt = scene.params.dt;
-    for (int k = 0; k < 3; ++k) solver.step(dt);  // warm up: first sort, page faults
-    solver.resetTimers();
-    const auto t0 = std::chrono::steady_clock::now();
-    for (auto _ : state) solver.step(dt);
-    const double wallNs = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+    std::optional<Solver> s;
+    const double stepNs = timeLectureSteps(state, overrides, s);
+    const Solver& solver = *s;
     const double n = std::max(1, solver.timedSteps());
-    for (Stage s : solver.stages()) state.counters["ms_" + std::string(stageName(s))] = solver.stageMs(s) / n;
     const double particles = static_cast<double>(solver.state().size());
     const double neighbors = averageFluidNeighbors(solver.state().position, solver.domain(), solver.support());
     state.counters["particles"] = particles;
     state.counters["fluid_neighbors"] = neighbors;
-    state.counters["ns_per_pair_step"] = wallNs / n * threads / (particles * neighbors);
+    state.counters["ns_per_pair_step"] = stepNs * threads / (particles * neighbors);
     // what the step's neighbourhoods hold (fluid, wall and wall-fluid lists, or the candidate ranges)
-    state.counters["neighbor_bytes_per_particle"] = static_cast<double>(solver.neighborBytes()) / particles;
     state.counters["lists"] = solver.neighborForm() == NeighborForm::Lists ? 1.0 : 0.0;
-    // the iterative pressure solvers: iterations a step takes, and what they buy
-    state.counters["iterations"] = static_cast<double>(solver.solveTotals().iterations) / n;
+    // the iterative pressure solvers: iterations a step takes (above), and what they buy
     state.counters["divergence_iterations"] = static_cast<double>(solver.solveTotals().divergenceIterations) / n;
     state.counters["compression_avg_pct"] = measure(solver).compressionAvgPct.value_or(0.0);
 }
@@ -272,28 +284,17 @@ void scale(benchmark::State& state, const std::string& method, int count, int th
     std::snprintf(sp, sizeof sp, "spacing=%.9g", spacing);
     std::snprintf(hs, sizeof hs, "h=%.9g", spacing);
     std::snprintf(dts, sizeof dts, "dt=%.9g", 0.001 * spacing / 0.018);
-    {
-        const Scene scene = loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/lecture.toml",
-                                      {sp, hs, dts, "B=50000", "mu=0.01", "boundary=particles", "solver.adaptive_dt=false", "method=" + method,
-                                       "particles.max_count=2000000"});
-        Solver solver(scene.setup());
-        const float dt = scene.params.dt;
-        for (int k = 0; k < 3; ++k) solver.step(dt);  // warm up: first sort, page faults
-        solver.resetTimers();
-        const auto t0 = std::chrono::steady_clock::now();
-        for (auto _ : state) solver.step(dt);
-        const double wallNs = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
-        const double n = std::max(1, solver.timedSteps());
-        const double particles = static_cast<double>(solver.state().size());
-        state.counters["particles"] = particles;
-        state.counters["ns_per_particle_step"] = wallNs / n * threads / particles;
-        state.counters["iterations"] = static_cast<double>(solver.solveTotals().iterations) / n;
-        state.counters["neighbor_bytes_per_particle"] = static_cast<double>(solver.neighborBytes()) / particles;
-        for (Stage st : solver.stages()) state.counters["ms_" + std::string(stageName(st))] = solver.stageMs(st) / n;
-        const double peak = procStatusKb("VmHWM");
-        state.counters["peak_rss_mb"] = peak / 1024.0;
-        state.counters["bytes_per_particle"] = (peak - before) * 1024.0 / particles;
-    }
+    std::optional<Solver> solver;
+    const double stepNs = timeLectureSteps(state,
+                                           {sp, hs, dts, "B=50000", "mu=0.01", "boundary=particles", "solver.adaptive_dt=false", "method=" + method,
+                                            "particles.max_count=2000000"},
+                                           solver);
+    const double particles = static_cast<double>(solver->state().size());
+    state.counters["particles"] = particles;
+    state.counters["ns_per_particle_step"] = stepNs * threads / particles;
+    const double peak = procStatusKb("VmHWM");
+    state.counters["peak_rss_mb"] = peak / 1024.0;
+    state.counters["bytes_per_particle"] = (peak - before) * 1024.0 / particles;
 }
 
 // The lecture's 64,000 particles at rest (its initial lattice), surface at grid step h / divisor.
