@@ -6,7 +6,7 @@ flat in vec3 vCentre;
 
 uniform mat4 uProj;
 uniform float uRadius_m;
-uniform sampler1D uColormap;
+uniform sampler2D uColormap;  // one row
 uniform int uWater;  // 1: plain water colour, 0: colour map, 2: uFlat (highlighted particles)
 uniform vec3 uFlat;
 
@@ -22,7 +22,7 @@ void main() {
     vec4 clip = uProj * vec4(p, 1.0);
     gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
 
-    vec3 base = uWater == 1 ? vec3(0.12, 0.42, 0.85) : uWater == 2 ? uFlat : texture(uColormap, vT).rgb;
+    vec3 base = uWater == 1 ? vec3(0.12, 0.42, 0.85) : uWater == 2 ? uFlat : texture(uColormap, vec2(vT, 0.5)).rgb;
     vec3 L = normalize(vec3(0.35, 0.55, 0.75));  // key light, view space (upper right, behind the viewer)
     vec3 H = normalize(L + vec3(0.0, 0.0, 1.0));
     float diffuse = max(dot(n, L), 0.0);

@@ -12,7 +12,7 @@ uniform sampler2D uSceneColour;
 uniform sampler2D uSceneDepth;   // window-space depth of the scene
 uniform sampler2D uWaterDepth;   // smoothed eye depth, metres (kFar: none)
 uniform sampler2D uThickness;    // r: thickness, metres; g: thickness times the colour quantity (0..1)
-uniform sampler1D uColormap;
+uniform sampler2D uColormap;  // one row
 uniform sampler2D uNormals;      // the mesh's view-space normals (uMeshNormals 1)
 uniform int uMeshNormals;
 uniform mat4 uProj;
@@ -57,7 +57,7 @@ void main() {
     vec2 th = texture(uThickness, vUv).rg;
     float thickness = th.r;
     vec3 colour = uWaterColour;
-    if (uTint == 1 && thickness > 1e-6) colour = mix(uWaterColour, texture(uColormap, clamp(th.g / thickness, 0.0, 1.0)).rgb, 0.85);
+    if (uTint == 1 && thickness > 1e-6) colour = mix(uWaterColour, texture(uColormap, vec2(clamp(th.g / thickness, 0.0, 1.0), 0.5)).rgb, 0.85);
     vec3 k = -log(clamp(colour, vec3(0.02), vec3(0.98))) / max(uClarity_m, 1e-3);
     vec3 transmit = exp(-k * thickness);
 

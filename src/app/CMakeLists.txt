@@ -24,6 +24,7 @@ add_library(sphapp STATIC
   ui/style.cpp
   ui/inspector.cpp
   window/window.cpp
+  window/platform_desktop.cpp
   window/demo.cpp
   window/input.cpp
   window/soak.cpp

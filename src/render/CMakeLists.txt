@@ -5,7 +5,7 @@ file(GLOB SHADER_FILES CONFIGURE_DEPENDS "${SHADER_DIR}/*.vert" "${SHADER_DIR}/*
 set(EMBEDDED "${CMAKE_CURRENT_BINARY_DIR}/generated/render/embedded_shaders.hpp")
 add_custom_command(
   OUTPUT "${EMBEDDED}"
-  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBEDDED} "-DFILES=${SHADER_FILES}" -P "${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBEDDED} "-DFILES=${SHADER_FILES}" "-DHEADER=${SPHDEMO_SHADER_HEADER}" -P "${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake"
   DEPENDS ${SHADER_FILES} "${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake"
   VERBATIM
   COMMENT "Embedding shaders")

@@ -36,6 +36,14 @@ private:
 [[nodiscard]] std::string rendererName();
 [[nodiscard]] bool isSoftwareRenderer();
 
+/// Lets vertex shaders set gl_PointSize: a switch on the desktop, always on in OpenGL ES (WebGL2),
+/// whose GL (src/render/gles) has no such switch.
+inline void enableProgramPointSize() {
+#ifndef GLAD_GL_ES
+    glEnable(GL_PROGRAM_POINT_SIZE);
+#endif
+}
+
 /// Throws GlError naming `where` if the GL reports an error (glGetError drained).
 void checkGl(const char* where);
 

@@ -25,12 +25,14 @@ GLuint makeColormapTexture(Colormap m) {
     }
     GLuint tex = 0;
     glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_1D, tex);
+    // one row of a 2D texture (OpenGL ES, so WebGL2, has no 1D textures)
+    glBindTexture(GL_TEXTURE_2D, tex);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB8, kColormapTexels, 0, GL_RGB, GL_UNSIGNED_BYTE, texels.data());
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, kColormapTexels, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, texels.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     return tex;
 }
 
@@ -262,7 +264,7 @@ void Renderer::drawMesh(const FrameView& v, float alpha) {
 }
 
 void Renderer::useSpheres(const FrameView& v, float radius_m) {
-    glEnable(GL_PROGRAM_POINT_SIZE);
+    enableProgramPointSize();
     glUseProgram(particles_.id());
     glUniformMatrix4fv(particles_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
     glUniformMatrix4fv(particles_.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
@@ -273,7 +275,7 @@ void Renderer::useSpheres(const FrameView& v, float radius_m) {
 }
 
 void Renderer::setSpriteUniforms(const GlProgram& p, const FrameView& v, float radius_m, int targetHeight, const ParticleStyle& style) {
-    glEnable(GL_PROGRAM_POINT_SIZE);
+    enableProgramPointSize();
     glUseProgram(p.id());
     glUniformMatrix4fv(p.uniform("uView"), 1, GL_FALSE, glm::value_ptr(v.view));
     glUniformMatrix4fv(p.uniform("uProj"), 1, GL_FALSE, glm::value_ptr(v.projection));
@@ -293,7 +295,7 @@ void Renderer::drawParticles(const FrameView& v, const ParticleStyle& style) {
     glUniform2f(particles_.uniform("uRange"), style.rangeMin, style.rangeMax);
     glUniform1i(particles_.uniform("uWater"), style.water ? 1 : 0);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_1D, colormapTex_[style.colormap == Colormap::Viridis ? 0 : 1]);
+    glBindTexture(GL_TEXTURE_2D, colormapTex_[style.colormap == Colormap::Viridis ? 0 : 1]);
     glUniform1i(particles_.uniform("uColormap"), 0);
     glBindVertexArray(particleVao_);
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count_));

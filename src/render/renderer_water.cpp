@@ -279,7 +279,7 @@ void Renderer::shadeWater(const FrameView& v, const ParticleStyle& style, GLuint
     bindTexture(1, GL_TEXTURE_2D, water_->sceneDepth);
     bindTexture(2, GL_TEXTURE_2D, water_->depthTex[0]);
     bindTexture(3, GL_TEXTURE_2D, water_->thickTex[0]);
-    bindTexture(4, GL_TEXTURE_1D, colormapTex_[style.colormap == Colormap::Viridis ? 0 : 1]);
+    bindTexture(4, GL_TEXTURE_2D, colormapTex_[style.colormap == Colormap::Viridis ? 0 : 1]);
     bindTexture(5, GL_TEXTURE_2D, water_->normalTex);
     const char* names[] = {"uSceneColour", "uSceneDepth", "uWaterDepth", "uThickness", "uColormap", "uNormals"};
     for (int k = 0; k < 6; ++k) glUniform1i(waterShade_.uniform(names[k]), k);

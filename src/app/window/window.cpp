@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <utility>
@@ -26,6 +27,7 @@
 #include "app/ui/style.hpp"
 #include "app/window/demo.hpp"
 #include "app/window/input.hpp"
+#include "app/window/platform.hpp"
 #include "app/window/soak_run.hpp"
 
 namespace sph::app {
@@ -36,7 +38,8 @@ constexpr double kMaxDrawFps = 60.0;
 std::string glfwLastError;
 void onGlfwError(int, const char* text) { glfwLastError = text ? text : "unknown GLFW error"; }
 
-/// A GLFW window with a current OpenGL 3.3 core context and glad loaded; GLFW ends with it.
+/// A GLFW window with a current GL context (platform.hpp: OpenGL 3.3 core, or WebGL2) and its
+/// functions loaded; GLFW ends with it.
 class GlfwWindow {
 public:
     /// "" on success, else the one-line reason.
@@ -44,15 +47,13 @@ public:
         glfwSetErrorCallback(onGlfwError);
         if (!glfwInit()) return "cannot open a window: " + glfwLastError + " (try --headless)";
         initialised_ = true;
-        glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-        glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-        glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-        glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+        platform::contextHints();
         glfwWindowHint(GLFW_RESIZABLE, o.video.empty() ? GLFW_TRUE : GLFW_FALSE);  // a video keeps one size
         window_ = glfwCreateWindow(o.width, o.height, title.c_str(), nullptr, nullptr);
-        if (!window_) return "cannot open an OpenGL 3.3 core window: " + glfwLastError + " (try --headless)";
+        const std::string context = platform::contextName();
+        if (!window_) return "cannot open an " + context + " window: " + glfwLastError + " (try --headless)";
         glfwMakeContextCurrent(window_);
-        if (!gladLoadGL(glfwGetProcAddress)) return "cannot load OpenGL 3.3 functions (try --headless)";
+        if (!platform::loadGl()) return "cannot load " + context + " functions (try --headless)";
         glfwSwapInterval(1);
         return "";
     }
@@ -78,7 +79,7 @@ public:
         glfwGetWindowContentScale(window, &xs, &ys);
         setupImGuiStyle(std::max(1.0f, ys));
         ImGui_ImplGlfw_InitForOpenGL(window, true);
-        ImGui_ImplOpenGL3_Init("#version 330");
+        ImGui_ImplOpenGL3_Init(platform::imguiGlsl());
     }
     ~WindowImGui() {
         ImGui_ImplOpenGL3_Shutdown();
@@ -147,40 +148,67 @@ public:
         scenes_ = shippedScenes();
     }
 
-    /// Runs until the window closes; returns the exit code (0, or 1 after a failed video or soak).
-    int run() {
+    /// Before the first frame: the video, the pinned particle, the clock.
+    void start() {
         startVideo();
         if (o_.inspect) {
             d_.pin(*o_.inspect);
             d_.say("inspecting particle " + std::to_string(*o_.inspect) + " (N, while paused: its step stage by stage)");
         }
         lastTime_ = startTime_ = glfwGetTime();
-        while (!glfwWindowShouldClose(d_.window)) {
-            glfwPollEvents();
-            takeInputs();
-            const bool fresh = takeFrames();
-            int fw = 0, fh = 0, ww = 0, wh = 0;
-            glfwGetFramebufferSize(d_.window, &fw, &fh);
-            glfwGetWindowSize(d_.window, &ww, &wh);
-            if (fw > 0 && fh > 0) {
-                const auto drawStart = std::chrono::steady_clock::now();
-                drawScene(fw, fh, ww);
-                glFinish();  // the panel's "drawing: X ms" (llvmpipe draws on the CPU; the swap would wait anyway)
-                const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - drawStart).count();
-                d_.drawMs = d_.drawMs > 0.0 ? 0.9 * d_.drawMs + 0.1 * ms : ms;
-                record(fresh, fw, fh);
-            }
-            const PanelActions actions = drawUi(ww);
-            if (d_.screenshotPending && fw > 0 && fh > 0) {
-                d_.takeScreenshot(fw, fh);  // what the player sees, panel included
-                d_.screenshotPending = false;
-            }
-            glfwSwapBuffers(d_.window);
-            apply(actions);
-            if (soak_) soak_->frame(d_, drawn_);
-            pace();
+    }
+
+    /// One frame; false once the window should close.
+    bool frame() {
+        if (glfwWindowShouldClose(d_.window)) return false;
+        glfwPollEvents();
+        takeInputs();
+        const bool fresh = takeFrames();
+        int fw = 0, fh = 0, ww = 0, wh = 0;
+        glfwGetFramebufferSize(d_.window, &fw, &fh);
+        glfwGetWindowSize(d_.window, &ww, &wh);
+        if (fw > 0 && fh > 0) {
+            const auto drawStart = std::chrono::steady_clock::now();
+            drawScene(fw, fh, ww);
+            glFinish();  // the panel's "drawing: X ms" (llvmpipe draws on the CPU; the swap would wait anyway)
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - drawStart).count();
+            d_.drawMs = d_.drawMs > 0.0 ? 0.9 * d_.drawMs + 0.1 * ms : ms;
+            record(fresh, fw, fh);
         }
-        return finish();
+        const PanelActions actions = drawUi(ww);
+        if (d_.screenshotPending && fw > 0 && fh > 0) {
+            d_.takeScreenshot(fw, fh);  // what the player sees, panel included
+            d_.screenshotPending = false;
+        }
+        glfwSwapBuffers(d_.window);
+        apply(actions);
+        if (soak_) soak_->frame(d_, drawn_);
+        pace();
+        return true;
+    }
+
+    /// Ends the recordings and the soak, stops the solver threads and says how the run went.
+    int finish() {
+        Demo& d = d_;
+        if (d.recorder) d.toggleRecording();
+        if (soak_ && soak_->finish(d) != 0) rc_ = 1;
+        if (d.video) {
+            const std::string err = d.video->finish();
+            if (!err.empty()) {
+                std::cerr << "sphdemo: " << err << "\n";
+                rc_ = 1;
+            } else {
+                d.say("video " + o_.video + " (" + std::to_string(d.video->framesWritten()) + " frames)");
+            }
+        }
+        d.runner.reset();
+        d.runner2.reset();
+        const double wall = glfwGetTime() - startTime_;
+        char line[160];
+        std::snprintf(line, sizeof line, "%d frames drawn in %.2f s (%.1f fps), %d simulated frames", drawn_, wall, wall > 0 ? drawn_ / wall : 0.0,
+                      d.snap.frame);
+        std::cout << "sphdemo: " << line << std::endl;
+        return rc_;
     }
 
 private:
@@ -377,37 +405,13 @@ private:
     /// the cores the solver needs.
     void pace() {
         const double due = lastTime_ + 1.0 / kMaxDrawFps;
-        if (glfwGetTime() < due) std::this_thread::sleep_for(std::chrono::duration<double>(due - glfwGetTime()));
+        if (platform::pacesItself() && glfwGetTime() < due) std::this_thread::sleep_for(std::chrono::duration<double>(due - glfwGetTime()));
         const double now = glfwGetTime();
         const double inst = now > lastTime_ ? 1.0 / (now - lastTime_) : 0.0;
         fps_ = fps_ == 0.0 ? inst : 0.9 * fps_ + 0.1 * inst;
         lastTime_ = now;
         ++drawn_;
         if (o_.quitAfter > 0 && drawn_ >= o_.quitAfter) glfwSetWindowShouldClose(d_.window, GLFW_TRUE);
-    }
-
-    /// Ends the recordings and the soak, stops the solver threads and says how the run went.
-    int finish() {
-        Demo& d = d_;
-        if (d.recorder) d.toggleRecording();
-        if (soak_ && soak_->finish(d) != 0) rc_ = 1;
-        if (d.video) {
-            const std::string err = d.video->finish();
-            if (!err.empty()) {
-                std::cerr << "sphdemo: " << err << "\n";
-                rc_ = 1;
-            } else {
-                d.say("video " + o_.video + " (" + std::to_string(d.video->framesWritten()) + " frames)");
-            }
-        }
-        d.runner.reset();
-        d.runner2.reset();
-        const double wall = glfwGetTime() - startTime_;
-        char line[160];
-        std::snprintf(line, sizeof line, "%d frames drawn in %.2f s (%.1f fps), %d simulated frames", drawn_, wall, wall > 0 ? drawn_ / wall : 0.0,
-                      d.snap.frame);
-        std::cout << "sphdemo: " << line << std::endl;
-        return rc_;
     }
 
     const Options& o_;
@@ -422,18 +426,36 @@ private:
     int rc_ = 0;
 };
 
+/// The window and everything that lives with it, on the heap: in the browser the frame loop outlives
+/// runWindow's stack. Destroyed in the order the frame loop needs (its loop, ImGui, the renderers,
+/// the demo, then the window).
+class WindowSession final : public FrameLoop {
+public:
+    explicit WindowSession(const Options& o) : demo(o) {}
+    ~WindowSession() override {
+        loop.reset();
+        imgui.reset();
+        demo.renderer.reset();
+        demo.renderer2.reset();
+    }
+    bool frame() override { return loop->frame(); }
+    int finish() override { return loop->finish(); }
+
+    GlfwWindow window;
+    Demo demo;
+    std::optional<WindowImGui> imgui;
+    std::optional<WindowLoop> loop;
+};
+
 }  // namespace
 
 int runWindow(const Options& o, const Scene& startScene, const CompareView* compare) {
-    const char* display = std::getenv("DISPLAY");
-    const char* wayland = std::getenv("WAYLAND_DISPLAY");
-    if ((!display || !*display) && (!wayland || !*wayland)) {
-        std::cerr << "sphdemo: no display (DISPLAY and WAYLAND_DISPLAY are not set): run with --headless to render "
-                     "frames into a folder instead\n";
+    if (const std::string why = platform::noDisplayReason(); !why.empty()) {
+        std::cerr << "sphdemo: " << why << "\n";
         return 1;
     }
-    GlfwWindow window;
-    if (const std::string err = window.open(o, "sphdemo - " + startScene.name); !err.empty()) {
+    auto session = std::make_unique<WindowSession>(o);
+    if (const std::string err = session->window.open(o, "sphdemo - " + startScene.name); !err.empty()) {
         std::cerr << "sphdemo: " << err << "\n";
         return 1;
     }
@@ -446,21 +468,17 @@ int runWindow(const Options& o, const Scene& startScene, const CompareView* comp
             return 2;
         }
     }
-    Demo d(o);
-    d.window = window.get();
+    Demo& d = session->demo;
+    d.window = session->window.get();
     if (const std::string err = setUpDemo(d, o, startScene, compare); !err.empty()) {
         std::cerr << "sphdemo: " << err << "\n";
         return 1;
     }
-    installInput(window.get(), d);
-    int rc = 0;
-    {
-        const WindowImGui imgui(window.get());
-        rc = WindowLoop(o, d, std::move(script)).run();
-    }
-    d.renderer.reset();
-    d.renderer2.reset();
-    return rc;
+    installInput(session->window.get(), d);
+    session->imgui.emplace(session->window.get());
+    session->loop.emplace(o, d, std::move(script));
+    session->loop->start();
+    return platform::runFrameLoop(std::move(session));
 }
 
 }  // namespace sph::app

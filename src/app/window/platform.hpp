@@ -1,0 +1,42 @@
+#pragma once
+// What the window's frame loop needs from the platform it runs on. Two implementations, chosen by the
+// build: platform_desktop.cpp (a GLFW window, OpenGL 3.3 core through glad, a loop that paces itself)
+// and web/platform_web.cpp (emscripten's GLFW on a canvas, WebGL2 = OpenGL ES 3.0, the browser's
+// animation frames).
+
+#include <memory>
+#include <string>
+
+namespace sph::app {
+
+/// One frame at a time, so that the browser can call it from its animation frames.
+class FrameLoop {
+public:
+    virtual ~FrameLoop() = default;
+    /// Draws one frame; false once the window should close.
+    virtual bool frame() = 0;
+    /// After the last frame: the run's exit code.
+    virtual int finish() = 0;
+};
+
+namespace platform {
+
+/// "" when a window can open here, else the one line that says why not.
+[[nodiscard]] std::string noDisplayReason();
+/// The context's GLFW hints, set before the window is created.
+void contextHints();
+/// Loads the GL functions once the context is current; false if they are missing.
+[[nodiscard]] bool loadGl();
+/// The context's name in messages ("OpenGL 3.3 core", "WebGL2").
+[[nodiscard]] const char* contextName();
+/// The GLSL header Dear ImGui's OpenGL3 backend compiles with.
+[[nodiscard]] const char* imguiGlsl();
+/// Whether the loop must hold its own frame rate (the desktop without vsync); the browser's frames
+/// come at the display's rate.
+[[nodiscard]] bool pacesItself();
+/// Runs `loop` until its frame() says stop, then returns its finish(). In the browser it hands the
+/// loop to the page's animation frames and does not return.
+int runFrameLoop(std::unique_ptr<FrameLoop> loop);
+
+}  // namespace platform
+}  // namespace sph::app
