@@ -16,6 +16,11 @@ option(SPHDEMO_FUZZ "Build the libFuzzer target scene_fuzzer (clang; ASan + UBSa
 set(SPHDEMO_SANITIZE "" CACHE STRING "Sanitizer build (scripts/sanitize): address (ASan + UBSan) or thread (TSan)")
 set_property(CACHE SPHDEMO_SANITIZE PROPERTY STRINGS "" address thread)
 
+if(EMSCRIPTEN)
+  include(cmake/web.cmake)  # the browser's page: the same sources, Debian's emscripten (scripts/web)
+  return()
+endif()
+
 # Every dependency is a Debian package (see README.md, "Dependencies"); nothing is downloaded.
 find_package(OpenMP REQUIRED)
 find_package(glm REQUIRED)            # libglm-dev: vector maths (header-only, no GL)

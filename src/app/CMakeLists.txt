@@ -23,11 +23,13 @@ add_library(sphapp STATIC
   ui/teach_panel.cpp
   ui/style.cpp
   ui/inspector.cpp
+  ui/compare_labels.cpp
   window/window.cpp
   window/platform_desktop.cpp
   window/demo.cpp
   window/input.cpp
   window/soak.cpp
+  window/soak_memory.cpp
   window/soak_run.cpp
   batch/headless.cpp
   batch/compare.cpp

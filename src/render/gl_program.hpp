@@ -1,6 +1,7 @@
 #pragma once
 // A linked GLSL program from embedded sources; compile and link errors throw with the shader's log.
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -42,6 +43,12 @@ inline void enableProgramPointSize() {
 #ifndef GLAD_GL_ES
     glEnable(GL_PROGRAM_POINT_SIZE);
 #endif
+}
+
+/// Replaces the first `bytes` of the bound buffer; nothing for none (WebGL2 reads a length of 0 as
+/// "all of the source", which for emscripten's heap overflows the buffer).
+inline void uploadSubData(GLenum target, std::size_t bytes, const void* data) {
+    if (bytes > 0) glBufferSubData(target, 0, static_cast<GLsizeiptr>(bytes), data);
 }
 
 /// Throws GlError naming `where` if the GL reports an error (glGetError drained).

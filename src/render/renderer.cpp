@@ -177,15 +177,14 @@ void Renderer::uploadParticles(std::span<const glm::vec3> positions, std::span<c
     bindPositionFormat();
     glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
     if (format_ == PositionFormat::Float32) {
-        glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(positions.size_bytes()), positions.data());
+        uploadSubData(GL_ARRAY_BUFFER, positions.size_bytes(), positions.data());
     } else {
         packHalfPositions(positions, 0.5f * (min_ + max_), halfScratch_);
-        glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(halfScratch_.size() * sizeof(std::uint16_t)),
-                        halfScratch_.data());
+        uploadSubData(GL_ARRAY_BUFFER, halfScratch_.size() * sizeof(std::uint16_t), halfScratch_.data());
     }
     glBindBuffer(GL_ARRAY_BUFFER, scalarVbo_);
     if (scalars.size() == positions.size()) {
-        glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(scalars.size_bytes()), scalars.data());
+        uploadSubData(GL_ARRAY_BUFFER, scalars.size_bytes(), scalars.data());
     }
 }
 

@@ -29,11 +29,11 @@ void Renderer::uploadMesh(std::span<const glm::vec3> positions, std::span<const 
                      GL_STREAM_DRAW);
     }
     glBindBuffer(GL_ARRAY_BUFFER, meshPositionVbo_);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(positions.size_bytes()), positions.data());
+    uploadSubData(GL_ARRAY_BUFFER, positions.size_bytes(), positions.data());
     glBindBuffer(GL_ARRAY_BUFFER, meshNormalVbo_);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(normals.size_bytes()), normals.data());
+    uploadSubData(GL_ARRAY_BUFFER, normals.size_bytes(), normals.data());
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, meshIbo_);
-    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(indices.size_bytes()), indices.data());
+    uploadSubData(GL_ELEMENT_ARRAY_BUFFER, indices.size_bytes(), indices.data());
     glBindVertexArray(0);
     meshIndices_ = indices.size();
     boundsOf(positions, meshMin_, meshMax_);
@@ -73,11 +73,11 @@ void Renderer::fillMesh(MeshBuffers& m, std::span<const glm::vec3> positions, st
         glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indexCap * sizeof(std::uint32_t)), nullptr, GL_STREAM_DRAW);
     }
     glBindBuffer(GL_ARRAY_BUFFER, m.positions);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(positions.size_bytes()), positions.data());
+    uploadSubData(GL_ARRAY_BUFFER, positions.size_bytes(), positions.data());
     glBindBuffer(GL_ARRAY_BUFFER, m.normals);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(normals.size_bytes()), normals.data());
+    uploadSubData(GL_ARRAY_BUFFER, normals.size_bytes(), normals.data());
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ibo);
-    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(indices.size_bytes()), indices.data());
+    uploadSubData(GL_ELEMENT_ARRAY_BUFFER, indices.size_bytes(), indices.data());
     glBindVertexArray(0);
     m.indices = indices.size();
 }
@@ -115,7 +115,7 @@ std::vector<std::pair<std::size_t, std::size_t>> fillPoints(GLuint vao, GLuint v
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
         glEnableVertexAttribArray(0);
     }
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(all.size() * sizeof(glm::vec3)), all.data());
+    uploadSubData(GL_ARRAY_BUFFER, all.size() * sizeof(glm::vec3), all.data());
     glBindVertexArray(0);
     return ranges;
 }
@@ -147,7 +147,7 @@ void Renderer::uploadDiffuse(std::span<const glm::vec3> positions, const std::ar
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
         glEnableVertexAttribArray(0);
     }
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(positions.size_bytes()), positions.data());
+    uploadSubData(GL_ARRAY_BUFFER, positions.size_bytes(), positions.data());
     glBindVertexArray(0);
 }
 

@@ -17,6 +17,7 @@
 // A stage's arrays are allocated only when the stage is in the list. Each particle's sums are taken by
 // one thread over a fixed neighbour order, so results are bit-identical for any thread count.
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -54,7 +55,7 @@ struct SolverSetup {
     std::vector<EmitterSpec> emitters;
     std::vector<DrainSpec> drains;
     TankMotion motion;
-    std::size_t maxParticles = std::size_t{1} << 40;  ///< the emitters stop here
+    std::size_t maxParticles = static_cast<std::size_t>(std::min<std::uint64_t>(std::uint64_t{1} << 40, SIZE_MAX));  ///< the emitters stop here (2^40; a 32-bit build's largest size)
 };
 
 

@@ -38,6 +38,7 @@ struct Options {
     int exportMeshEvery = 0;       ///< headless: DIR/surface_NNNNN.ply every K frames
     std::string script;            ///< --script FILE: timed input events (app/script.hpp)
     int soak = 0;                  ///< window: the soak test's random walk for this many drawn frames (app/soak.hpp)
+    std::string notice;            ///< window: a line shown from its first frame (the page's bad URL parameter); not a flag
     std::uint64_t soakSeed = 1;
     bool sameScale = false;        ///< --compare window: one colour scale for both views
     std::optional<std::uint32_t> inspect;  ///< --inspect ID: follow this particle (inspector overlay, inspect.csv)

@@ -7,6 +7,8 @@
 #include <memory>
 #include <string>
 
+struct GLFWwindow;
+
 namespace sph::app {
 
 /// One frame at a time, so that the browser can call it from its animation frames.
@@ -25,10 +27,12 @@ namespace platform {
 [[nodiscard]] std::string noDisplayReason();
 /// The context's GLFW hints, set before the window is created.
 void contextHints();
-/// Loads the GL functions once the context is current; false if they are missing.
+/// Once the context is current: loads its GL functions (false if they are missing) and asks for vsync.
 [[nodiscard]] bool loadGl();
 /// The context's name in messages ("OpenGL 3.3 core", "WebGL2").
 [[nodiscard]] const char* contextName();
+/// The window's content scale (its pixels per screen unit, for the panel's font).
+[[nodiscard]] float contentScale(GLFWwindow* window);
 /// The GLSL header Dear ImGui's OpenGL3 backend compiles with.
 [[nodiscard]] const char* imguiGlsl();
 /// Whether the loop must hold its own frame rate (the desktop without vsync); the browser's frames

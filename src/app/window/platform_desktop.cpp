@@ -24,9 +24,19 @@ void contextHints() {
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
 }
 
-bool loadGl() { return gladLoadGL(glfwGetProcAddress) != 0; }
+bool loadGl() {
+    if (!gladLoadGL(glfwGetProcAddress)) return false;
+    glfwSwapInterval(1);
+    return true;
+}
 
 const char* contextName() { return "OpenGL 3.3 core"; }
+
+float contentScale(GLFWwindow* window) {
+    float xs = 1.0f, ys = 1.0f;
+    glfwGetWindowContentScale(window, &xs, &ys);
+    return ys;
+}
 
 const char* imguiGlsl() { return "#version 330"; }
 

@@ -54,7 +54,6 @@ public:
         if (!window_) return "cannot open an " + context + " window: " + glfwLastError + " (try --headless)";
         glfwMakeContextCurrent(window_);
         if (!platform::loadGl()) return "cannot load " + context + " functions (try --headless)";
-        glfwSwapInterval(1);
         return "";
     }
     ~GlfwWindow() {
@@ -75,9 +74,7 @@ public:
     explicit WindowImGui(GLFWwindow* window) {
         IMGUI_CHECKVERSION();
         ImGui::CreateContext();
-        float xs = 1.0f, ys = 1.0f;
-        glfwGetWindowContentScale(window, &xs, &ys);
-        setupImGuiStyle(std::max(1.0f, ys));
+        setupImGuiStyle(std::max(1.0f, platform::contentScale(window)));
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         ImGui_ImplOpenGL3_Init(platform::imguiGlsl());
     }
@@ -133,6 +130,7 @@ std::string setUpDemo(Demo& d, const Options& o, const Scene& startScene, const 
         d.runner2->setLockstep(true);
     }
     if (!lowered.empty()) d.say(lowered);
+    if (!o.notice.empty()) d.say(o.notice);
     return "";
 }
 

@@ -1,0 +1,54 @@
+# The page's program (cmake/web.cmake): the window's frame loop, panel, input and solver thread of the
+# desktop app, with the browser's platform (platform_web.cpp) and entry point (web_main.cpp). Left out
+# by this list: EGL and offscreen rendering, the batch commands (headless, compare, study, bench).
+set(APP "${CMAKE_SOURCE_DIR}/src/app")
+if(SPHDEMO_WEB_THREADS)
+  set(PAGE sphdemo-mt)
+else()
+  set(PAGE sphdemo-st)
+endif()
+add_executable(${PAGE}
+  web_main.cpp
+  platform_web.cpp
+  ${APP}/cli/command_line.cpp
+  ${APP}/runtime/assets.cpp
+  ${APP}/runtime/keys.cpp
+  ${APP}/runtime/frame_snapshot.cpp
+  ${APP}/runtime/scene_drawing.cpp
+  ${APP}/runtime/script.cpp
+  ${APP}/runtime/sim_runner.cpp
+  ${APP}/ui/panel.cpp
+  ${APP}/ui/panel_rules.cpp
+  ${APP}/ui/panel_plots.cpp
+  ${APP}/ui/teach_panel.cpp
+  ${APP}/ui/style.cpp
+  ${APP}/ui/inspector.cpp
+  ${APP}/ui/compare_labels.cpp
+  ${APP}/window/window.cpp
+  ${APP}/window/demo.cpp
+  ${APP}/window/input.cpp
+  ${APP}/window/soak.cpp
+  ${APP}/window/soak_run.cpp
+  soak_memory_web.cpp
+  ${APP}/record/frame_recorder.cpp
+  ${APP}/record/stats_csv.cpp
+  ${APP}/record/inspect_csv.cpp
+)
+target_include_directories(${PAGE} PRIVATE "${CMAKE_SOURCE_DIR}/src")
+target_link_libraries(${PAGE} PRIVATE sphsim sphsurface sphrender imgui_web web_headers)
+target_compile_options(${PAGE} PRIVATE -sUSE_GLFW=3)
+target_compile_definitions(${PAGE} PRIVATE SPHDEMO_ASSET_DIR="/assets" SPHDEMO_VERSION="${PROJECT_VERSION}")
+set(FONT /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
+target_link_options(${PAGE} PRIVATE
+  -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
+  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=268435456 -sMAXIMUM_MEMORY=2147483648
+  -sEXIT_RUNTIME=0 -sEXPORTED_RUNTIME_METHODS=[callMain,FS]
+  "--preload-file=${CMAKE_SOURCE_DIR}/assets/scenes@/assets/scenes"
+  "--preload-file=${CMAKE_SOURCE_DIR}/assets/models@/assets/models"
+  "--preload-file=${FONT}@${FONT}")
+if(SPHDEMO_WEB_THREADS)
+  target_link_options(${PAGE} PRIVATE -sPTHREAD_POOL_SIZE=2)
+endif()
+if(SPHDEMO_WEB_OUT)
+  set_target_properties(${PAGE} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${SPHDEMO_WEB_OUT}")
+endif()
