@@ -17,6 +17,7 @@ add_library(sphapp STATIC
   runtime/scene_drawing.cpp
   runtime/script.cpp
   runtime/sim_runner.cpp
+  runtime/sim_runner_thread.cpp
   ui/panel.cpp
   ui/panel_rules.cpp
   ui/panel_plots.cpp

@@ -8,13 +8,15 @@
 
 namespace sph::app {
 
-SimRunner::SimRunner(Scene scene, double frameSeconds, ColorQuantity quantity, bool startPaused, SurfaceSettings surface, bool safetyNet)
+SimRunner::SimRunner(Scene scene, double frameSeconds, ColorQuantity quantity, bool startPaused, SurfaceSettings surface, bool safetyNet,
+                     bool runInline)
     : frameSeconds_(frameSeconds), quantity_(quantity), surface_(surface), safetyNet_(safetyNet), ready_(std::make_unique<Snapshot>()),
       paused_(startPaused),
-      work_(std::make_unique<Snapshot>()) {
+      work_(std::make_unique<Snapshot>()),
+      inline_(runInline) {
     restart(std::move(scene));
     publish(0);
-    thread_ = std::thread([this] { run(); });
+    if (!inline_) thread_ = std::thread([this] { run(); });
 }
 
 SimRunner::~SimRunner() {
@@ -24,7 +26,7 @@ SimRunner::~SimRunner() {
         interrupt_ = true;
     }
     cv_.notify_all();
-    thread_.join();
+    if (thread_.joinable()) thread_.join();
 }
 
 void SimRunner::restart(Scene scene) {
@@ -108,114 +110,130 @@ void SimRunner::publish(int steps) {
     computeSurface(*solver_, surface, surfaceGrid_, *work_);
     std::unique_lock lock(mutex_);
     // In lockstep the previous frame must have been taken first: no frame is ever overwritten unseen.
-    cv_.wait(lock, [&] { return !lockstep_ || !readyNew_ || quit_; });
+    if (!inline_) cv_.wait(lock, [&] { return !lockstep_ || !readyNew_ || quit_; });
     std::swap(work_, ready_);
     readyNew_ = true;
 }
 
+bool SimRunner::hasWork() const {
+    return quit_ || !paused_ || stepRequests_ > 0 || pendingScene_ || pendingReset_ || pendingParams_ || pendingEffects_ || republish_ ||
+           !pendingPlay_.empty();
+}
+
+SimRunner::Turn SimRunner::takeTurn() {
+    Turn t;
+    t.scene.swap(pendingScene_);
+    t.params.swap(pendingParams_);
+    t.effects.swap(pendingEffects_);
+    t.reset = std::exchange(pendingReset_, false);
+    interrupt_ = false;
+    t.play.swap(pendingPlay_);
+    t.republish = std::exchange(republish_, false);
+    if (!paused_) {
+        t.doFrame = true;
+    } else if (stepRequests_ > 0) {
+        --stepRequests_;
+        t.doFrame = true;
+    }
+    return t;
+}
+
+bool SimRunner::runTurn(Turn& t) {
+    try {
+        if (t.scene || t.reset) {
+            // A reset: the scene's particles again, with the parameters and effects as the user has set them.
+            Scene s = t.scene ? std::move(*t.scene) : scene_;
+            if (!t.scene) {
+                s.params = solver_->params();
+                s.effects = solver_->effects();
+            }
+            restart(std::move(s));
+            // its initial state at once: the drawing side need not wait for the first frame (which
+            // may be long) to show that the scene changed
+            publish(0);
+        }
+        for (auto& command : t.play) command(*solver_);
+        if (!t.play.empty() && !t.doFrame) t.republish = true;  // a drag or a marker shows while paused
+        if (changes(t.params, t.effects)) beforeChange();
+        if (t.params) solver_->setParams(*t.params);
+        if (t.effects) solver_->setEffects(*t.effects);
+        if (t.params || t.effects) {
+            solver_->prime();
+            t.republish = true;
+        }
+        if (!t.doFrame) {
+            if (t.republish) publish(0);
+            pace_ = Pace{};
+            ratio_ = 0.0;
+            return false;
+        }
+        solver_->resetTimers();
+        const int steps = solver_->advance(frameSeconds_, &interrupt_);
+        if (solver_->interrupted()) return false;  // a restart is waiting: this frame would be thrown away
+        const bool failed = solver_->failed();
+        if (failed && !recover()) {
+            // The guard gave up: keep the last good state on screen, paused, and say why.
+            std::lock_guard lock(mutex_);
+            error_ = "the simulation blew up at t = " + std::to_string(solver_->time()) + " s: " + solver_->failure() +
+                     ". Lower dt or B, or tick adaptive dt, then Reset.";
+            paused_ = true;
+        } else if (!failed) {
+            afterGoodFrame();
+        }
+        ++frame_;
+        pace_.windowSim += frameSeconds_;
+        publish(steps);
+        // Never faster than real time: a cheap scene plays at its true speed, not in fast-forward.
+        // (Slower than real time when a frame costs more; the drawing side stays smooth either way.)
+        const auto now = Clock::now();
+        const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(frameSeconds_));
+        pace_.nextDue = std::max(pace_.nextDue + period, now - period);
+        const double wall = std::chrono::duration<double>(now - pace_.windowStart).count();
+        if (wall >= 0.5) {
+            ratio_ = pace_.windowSim / wall;
+            pace_.windowSim = 0.0;
+            pace_.windowStart = now;
+        }
+        return true;
+    } catch (const std::exception& e) {
+        std::lock_guard lock(mutex_);
+        error_ = e.what();
+        paused_ = true;
+        return false;
+    }
+}
+
 void SimRunner::run() {
-    using Clock = std::chrono::steady_clock;
-    auto windowStart = Clock::now();
-    auto nextDue = windowStart;  // when the next frame is due at real-time speed
-    double windowSim = 0.0;
     for (;;) {
-        bool doFrame = false, republish = false;
-        std::optional<Scene> scene;
-        std::optional<SolverParams> params;
-        std::optional<std::vector<Effect>> effects;
-        std::vector<std::function<void(Solver&)>> play;
-        bool reset = false;
+        Turn t;
         {
             std::unique_lock lock(mutex_);
-            cv_.wait(lock, [&] {
-                return quit_ || !paused_ || stepRequests_ > 0 || pendingScene_ || pendingReset_ || pendingParams_ ||
-                       pendingEffects_ || republish_ || !pendingPlay_.empty();
-            });
+            cv_.wait(lock, [&] { return hasWork(); });
             if (quit_) return;
-            scene.swap(pendingScene_);
-            params.swap(pendingParams_);
-            effects.swap(pendingEffects_);
-            reset = std::exchange(pendingReset_, false);
-            interrupt_ = false;
-            play.swap(pendingPlay_);
-            republish = std::exchange(republish_, false);
-            if (!paused_) {
-                doFrame = true;
-            } else if (stepRequests_ > 0) {
-                --stepRequests_;
-                doFrame = true;
-            }
+            t = takeTurn();
         }
-        try {
-            if (scene || reset) {
-                // A reset: the scene's particles again, with the parameters and effects as the user has set them.
-                Scene s = scene ? std::move(*scene) : scene_;
-                if (!scene) {
-                    s.params = solver_->params();
-                    s.effects = solver_->effects();
-                }
-                restart(std::move(s));
-                // its initial state at once: the drawing side need not wait for the first frame (which
-                // may be long) to show that the scene changed
-                publish(0);
-            }
-            for (auto& command : play) command(*solver_);
-            if (!play.empty() && !doFrame) republish = true;  // a drag or a marker shows while paused
-            if (changes(params, effects)) beforeChange();
-            if (params) solver_->setParams(*params);
-            if (effects) solver_->setEffects(*effects);
-            if (params || effects) {
-                solver_->prime();
-                republish = true;
-            }
-            if (doFrame) {
-                solver_->resetTimers();
-                const int steps = solver_->advance(frameSeconds_, &interrupt_);
-                if (solver_->interrupted()) continue;  // a restart is waiting: this frame would be thrown away
-                const bool failed = solver_->failed();
-                if (failed && !recover()) {
-                    // The guard gave up: keep the last good state on screen, paused, and say why.
-                    std::lock_guard lock(mutex_);
-                    error_ = "the simulation blew up at t = " + std::to_string(solver_->time()) + " s: " + solver_->failure() +
-                             ". Lower dt or B, or tick adaptive dt, then Reset.";
-                    paused_ = true;
-                } else if (!failed) {
-                    afterGoodFrame();
-                }
-                ++frame_;
-                windowSim += frameSeconds_;
-                publish(steps);
-                // Never faster than real time: a cheap scene plays at its true speed, not in fast-forward.
-                // (Slower than real time when a frame costs more; the drawing side stays smooth either way.)
-                const auto now = Clock::now();
-                const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(frameSeconds_));
-                nextDue = std::max(nextDue + period, now - period);
-                if (nextDue > now) {
-                    std::unique_lock lock(mutex_);
-                    cv_.wait_until(lock, nextDue, [&] {
-                        return quit_ || paused_ || pendingScene_ || pendingReset_ || pendingParams_ || pendingEffects_ ||
-                               republish_;
-                    });
-                }
-                const double wall = std::chrono::duration<double>(Clock::now() - windowStart).count();
-                if (wall >= 0.5) {
-                    ratio_ = windowSim / wall;
-                    windowSim = 0.0;
-                    windowStart = Clock::now();
-                }
-            } else {
-                if (republish) publish(0);
-                ratio_ = 0.0;
-                windowSim = 0.0;
-                windowStart = Clock::now();
-                nextDue = windowStart;
-            }
-        } catch (const std::exception& e) {
-            std::lock_guard lock(mutex_);
-            error_ = e.what();
-            paused_ = true;
+        if (runTurn(t) && pace_.nextDue > Clock::now()) {
+            std::unique_lock lock(mutex_);
+            cv_.wait_until(lock, pace_.nextDue, [&] {
+                return quit_ || paused_ || pendingScene_ || pendingReset_ || pendingParams_ || pendingEffects_ || republish_;
+            });
         }
     }
+}
+
+void SimRunner::pump(double budgetSeconds) {
+    if (!inline_) return;
+    const auto start = Clock::now();
+    do {
+        Turn t;
+        {
+            std::lock_guard lock(mutex_);
+            if (!hasWork()) return;
+            if (!paused_ && stepRequests_ == 0 && pace_.nextDue > Clock::now()) return;  // ahead of real time
+            t = takeTurn();
+        }
+        if (!runTurn(t)) return;
+    } while (std::chrono::duration<double>(Clock::now() - start).count() < budgetSeconds);
 }
 
 void SimRunner::setPaused(bool paused) {

@@ -6,6 +6,7 @@
 // has taken each frame, so a recording gets every simulated frame exactly once.
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <memory>
@@ -22,9 +23,14 @@ namespace sph::app {
 
 class SimRunner {
 public:
+    /// The build's choice: the solver on its own thread (desktop, threaded page), or inline on the
+    /// drawing side's (the single-thread page; sim_runner_mode_*.cpp).
+    static const bool kInline;
+
     /// With `safetyNet`, a blow-up in the window goes back to a stable state (see takeRestored).
+    /// `runInline`: pump() runs the solver on the caller's thread instead of a thread of its own.
     SimRunner(Scene scene, double frameSeconds, ColorQuantity quantity, bool startPaused, SurfaceSettings surface = {},
-              bool safetyNet = false);
+              bool safetyNet = false, bool runInline = kInline);
     ~SimRunner();
     SimRunner(const SimRunner&) = delete;
     SimRunner& operator=(const SimRunner&) = delete;
@@ -75,7 +81,32 @@ public:
     [[nodiscard]] int restores() const { return restores_.load(); }
     static constexpr int kProvenFrames = 60;
 
+    /// Whether the solver runs on the drawing side's thread (the single-thread page: kInline), advanced
+    /// by pump() instead of its own thread.
+    [[nodiscard]] bool runsInline() const { return inline_; }
+    /// Inline only (else nothing): applies the commands and runs due frames, at most as many as fit in
+    /// `budgetSeconds` of wall time (at least one when one is due), never ahead of real time.
+    void pump(double budgetSeconds);
+
 private:
+    using Clock = std::chrono::steady_clock;
+    /// What one turn of the solver does: the commands taken, and whether it runs a frame.
+    struct Turn {
+        std::optional<Scene> scene;
+        std::optional<SolverParams> params;
+        std::optional<std::vector<Effect>> effects;
+        std::vector<std::function<void(Solver&)>> play;
+        bool reset = false, republish = false, doFrame = false;
+    };
+    /// Real-time pacing and the ratio's window.
+    struct Pace {
+        Clock::time_point windowStart = Clock::now(), nextDue = windowStart;
+        double windowSim = 0.0;
+    };
+    [[nodiscard]] bool hasWork() const;  ///< under mutex_
+    Turn takeTurn();                     ///< under mutex_
+    /// Runs a turn (solver side, without the lock); true if it ran a frame.
+    bool runTurn(Turn& t);
     void run();
     void publish(int steps);
     void restart(Scene scene);
@@ -130,6 +161,8 @@ private:
     std::optional<Solver::Checkpoint> stable_, candidate_;
     int sinceChange_ = 0;  // good frames since the last change of settings, scene start or restore
     bool justRestored_ = false;
+    Pace pace_;
+    const bool inline_;
     std::thread thread_;
 };
 

@@ -47,7 +47,10 @@ target_link_options(${PAGE} PRIVATE
   "--preload-file=${CMAKE_SOURCE_DIR}/assets/models@/assets/models"
   "--preload-file=${FONT}@${FONT}")
 if(SPHDEMO_WEB_THREADS)
+  target_sources(${PAGE} PRIVATE ${APP}/runtime/sim_runner_thread.cpp)
   target_link_options(${PAGE} PRIVATE -sPTHREAD_POOL_SIZE=2)
+else()
+  target_sources(${PAGE} PRIVATE sim_runner_inline.cpp)
 endif()
 if(SPHDEMO_WEB_OUT)
   set_target_properties(${PAGE} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${SPHDEMO_WEB_OUT}")

@@ -35,6 +35,9 @@ namespace sph::app {
 namespace {
 
 constexpr double kMaxDrawFps = 60.0;
+/// Where the solver runs inline (the single-thread page), the wall time it may take between two
+/// drawn frames: the page stays above 15 fps while the solver gets most of the time.
+constexpr double kInlineSolverSeconds = 0.05;
 std::string glfwLastError;
 void onGlfwError(int, const char* text) { glfwLastError = text ? text : "unknown GLFW error"; }
 
@@ -161,6 +164,9 @@ public:
         if (glfwWindowShouldClose(d_.window)) return false;
         glfwPollEvents();
         takeInputs();
+        // the single-thread page's solver: its frames between two drawn ones (else nothing)
+        for (SimRunner* r : {d_.runner.get(), d_.runner2.get()})
+            if (r) r->pump(kInlineSolverSeconds);
         const bool fresh = takeFrames();
         int fw = 0, fh = 0, ww = 0, wh = 0;
         glfwGetFramebufferSize(d_.window, &fw, &fh);

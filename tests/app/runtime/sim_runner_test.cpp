@@ -266,3 +266,46 @@ TEST(SimRunner, TheSafetyNetGoesBackOnceAndStopsIfTheSameSettingsBlowUpAgain) {
     EXPECT_TRUE(r.paused());
     EXPECT_NE(r.error().find("blew up"), std::string::npos) << r.error();
 }
+
+// The single-thread page's runner: no thread of its own, so nothing happens between pumps; a pump runs
+// the due frames (never ahead of real time), applies commands, and gives the same frames as the
+// threaded runner (the same solver, the same fixed 1/60 s a frame).
+TEST(SimRunner, InlineRunnerAdvancesOnlyWhenPumpedAndMatchesTheThreadedOne) {
+    SimRunner inlined(freeFall(), 1.0 / 60.0, ColorQuantity::Speed, false, {}, false, true);
+    ASSERT_TRUE(inlined.runsInline());
+    Snapshot s;
+    ASSERT_TRUE(inlined.take(s));
+    EXPECT_EQ(s.frame, 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    EXPECT_FALSE(inlined.take(s)) << "an inline runner must not run between pumps";
+    // pumped like the page's frames: never faster than real time
+    const auto t0 = std::chrono::steady_clock::now();
+    int frames = 0;
+    while (frames < 12) {
+        inlined.pump(0.05);
+        if (inlined.take(s)) frames = s.frame;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // the pacing lets a late runner catch up by a frame or two (as the threaded one: NeverRunsFasterThanRealTime)
+    EXPECT_GE(wall, 9 / 60.0) << "12 frames of 1/60 s took only " << wall << " s";
+    // paused: a pump does nothing but a requested step
+    inlined.setPaused(true);
+    inlined.pump(0.05);
+    inlined.take(s);
+    const int at = s.frame;
+    inlined.pump(0.05);
+    EXPECT_FALSE(inlined.take(s));
+    inlined.requestStep();
+    inlined.pump(0.05);
+    ASSERT_TRUE(inlined.take(s));
+    EXPECT_EQ(s.frame, at + 1);
+
+    // the threaded runner's frame of the same number has the same particles
+    SimRunner threaded(freeFall(), 1.0 / 60.0, ColorQuantity::Speed, false);
+    Snapshot t;
+    ASSERT_TRUE(waitFor(threaded, t, [&](const Snapshot& x) { return x.frame >= s.frame; }));
+    ASSERT_EQ(t.frame, s.frame) << "frames are taken one by one here: the threaded runner ran past";
+    ASSERT_EQ(t.positions.size(), s.positions.size());
+    for (std::size_t i = 0; i < s.positions.size(); ++i) ASSERT_EQ(t.positions[i], s.positions[i]) << "particle " << i;
+}
