@@ -102,6 +102,10 @@ void addDisplayOptions(CLI::App& app, RunParse& r) {
 
 void addWindowOptions(CLI::App& app, Options& o) {
     app.add_option("--quit-after", o.quitAfter, "Window: quit after drawing N frames (0: run until closed)")->check(CLI::Range(0, 100'000'000));
+    app.add_option("--stop-at", o.stopAt,
+                   "Window: pause at simulated frame N, every frame up to it taken once, and print its stats in one line "
+                   "(the browser test's and the headless run's frame N compare)")
+        ->check(CLI::Range(1, 100'000'000));
     app.add_option("--press", o.press, "Window: press KEY at drawn frame N (tests, demos), e.g. P@30 or space@10")
         ->type_name("KEY@N")
         ->allow_extra_args(false)

@@ -29,6 +29,7 @@ struct Options {
     std::string color = "speed";   ///< colour quantity: water, speed, density, pressure
     bool halfPositions = false;    ///< --half-positions: GL_HALF_FLOAT vertex positions
     int quitAfter = 0;             ///< window: quit after this many drawn frames (0: never)
+    int stopAt = 0;                ///< window: pause at this simulated frame and print its stats (0: never)
     std::vector<std::string> press;  ///< window: KEY@FRAME, a key pressed by the program at that frame
     bool paused = false;           ///< window: start paused
     float surfaceStep = 0.0f;      ///< marching-cubes grid step, m (0: h/2)

@@ -230,6 +230,7 @@ void SimRunner::pump(double budgetSeconds) {
             std::lock_guard lock(mutex_);
             if (!hasWork()) return;
             if (!paused_ && stepRequests_ == 0 && pace_.nextDue > Clock::now()) return;  // ahead of real time
+            if (lockstep_ && readyNew_) return;  // the frame before is not taken yet
             t = takeTurn();
         }
         if (!runTurn(t)) return;

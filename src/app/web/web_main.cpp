@@ -40,13 +40,14 @@ int main(int argc, char** argv) {
     }
     if (!notice.empty()) {
         std::cout << notice << std::endl;
-        const Options asked = options;
-        options = Options();
-        options.width = asked.width;
-        options.height = asked.height;
+        options.scene.clear();  // the window's own options (size, stop-at, ...) still hold
+        options.sets.clear();
         scene = loadScene(resolveScene(kDefaultScene));
     }
     options.headless = false;
+    // the panel's line (its "sphdemo: " is the terminal's)
+    const std::string prefix = "sphdemo: ";
+    if (notice.starts_with(prefix)) notice.erase(0, prefix.size());
     options.notice = notice.empty() ? "" : notice + " (running " + scene.name + ")";
     return runWindow(options, scene);
 }

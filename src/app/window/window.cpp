@@ -152,6 +152,7 @@ public:
     /// Before the first frame: the video, the pinned particle, the clock.
     void start() {
         startVideo();
+        if (o_.stopAt > 0) d_.runner->setLockstep(true);  // every frame up to it is taken, none skipped
         if (o_.inspect) {
             d_.pin(*o_.inspect);
             d_.say("inspecting particle " + std::to_string(*o_.inspect) + " (N, while paused: its step stage by stage)");
@@ -255,6 +256,7 @@ private:
     /// (in lockstep) waits rather than a frame being dropped. True when a new one arrived.
     bool takeFrames() {
         Demo& d = d_;
+        if (stopped_) return false;  // --stop-at: the frame it stopped at stays on screen
         const bool room = (!d.recorder || d.recorder->hasRoom()) && (!d.video || d.video->hasRoom());
         // compare: frames are taken in pairs, so the halves always show the same simulated time
         const bool pair = !d.compare || (d.runner->hasNew() && d.runner2->hasNew());
@@ -282,9 +284,30 @@ private:
             d.sayStage();
         }
         d.history.push(d.snap, d.scene.name, 1.0 / o_.fps);
+        if (o_.stopAt > 0 && d.snap.frame >= o_.stopAt) stopAtThisFrame();
         d.surfaceUploadMs = uploadSnapshot(*d.renderer, d.snap, d.view);
         d.uploadedView = d.view;
         return true;
+    }
+
+    /// --stop-at: pauses, and prints the frame's figures under stats.csv's column names and formats, so
+    /// that the page's frame compares with a headless run's row.
+    void stopAtThisFrame() {
+        stopped_ = true;
+        d_.runner->setPaused(true);
+        const Snapshot& s = d_.snap;
+        const auto cell = [](const std::optional<double>& v) {
+            char b[32] = "";
+            if (v) std::snprintf(b, sizeof b, "%.6g", *v);
+            return std::string(b);
+        };
+        char line[320];
+        std::snprintf(line, sizeof line,
+                      "stopped at frame %d: time_s=%.6f steps=%d particles=%zu compression_avg_pct=%s compression_max_pct=%s "
+                      "kinetic_energy_J=%.6g max_speed_mps=%.6g",
+                      s.frame, s.time_s, s.steps, s.stats.particles, cell(s.stats.compressionAvgPct).c_str(),
+                      cell(s.stats.compressionMaxPct).c_str(), s.stats.kineticEnergyJ, s.stats.maxSpeedMps);
+        d_.say(line);  // on the terminal (the page's console and its message line) and in the panel
     }
 
     void drawScene(int fw, int fh, int ww) {
@@ -428,6 +451,7 @@ private:
     double fps_ = 0.0, lastTime_ = 0.0, startTime_ = 0.0;
     int drawn_ = 0;
     int rc_ = 0;
+    bool stopped_ = false;  // --stop-at reached
 };
 
 /// The window and everything that lives with it, on the heap: in the browser the frame loop outlives
