@@ -420,7 +420,7 @@ private:
         if (actions.scene) {
             try {
                 d.applyScene(loadScene(resolveScene(*actions.scene)));
-                glfwSetWindowTitle(d.window, ("sphdemo - " + *actions.scene).c_str());
+                titledRatio_ = -1.0;  // the title names the new scene at the next pace()
             } catch (const SceneError& e) {
                 d.say(e.what());
             }
@@ -438,6 +438,15 @@ private:
         fps_ = fps_ == 0.0 ? inst : 0.9 * fps_ + 0.1 * inst;
         lastTime_ = now;
         ++drawn_;
+        // the title: the scene and its real-time factor, once a second (the page shows it above the canvas)
+        if (now - titledAt_ >= 1.0 || titledRatio_ < 0.0) {
+            const double ratio = d_.runner->realTimeRatio();
+            char title[160];
+            std::snprintf(title, sizeof title, "sphdemo - %s - %.2fx real time", d_.scene.name.c_str(), ratio);
+            glfwSetWindowTitle(d_.window, title);
+            titledAt_ = now;
+            titledRatio_ = ratio;
+        }
         if (o_.quitAfter > 0 && drawn_ >= o_.quitAfter) glfwSetWindowShouldClose(d_.window, GLFW_TRUE);
     }
 
@@ -452,6 +461,7 @@ private:
     int drawn_ = 0;
     int rc_ = 0;
     bool stopped_ = false;  // --stop-at reached
+    double titledAt_ = 0.0, titledRatio_ = -1.0;  // when the title was last set, and the ratio it showed
 };
 
 /// The window and everything that lives with it, on the heap: in the browser the frame loop outlives
