@@ -64,8 +64,10 @@ def start_server(root):
     return server, m.group(0)
 
 
-def browser():
+def browser(downloads=None):
     o = Options()
+    if downloads:
+        o.add_experimental_option("prefs", {"download.default_directory": downloads, "download.prompt_for_download": False})
     o.binary_location = "/usr/bin/chromium"
     for a in ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
               "--disable-background-networking", "--disable-component-update", "--disable-sync",
@@ -169,7 +171,11 @@ def main():
     desktop_png = os.path.join(desktop, "frame_%05d.png" % FRAME)
 
     server, address = start_server(root)
-    d = browser()
+    downloads = os.path.join(work, "downloads")
+    os.makedirs(downloads, exist_ok=True)
+    for f in os.listdir(downloads):
+        os.remove(os.path.join(downloads, f))
+    d = browser(downloads)
     ok = True
 
     def check(good, what):
@@ -211,6 +217,27 @@ def main():
                   "off by > 64 (allowed %.1f, %.0f %%)" % (FRAME, mean, 100 * far, MEAN_ABS_MAX, 100 * FAR_OFF_FRACTION_MAX))
             check(mean <= MEAN_ABS_MAX and far <= FAR_OFF_FRACTION_MAX,
                   "the %s canvas differs from the desktop's frame (%s, %s)" % (name, shot, desktop_png))
+        # the page's downloads: its screenshot (a PNG of the canvas's size) and stats.csv (a row per frame up to N)
+        for button in ["shot", "stats"]:
+            d.find_element("id", button).click()
+        t0 = time.time()
+        while time.time() - t0 < 30 and len([f for f in os.listdir(downloads) if not f.endswith(".crdownload")]) < 2:
+            time.sleep(0.5)
+        got_files = sorted(os.listdir(downloads))
+        shots = [f for f in got_files if f.startswith("screenshot_") and f.endswith(".png")]
+        check(len(shots) == 1 and "stats.csv" in got_files, "downloads: %s (want a screenshot and stats.csv)" % got_files)
+        if shots:
+            w, h, _ = png_pixels(os.path.join(downloads, shots[0]))
+            check((w, h) == SIZE, "the downloaded screenshot is %dx%d, the canvas %dx%d" % (w, h, SIZE[0], SIZE[1]))
+        if "stats.csv" in got_files:
+            page_rows = list(csv.DictReader(open(os.path.join(downloads, "stats.csv"))))
+            frames = [int(r["frame"]) for r in page_rows]
+            check(frames == list(range(1, FRAME + 1)), "the downloaded stats.csv has frames %s, want 1 .. %d" % (frames[:5], FRAME))
+            if page_rows:
+                last = page_rows[-1]
+                check(all(last[k] == pages["single-thread"][k] for k in ["time_s", "steps", "particles", "compression_avg_pct"]),
+                      "stats.csv's frame %d: %s; the page's line: %s" % (FRAME, last, pages["single-thread"]))
+            print("page_test:   downloads: %s; stats.csv holds frames 1 .. %d" % (", ".join(got_files), frames[-1] if frames else 0))
         check(pages["threaded"] == pages["single-thread"],
               "frame %d: the threaded page's figures %s, the single-thread page's %s" % (FRAME, pages["threaded"], pages["single-thread"]))
         print("page_test:   frame %d: the two pages' figures are %s; the desktop's (-march=native): compression %s %%, "

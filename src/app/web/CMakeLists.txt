@@ -42,7 +42,7 @@ set(FONT /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
 target_link_options(${PAGE} PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=268435456 -sMAXIMUM_MEMORY=2147483648
-  -sEXIT_RUNTIME=0 -sEXPORTED_RUNTIME_METHODS=[callMain,FS]
+  -sEXIT_RUNTIME=0 -sEXPORTED_RUNTIME_METHODS=[ccall,FS]
   "--preload-file=${CMAKE_SOURCE_DIR}/assets/scenes@/assets/scenes"
   "--preload-file=${CMAKE_SOURCE_DIR}/assets/models@/assets/models"
   "--preload-file=${FONT}@${FONT}")

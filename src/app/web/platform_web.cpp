@@ -50,6 +50,8 @@ const char* imguiGlsl() { return "#version 300 es"; }
 
 bool pacesItself() { return false; }
 
+bool keepsFrameRows() { return true; }
+
 int runFrameLoop(std::unique_ptr<FrameLoop> loop) {
     pageLoop = loop.release();
     // 0 fps: at the browser's animation frames; simulate an infinite loop, so main does not return
@@ -58,3 +60,8 @@ int runFrameLoop(std::unique_ptr<FrameLoop> loop) {
 }
 
 }  // namespace sph::app::platform
+
+/// The page's buttons (web/index.html): FrameLoop::command.
+extern "C" EMSCRIPTEN_KEEPALIVE void sphdemo_command(const char* name) {
+    if (sph::app::platform::pageLoop && name) sph::app::platform::pageLoop->command(name);
+}

@@ -19,6 +19,10 @@ public:
     virtual bool frame() = 0;
     /// After the last frame: the run's exit code.
     virtual int finish() = 0;
+    /// A command from outside the window's own inputs (the page's buttons): "screenshot" writes what
+    /// the player sees, "stats" the frames shown so far as a CSV (keepsFrameRows); each says the file
+    /// it wrote in a "sphdemo: screenshot PATH" / "sphdemo: stats PATH" line. Unknown names say so.
+    virtual void command(const std::string& name) = 0;
 };
 
 namespace platform {
@@ -38,6 +42,9 @@ void contextHints();
 /// Whether the loop must hold its own frame rate (the desktop without vsync); the browser's frames
 /// come at the display's rate.
 [[nodiscard]] bool pacesItself();
+/// Whether the window keeps a row of figures per shown frame, for the page's stats.csv download (the
+/// desktop writes stats.csv from headless runs instead, and keeps nothing).
+[[nodiscard]] bool keepsFrameRows();
 /// Runs `loop` until its frame() says stop, then returns its finish(). In the browser it hands the
 /// loop to the page's animation frames and does not return.
 int runFrameLoop(std::unique_ptr<FrameLoop> loop);

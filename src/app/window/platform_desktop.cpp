@@ -42,6 +42,8 @@ const char* imguiGlsl() { return "#version 330"; }
 
 bool pacesItself() { return true; }
 
+bool keepsFrameRows() { return false; }
+
 int runFrameLoop(std::unique_ptr<FrameLoop> loop) {
     while (loop->frame()) {
     }

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -216,6 +218,28 @@ public:
         return rc_;
     }
 
+    /// The page's commands (FrameLoop::command).
+    void command(const std::string& name) {
+        if (name == "screenshot") {
+            d_.screenshotPending = true;  // after the next frame, panel included (as the P key)
+        } else if (name == "stats") {
+            std::error_code ec;
+            std::filesystem::create_directories(d_.outDir(), ec);
+            const std::filesystem::path file = d_.outDir() / "stats.csv";
+            std::FILE* f = std::fopen(file.c_str(), "w");
+            if (!f) {
+                d_.say("cannot write " + file.string());
+                return;
+            }
+            std::fputs(kFrameRowHeader, f);
+            for (const std::string& row : rows_) std::fputs(row.c_str(), f);
+            const bool ok = std::fclose(f) == 0;
+            d_.say(ok ? "stats " + file.string() : "cannot write " + file.string());
+        } else {
+            d_.say("unknown command '" + name + "'; allowed: screenshot, stats");
+        }
+    }
+
 private:
     void startVideo() {
         if (o_.video.empty()) return;
@@ -284,10 +308,34 @@ private:
             d.sayStage();
         }
         d.history.push(d.snap, d.scene.name, 1.0 / o_.fps);
+        if (platform::keepsFrameRows() && d.snap.steps > 0) keepFrameRow(d.snap);
         if (o_.stopAt > 0 && d.snap.frame >= o_.stopAt) stopAtThisFrame();
         d.surfaceUploadMs = uploadSnapshot(*d.renderer, d.snap, d.view);
         d.uploadedView = d.view;
         return true;
+    }
+
+    /// The page's stats.csv: the columns of a headless run's stats.csv that a shown frame carries,
+    /// under the same names, one row per shown frame (at most kMaxFrameRows, the newest).
+    static constexpr const char* kFrameRowHeader =
+        "frame,time_s,steps,particles,neighbors_avg,density_err_avg_pct,density_err_max_pct,kinetic_energy_J,max_speed_mps,"
+        "mean_height_m,ms_step,compression_avg_pct,compression_max_pct,method,solver_iterations\n";
+    static constexpr std::size_t kMaxFrameRows = 36'000;  // 10 minutes at 60 frames a second
+    void keepFrameRow(const Snapshot& s) {
+        const auto cell = [](const std::optional<double>& v) {
+            char b[32] = "";
+            if (v) std::snprintf(b, sizeof b, "%.6g", *v);
+            return std::string(b);
+        };
+        char row[400];
+        std::snprintf(row, sizeof row, "%d,%.6f,%d,%zu,%s,%s,%s,%.6g,%.6g,%.6g,%.4f,%s,%s,%s,%.4g\n", s.frame, s.time_s, s.steps,
+                      s.stats.particles, cell(s.stats.neighborsAvg).c_str(), cell(s.stats.densityErrAvgPct).c_str(),
+                      cell(s.stats.densityErrMaxPct).c_str(), s.stats.kineticEnergyJ, s.stats.maxSpeedMps, s.stats.meanHeightM,
+                      s.msPerStep, cell(s.stats.compressionAvgPct).c_str(), cell(s.stats.compressionMaxPct).c_str(),
+                      std::string(methodName(s.params.method)).c_str(),
+                      s.steps > 0 ? static_cast<double>(s.solve.iterations) / s.steps : 0.0);
+        if (rows_.size() == kMaxFrameRows) rows_.pop_front();
+        rows_.emplace_back(row);
     }
 
     /// --stop-at: pauses, and prints the frame's figures under stats.csv's column names and formats, so
@@ -461,6 +509,7 @@ private:
     int drawn_ = 0;
     int rc_ = 0;
     bool stopped_ = false;  // --stop-at reached
+    std::deque<std::string> rows_;  // the page's stats.csv rows (platform::keepsFrameRows)
     double titledAt_ = 0.0, titledRatio_ = -1.0;  // when the title was last set, and the ratio it showed
 };
 
@@ -478,6 +527,7 @@ public:
     }
     bool frame() override { return loop->frame(); }
     int finish() override { return loop->finish(); }
+    void command(const std::string& name) override { loop->command(name); }
 
     GlfwWindow window;
     Demo demo;
