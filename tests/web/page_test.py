@@ -64,8 +64,10 @@ def start_server(root):
     return server, m.group(0)
 
 
-def browser(downloads=None):
+def browser(downloads=None, extra=()):
     o = Options()
+    for a in extra:
+        o.add_argument(a)
     if downloads:
         o.add_experimental_option("prefs", {"download.default_directory": downloads, "download.prompt_for_download": False})
     o.binary_location = "/usr/bin/chromium"
@@ -255,6 +257,23 @@ def main():
         print("page_test: a bad parameter: the page says: %s" % first)
         wait_for_line(d, r"stopped at frame 3:")
         print("page_test: ... and runs %s on" % d.execute_script("return document.title"))
+
+        # no float colour buffers (as in a browser without EXT_color_buffer_float): the water falls
+        # back to spheres, says so, and the scene runs on
+        d.get(address + "?noext=EXT_color_buffer_float&render=water&stop-at=3&size=%dx%d" % SIZE)
+        fallback, _ = wait_for_line(d, r"the water mode cannot draw here")
+        wait_for_line(d, r"stopped at frame 3:")
+        print("page_test: without EXT_color_buffer_float: %s" % fallback)
+        check(not console_errors(d), "console errors without EXT_color_buffer_float: %s" % console_errors(d))
+        # no WebGL2 at all: one clear line, nothing downloaded
+        d.quit()
+        d = browser(extra=["--disable-webgl"])
+        d.get(address)
+        time.sleep(2)
+        said = d.execute_script("return document.getElementById('message').textContent")
+        loaded = d.execute_script("return typeof window.Module")
+        check("needs WebGL2" in said and loaded == "undefined", "without WebGL2 the page says %r (Module: %s)" % (said, loaded))
+        print("page_test: without WebGL2: %s" % said)
     finally:
         d.quit()
         server.kill()

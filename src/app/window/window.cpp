@@ -358,7 +358,23 @@ private:
         d_.say(line);  // on the terminal (the page's console and its message line) and in the panel
     }
 
+    /// The scene's views; where the water mode's float render targets are missing (a browser without
+    /// EXT_color_buffer_float, a driver without float colour buffers) it falls back to the spheres and
+    /// says why, instead of stopping.
     void drawScene(int fw, int fh, int ww) {
+        try {
+            drawViews(fw, fh, ww);
+        } catch (const render::GlError& e) {
+            if (d_.view.mode != RenderMode::Water) throw;
+            while (glGetError() != GL_NO_ERROR) {
+            }
+            d_.view.mode = RenderMode::Points;
+            d_.say(std::string("the water mode cannot draw here (") + e.what() + "): drawing spheres instead");
+            drawViews(fw, fh, ww);
+        }
+    }
+
+    void drawViews(int fw, int fh, int ww) {
         Demo& d = d_;
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         const int left = d.showPanel ? static_cast<int>(d.panelRight * static_cast<float>(fw) / std::max(1, ww)) : 0;
