@@ -247,6 +247,19 @@ def main():
                                                   rows[str(FRAME)]["compression_avg_pct"], rows[str(FRAME)]["kinetic_energy_J"],
                                                   rows[str(FRAME)]["steps"]))
 
+        # every shipped scene loads and runs (the lecture's 64,000 particles take about a minute a frame
+        # here, so it is left out); the panel's picker lists the same files
+        scenes = sorted(f[:-5] for f in os.listdir(os.path.join(root, "assets", "scenes")) if f.endswith(".toml"))
+        ran = []
+        for scene in scenes:
+            if scene == "lecture":
+                continue
+            d.get(address + "?scene=%s&stop-at=1&size=%dx%d" % (scene, SIZE[0], SIZE[1]))
+            line, _ = wait_for_line(d, r"stopped at frame 1:")
+            check(not console_errors(d), "%s: console errors: %s" % (scene, console_errors(d)))
+            ran.append("%s (%s)" % (scene, figures(line)["particles"]))
+        print("page_test: every shipped scene but the lecture runs in the page: %s" % ", ".join(ran))
+
         # a bad parameter: the desktop's line, then the default scene runs on
         bad = "solver.B=-5"
         said = subprocess.run([sphdemo, "splash", "--set", bad, "--check"], capture_output=True, text=True).stderr.strip()
