@@ -98,6 +98,7 @@ sphdemo_tests(app_unit_tests LIBS sphapp SOURCES
   app/batch/compare_test.cpp
   app/batch/bench_test.cpp
   app/window/soak_plan_test.cpp
+  app/record/frame_rows_test.cpp
 )
 
 # The window under Xvfb.

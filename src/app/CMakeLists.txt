@@ -43,6 +43,7 @@ add_library(sphapp STATIC
   batch/validation_report.cpp
   record/frame_recorder.cpp
   record/stats_csv.cpp
+  record/frame_rows.cpp
   record/inspect_csv.cpp
 )
 target_include_directories(sphapp PUBLIC ${CMAKE_SOURCE_DIR}/src)

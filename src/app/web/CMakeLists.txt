@@ -32,6 +32,7 @@ add_executable(${PAGE}
   soak_memory_web.cpp
   ${APP}/record/frame_recorder.cpp
   ${APP}/record/stats_csv.cpp
+  ${APP}/record/frame_rows.cpp
   ${APP}/record/inspect_csv.cpp
 )
 target_include_directories(${PAGE} PRIVATE "${CMAKE_SOURCE_DIR}/src")

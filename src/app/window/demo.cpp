@@ -3,6 +3,7 @@
 #include "app/window/demo.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <iostream>
 
@@ -252,6 +253,55 @@ void Demo::set(const SolverParams& p, const std::vector<Effect>& e) {
 
 void Demo::inspect(std::optional<std::uint32_t> particle) {
     if (!compare) pin(particle);
+}
+
+/// The demo's first state: the scene, the view from the options, the renderer and the solver thread
+/// (two of each with --compare). "" or the reason it cannot start.
+std::string setUpDemo(Demo& d, const Options& o, const Scene& startScene, const CompareView* compare) {
+    Scene first = startScene;
+    const std::string lowered = Demo::stableStart(first);
+    d.scene = first;
+    d.params = first.params;
+    d.effects = first.effects;
+    d.view.quantity = colorQuantityFromName(o.color).value_or(ColorQuantity::Speed);
+    d.view.positions = o.halfPositions ? render::PositionFormat::Half16 : render::PositionFormat::Float32;
+    d.view.mode = renderModeFromName(o.render).value_or(RenderMode::Points);
+    d.view.surface = {showsSurface(d.view.mode), o.surfaceStep, o.iso, o.surfaceSmoothing};
+    d.camera = sceneCamera(startScene);
+    d.setDraggable(startScene);
+    d.play.gravity = glm::length(startScene.params.gravity);
+    try {
+        d.renderer = std::make_unique<render::Renderer>(startScene.domain.min, startScene.domain.max, startScene.particleCount());
+        if (compare) d.renderer2 = std::make_unique<render::Renderer>(compare->right.domain.min, compare->right.domain.max, compare->right.particleCount());
+    } catch (const render::GlError& e) {
+        return e.what();
+    }
+    const bool software = render::isSoftwareRenderer();
+    d.view.water.divisor = waterDivisor(o.waterQuality, software);
+    if (software && o.waterQuality.empty() && d.view.mode == RenderMode::Water) {
+        // measured: the default scene at 1280x720 under Xvfb keeps 0.94x real time with the water at half
+        // resolution (18 fps drawn; full: 9 fps; spheres: 43 fps)
+        const std::string name = render::rendererName();
+        d.say("software renderer (" + name.substr(0, name.find(" (")) +
+              "): the water's passes at half resolution ('water quality' in the panel, spheres in 'draw')");
+        std::fprintf(stderr, "sphdemo: %s\n", d.message.c_str());
+    }
+    // the safety net: a blow-up goes back to a stable state (a comparison shows its blow-up as it is)
+    d.runner = std::make_unique<SimRunner>(first, 1.0 / o.fps, d.view.quantity, o.paused, d.view.surface, compare == nullptr);
+    if (compare) {
+        // the two runs in step: each solver waits until its frame is drawn, and frames are taken in pairs
+        d.compare = compare;
+        d.showPanel = false;
+        Scene right = compare->right;
+        const std::string loweredRight = Demo::stableStart(right);
+        if (!loweredRight.empty()) d.say("right: " + loweredRight);
+        d.runner2 = std::make_unique<SimRunner>(right, 1.0 / o.fps, d.view.quantity, o.paused, d.view.surface);
+        d.runner->setLockstep(true);
+        d.runner2->setLockstep(true);
+    }
+    if (!lowered.empty()) d.say(lowered);
+    if (!o.notice.empty()) d.say(o.notice);
+    return "";
 }
 
 }  // namespace sph::app

@@ -108,4 +108,8 @@ struct Demo final : ScriptTarget {
     PlaySettings& playSettings() override { return play; }
 };
 
+/// The demo's first state: the scene, the view from the options, the renderer and the solver thread
+/// (two of each with --compare). "" or the reason it cannot start.
+[[nodiscard]] std::string setUpDemo(Demo& d, const Options& o, const Scene& startScene, const CompareView* compare);
+
 }  // namespace sph::app

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <deque>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -25,6 +24,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include "app/record/frame_rows.hpp"
 #include "app/runtime/assets.hpp"
 #include "app/ui/style.hpp"
 #include "app/window/demo.hpp"
@@ -89,55 +89,6 @@ public:
         ImGui::DestroyContext();
     }
 };
-
-/// The demo's first state: the scene, the view from the options, the renderer and the solver thread
-/// (two of each with --compare). "" or the reason it cannot start.
-std::string setUpDemo(Demo& d, const Options& o, const Scene& startScene, const CompareView* compare) {
-    Scene first = startScene;
-    const std::string lowered = Demo::stableStart(first);
-    d.scene = first;
-    d.params = first.params;
-    d.effects = first.effects;
-    d.view.quantity = colorQuantityFromName(o.color).value_or(ColorQuantity::Speed);
-    d.view.positions = o.halfPositions ? render::PositionFormat::Half16 : render::PositionFormat::Float32;
-    d.view.mode = renderModeFromName(o.render).value_or(RenderMode::Points);
-    d.view.surface = {showsSurface(d.view.mode), o.surfaceStep, o.iso, o.surfaceSmoothing};
-    d.camera = sceneCamera(startScene);
-    d.setDraggable(startScene);
-    d.play.gravity = glm::length(startScene.params.gravity);
-    try {
-        d.renderer = std::make_unique<render::Renderer>(startScene.domain.min, startScene.domain.max, startScene.particleCount());
-        if (compare) d.renderer2 = std::make_unique<render::Renderer>(compare->right.domain.min, compare->right.domain.max, compare->right.particleCount());
-    } catch (const render::GlError& e) {
-        return e.what();
-    }
-    const bool software = render::isSoftwareRenderer();
-    d.view.water.divisor = waterDivisor(o.waterQuality, software);
-    if (software && o.waterQuality.empty() && d.view.mode == RenderMode::Water) {
-        // measured: the default scene at 1280x720 under Xvfb keeps 0.94x real time with the water at half
-        // resolution (18 fps drawn; full: 9 fps; spheres: 43 fps)
-        const std::string name = render::rendererName();
-        d.say("software renderer (" + name.substr(0, name.find(" (")) +
-              "): the water's passes at half resolution ('water quality' in the panel, spheres in 'draw')");
-        std::fprintf(stderr, "sphdemo: %s\n", d.message.c_str());
-    }
-    // the safety net: a blow-up goes back to a stable state (a comparison shows its blow-up as it is)
-    d.runner = std::make_unique<SimRunner>(first, 1.0 / o.fps, d.view.quantity, o.paused, d.view.surface, compare == nullptr);
-    if (compare) {
-        // the two runs in step: each solver waits until its frame is drawn, and frames are taken in pairs
-        d.compare = compare;
-        d.showPanel = false;
-        Scene right = compare->right;
-        const std::string loweredRight = Demo::stableStart(right);
-        if (!loweredRight.empty()) d.say("right: " + loweredRight);
-        d.runner2 = std::make_unique<SimRunner>(right, 1.0 / o.fps, d.view.quantity, o.paused, d.view.surface);
-        d.runner->setLockstep(true);
-        d.runner2->setLockstep(true);
-    }
-    if (!lowered.empty()) d.say(lowered);
-    if (!o.notice.empty()) d.say(o.notice);
-    return "";
-}
 
 /// The frame loop and what it needs between frames.
 class WindowLoop {
@@ -223,18 +174,9 @@ public:
         if (name == "screenshot") {
             d_.screenshotPending = true;  // after the next frame, panel included (as the P key)
         } else if (name == "stats") {
-            std::error_code ec;
-            std::filesystem::create_directories(d_.outDir(), ec);
             const std::filesystem::path file = d_.outDir() / "stats.csv";
-            std::FILE* f = std::fopen(file.c_str(), "w");
-            if (!f) {
-                d_.say("cannot write " + file.string());
-                return;
-            }
-            std::fputs(kFrameRowHeader, f);
-            for (const std::string& row : rows_) std::fputs(row.c_str(), f);
-            const bool ok = std::fclose(f) == 0;
-            d_.say(ok ? "stats " + file.string() : "cannot write " + file.string());
+            const std::string err = rows_.write(file);
+            d_.say(err.empty() ? "stats " + file.string() : err);
         } else {
             d_.say("unknown command '" + name + "'; allowed: screenshot, stats");
         }
@@ -308,34 +250,11 @@ private:
             d.sayStage();
         }
         d.history.push(d.snap, d.scene.name, 1.0 / o_.fps);
-        if (platform::keepsFrameRows() && d.snap.steps > 0) keepFrameRow(d.snap);
+        if (platform::keepsFrameRows() && d.snap.steps > 0) rows_.keep(d.snap);
         if (o_.stopAt > 0 && d.snap.frame >= o_.stopAt) stopAtThisFrame();
         d.surfaceUploadMs = uploadSnapshot(*d.renderer, d.snap, d.view);
         d.uploadedView = d.view;
         return true;
-    }
-
-    /// The page's stats.csv: the columns of a headless run's stats.csv that a shown frame carries,
-    /// under the same names, one row per shown frame (at most kMaxFrameRows, the newest).
-    static constexpr const char* kFrameRowHeader =
-        "frame,time_s,steps,particles,neighbors_avg,density_err_avg_pct,density_err_max_pct,kinetic_energy_J,max_speed_mps,"
-        "mean_height_m,ms_step,compression_avg_pct,compression_max_pct,method,solver_iterations\n";
-    static constexpr std::size_t kMaxFrameRows = 36'000;  // 10 minutes at 60 frames a second
-    void keepFrameRow(const Snapshot& s) {
-        const auto cell = [](const std::optional<double>& v) {
-            char b[32] = "";
-            if (v) std::snprintf(b, sizeof b, "%.6g", *v);
-            return std::string(b);
-        };
-        char row[400];
-        std::snprintf(row, sizeof row, "%d,%.6f,%d,%zu,%s,%s,%s,%.6g,%.6g,%.6g,%.4f,%s,%s,%s,%.4g\n", s.frame, s.time_s, s.steps,
-                      s.stats.particles, cell(s.stats.neighborsAvg).c_str(), cell(s.stats.densityErrAvgPct).c_str(),
-                      cell(s.stats.densityErrMaxPct).c_str(), s.stats.kineticEnergyJ, s.stats.maxSpeedMps, s.stats.meanHeightM,
-                      s.msPerStep, cell(s.stats.compressionAvgPct).c_str(), cell(s.stats.compressionMaxPct).c_str(),
-                      std::string(methodName(s.params.method)).c_str(),
-                      s.steps > 0 ? static_cast<double>(s.solve.iterations) / s.steps : 0.0);
-        if (rows_.size() == kMaxFrameRows) rows_.pop_front();
-        rows_.emplace_back(row);
     }
 
     /// --stop-at: pauses, and prints the frame's figures under stats.csv's column names and formats, so
@@ -343,18 +262,7 @@ private:
     void stopAtThisFrame() {
         stopped_ = true;
         d_.runner->setPaused(true);
-        const Snapshot& s = d_.snap;
-        const auto cell = [](const std::optional<double>& v) {
-            char b[32] = "";
-            if (v) std::snprintf(b, sizeof b, "%.6g", *v);
-            return std::string(b);
-        };
-        char line[320];
-        std::snprintf(line, sizeof line,
-                      "stopped at frame %d: time_s=%.6f steps=%d particles=%zu compression_avg_pct=%s compression_max_pct=%s "
-                      "kinetic_energy_J=%.6g max_speed_mps=%.6g",
-                      s.frame, s.time_s, s.steps, s.stats.particles, cell(s.stats.compressionAvgPct).c_str(),
-                      cell(s.stats.compressionMaxPct).c_str(), s.stats.kineticEnergyJ, s.stats.maxSpeedMps);
+        const std::string line = "stopped at frame " + std::to_string(d_.snap.frame) + ": " + frameFigures(d_.snap);
         d_.say(line);  // on the terminal (the page's console and its message line) and in the panel
     }
 
@@ -525,7 +433,7 @@ private:
     int drawn_ = 0;
     int rc_ = 0;
     bool stopped_ = false;  // --stop-at reached
-    std::deque<std::string> rows_;  // the page's stats.csv rows (platform::keepsFrameRows)
+    FrameRows rows_;  // the page's stats.csv (platform::keepsFrameRows)
     double titledAt_ = 0.0, titledRatio_ = -1.0;  // when the title was last set, and the ratio it showed
 };
 
