@@ -66,6 +66,16 @@ void checkGl(const char* where) {
 }
 
 std::string rendererName() {
+#ifdef GLAD_GL_ES
+    // WebGL masks GL_RENDERER ("WebKit WebGL"); the unmasked name (WEBGL_debug_renderer_info) tells
+    // whether the browser draws with SwiftShader on the CPU. A browser without it records an error,
+    // drained here.
+    constexpr GLenum kUnmaskedRenderer = 0x9246;
+    const auto* unmasked = reinterpret_cast<const char*>(glGetString(kUnmaskedRenderer));
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    if (unmasked && *unmasked) return unmasked;
+#endif
     const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     return name ? std::string(name) : std::string();
 }

@@ -10,10 +10,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <numeric>
 #include <thread>
 
-#include <imgui.h>
 
 #include "app/record/frame_recorder.hpp"
 #include "app/runtime/assets.hpp"
