@@ -128,9 +128,10 @@ sphdemo_tests(validation_tests SOURCES app/batch/validation_test.cpp)
 target_compile_definitions(validation_tests PRIVATE SPHDEMO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The browser page (build-web/, scripts/web) in Debian's headless chromium: tests/web/page_test.py.
-# Skipped, saying so, where the page is not built (scripts/test always builds it).
+# Skipped, saying so, where the page is not built (scripts/test always builds it); a failure where
+# SPHDEMO_REQUIRE_GL is set (CI), as the GL tests.
 add_test(NAME Web.PageRunsTheDefaultSceneInHeadlessChromium
-         COMMAND /bin/sh -c "if [ ! -f '${CMAKE_SOURCE_DIR}/build-web/sphdemo-st.js' ] || [ ! -f '${CMAKE_SOURCE_DIR}/build-web/sphdemo-mt.js' ]; then echo 'build-web/ holds no page: run scripts/web'; exit 77; fi; exec /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/web/page_test.py' '${CMAKE_SOURCE_DIR}/build-web' '$<TARGET_FILE:sphdemo>' '${CMAKE_CURRENT_BINARY_DIR}/web-test'")
+         COMMAND /bin/sh -c "if [ ! -f '${CMAKE_SOURCE_DIR}/build-web/sphdemo-st.js' ] || [ ! -f '${CMAKE_SOURCE_DIR}/build-web/sphdemo-mt.js' ]; then echo 'build-web/ holds no page: run scripts/web'; [ -n \"$SPHDEMO_REQUIRE_GL\" ] && exit 1; exit 77; fi; exec /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/web/page_test.py' '${CMAKE_SOURCE_DIR}/build-web' '$<TARGET_FILE:sphdemo>' '${CMAKE_CURRENT_BINARY_DIR}/web-test'")
 set_tests_properties(Web.PageRunsTheDefaultSceneInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 
 if(SPHDEMO_BUILD_BENCH)
