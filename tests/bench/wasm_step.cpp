@@ -1,7 +1,8 @@
 // The WASM build's step cost beside the native one (docs/web.md): Step/Block64k's scene and settings
 // (sphbench.cpp: the lecture's 40^3 block at h = spacing, WCSPH, fixed dt), and the same block with
 // DFSPH and PBF, timed over K steps after 3 warm-up steps. The web build compiles it for node
-// (build-web/sphstep.js: scripts/web-bench runs it); natively, sphbench's Step/Block64k*/threads:1
+// (build-web/sphstep.js, with `scripts/web --bench`; run it with `node --no-experimental-fetch
+// build-web/sphstep.js assets 10`); natively, sphbench's Step/Block64k*/threads:1
 // times the same steps. Prints one line per solver: ms a step and the ms of its stages.
 #include <chrono>
 #include <cstdio>

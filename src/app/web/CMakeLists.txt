@@ -57,9 +57,10 @@ if(SPHDEMO_WEB_OUT)
   set_target_properties(${PAGE} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${SPHDEMO_WEB_OUT}")
 endif()
 
-# The step's cost in WASM (tests/bench/wasm_step.cpp), run by node with the host's files
-# (scripts/web-bench): single-thread build only, beside the single-thread page.
-if(NOT SPHDEMO_WEB_THREADS)
+# The step's cost in WASM (tests/bench/wasm_step.cpp), run by node with the host's files: with
+# `scripts/web --bench` only (SPHDEMO_WEB_BENCH), in the single-thread build, beside its page.
+option(SPHDEMO_WEB_BENCH "Build build-web/sphstep.js, the step benchmark for node" OFF)
+if(SPHDEMO_WEB_BENCH AND NOT SPHDEMO_WEB_THREADS)
   add_executable(sphstep "${CMAKE_SOURCE_DIR}/tests/bench/wasm_step.cpp")
   target_link_libraries(sphstep PRIVATE sphsim)
   target_link_options(sphstep PRIVATE -sENVIRONMENT=node -sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=2147483648)
