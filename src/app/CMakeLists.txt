@@ -6,32 +6,15 @@
 #   window/   the GLFW window: its frame loop, input, the soak test's driver
 #   batch/    runs without a window: headless, compare, bench, the accuracy and validation studies
 #   record/   files a run writes: PNG and video frames, stats.csv, inspect.csv
+include(window_sources.cmake)
 add_library(sphapp STATIC
-  cli/command_line.cpp
+  ${SPHDEMO_WINDOW_SOURCES}
   runtime/allocator.cpp
-  runtime/assets.cpp
-  runtime/keys.cpp
   runtime/offscreen.cpp
   runtime/egl_context.cpp
-  runtime/frame_snapshot.cpp
-  runtime/scene_drawing.cpp
-  runtime/script.cpp
-  runtime/sim_runner.cpp
   runtime/sim_runner_thread.cpp
-  ui/panel.cpp
-  ui/panel_rules.cpp
-  ui/panel_plots.cpp
-  ui/teach_panel.cpp
-  ui/style.cpp
-  ui/inspector.cpp
-  ui/compare_labels.cpp
-  window/window.cpp
   window/platform_desktop.cpp
-  window/demo.cpp
-  window/input.cpp
-  window/soak.cpp
   window/soak_memory.cpp
-  window/soak_run.cpp
   batch/headless.cpp
   batch/compare.cpp
   batch/bench.cpp
@@ -41,10 +24,6 @@ add_library(sphapp STATIC
   batch/study_effects.cpp
   batch/validation.cpp
   batch/validation_report.cpp
-  record/frame_recorder.cpp
-  record/stats_csv.cpp
-  record/frame_rows.cpp
-  record/inspect_csv.cpp
 )
 target_include_directories(sphapp PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sphapp PUBLIC sphsim sphsurface sphrender CLI11::CLI11 glfw PkgConfig::EGL PkgConfig::IMGUI PkgConfig::STB

@@ -26,6 +26,7 @@ import subprocess
 import sys
 import time
 
+from PIL import Image, ImageChops, ImageStat
 from selenium import webdriver
 from selenium.webdriver.chrome.options import Options
 from selenium.webdriver.chrome.service import Service
@@ -100,62 +101,22 @@ def console_errors(d):
     return [e["message"] for e in d.get_log("browser") if e["level"] == "SEVERE"]
 
 
-def png_pixels(path):
-    """RGB rows of a PNG (8-bit RGB or RGBA, non-interlaced): zlib from the standard library."""
-    import struct
-    import zlib
-    data = open(path, "rb").read()
-    pos, chunks = 8, []
-    width = height = colour = 0
-    while pos < len(data):
-        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + n]
-        if kind == b"IHDR":
-            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
-            if depth != 8 or colour not in (2, 6):
-                fail("%s: only 8-bit RGB(A) PNGs are read here" % path)
-        elif kind == b"IDAT":
-            chunks.append(body)
-        pos += 12 + n
-    raw = zlib.decompress(b"".join(chunks))
-    bpp = 3 if colour == 2 else 4
-    stride = width * bpp
-    rows, prev = [], bytearray(stride)
-    for y in range(height):
-        f = raw[y * (stride + 1)]
-        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for x in range(stride):
-            a = line[x - bpp] if x >= bpp else 0
-            b = prev[x]
-            c = prev[x - bpp] if x >= bpp else 0
-            if f == 1:
-                line[x] = (line[x] + a) & 255
-            elif f == 2:
-                line[x] = (line[x] + b) & 255
-            elif f == 3:
-                line[x] = (line[x] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(bytes(line[i] for i in range(stride) if i % bpp < 3))
-        prev = line
-    return width, height, rows
+def png_size(path):
+    with Image.open(path) as im:
+        return im.size
 
 
 def compare_images(page_png, desktop_png):
-    w1, h1, a = png_pixels(page_png)
-    w2, h2, b = png_pixels(desktop_png)
-    if (w1, h1) != (w2, h2):
-        fail("the canvas is %dx%d, the desktop frame %dx%d" % (w1, h1, w2, h2))
-    total = far = 0
-    for ra, rb in zip(a, b):
-        for x in range(0, len(ra), 3):
-            d = [abs(ra[x + k] - rb[x + k]) for k in range(3)]
-            total += sum(d)
-            far += max(d) > 64
-    n = w1 * h1
-    return total / (3 * n), far / n
+    """Mean |difference| per channel (of 255) and the fraction of pixels off by more than 64 in some channel."""
+    with Image.open(page_png) as p, Image.open(desktop_png) as q:
+        a, b = p.convert("RGB"), q.convert("RGB")
+    if a.size != b.size:
+        fail("the canvas is %dx%d, the desktop frame %dx%d" % (a.size + b.size))
+    diff = ImageChops.difference(a, b)
+    n = a.size[0] * a.size[1]
+    mean = sum(ImageStat.Stat(diff).sum) / (3 * n)
+    far = sum(1 for px in diff.getdata() if max(px) > 64) / n
+    return mean, far
 
 
 def main():
@@ -229,7 +190,7 @@ def main():
         shots = [f for f in got_files if f.startswith("screenshot_") and f.endswith(".png")]
         check(len(shots) == 1 and "stats.csv" in got_files, "downloads: %s (want a screenshot and stats.csv)" % got_files)
         if shots:
-            w, h, _ = png_pixels(os.path.join(downloads, shots[0]))
+            w, h = png_size(os.path.join(downloads, shots[0]))
             check((w, h) == SIZE, "the downloaded screenshot is %dx%d, the canvas %dx%d" % (w, h, SIZE[0], SIZE[1]))
         if "stats.csv" in got_files:
             page_rows = list(csv.DictReader(open(os.path.join(downloads, "stats.csv"))))

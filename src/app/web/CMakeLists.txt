@@ -7,33 +7,13 @@ if(SPHDEMO_WEB_THREADS)
 else()
   set(PAGE sphdemo-st)
 endif()
+include(../window_sources.cmake)
+list(TRANSFORM SPHDEMO_WINDOW_SOURCES PREPEND "${APP}/")
 add_executable(${PAGE}
   web_main.cpp
   platform_web.cpp
-  ${APP}/cli/command_line.cpp
-  ${APP}/runtime/assets.cpp
-  ${APP}/runtime/keys.cpp
-  ${APP}/runtime/frame_snapshot.cpp
-  ${APP}/runtime/scene_drawing.cpp
-  ${APP}/runtime/script.cpp
-  ${APP}/runtime/sim_runner.cpp
-  ${APP}/ui/panel.cpp
-  ${APP}/ui/panel_rules.cpp
-  ${APP}/ui/panel_plots.cpp
-  ${APP}/ui/teach_panel.cpp
-  ${APP}/ui/style.cpp
-  ${APP}/ui/inspector.cpp
-  ${APP}/ui/compare_labels.cpp
-  ${APP}/window/window.cpp
-  ${APP}/window/demo.cpp
-  ${APP}/window/input.cpp
-  ${APP}/window/soak.cpp
-  ${APP}/window/soak_run.cpp
   soak_memory_web.cpp
-  ${APP}/record/frame_recorder.cpp
-  ${APP}/record/stats_csv.cpp
-  ${APP}/record/frame_rows.cpp
-  ${APP}/record/inspect_csv.cpp
+  ${SPHDEMO_WINDOW_SOURCES}
 )
 target_include_directories(${PAGE} PRIVATE "${CMAKE_SOURCE_DIR}/src")
 target_link_libraries(${PAGE} PRIVATE sphsim sphsurface sphrender imgui_web web_headers)

@@ -392,7 +392,7 @@ private:
         if (actions.scene) {
             try {
                 d.applyScene(loadScene(resolveScene(*actions.scene)));
-                titledRatio_ = -1.0;  // the title names the new scene at the next pace()
+                titledAt_ = -1.0;  // the title names the new scene at the next pace()
             } catch (const SceneError& e) {
                 d.say(e.what());
             }
@@ -411,13 +411,11 @@ private:
         lastTime_ = now;
         ++drawn_;
         // the title: the scene and its real-time factor, once a second (the page shows it above the canvas)
-        if (now - titledAt_ >= 1.0 || titledRatio_ < 0.0) {
-            const double ratio = d_.runner->realTimeRatio();
+        if (titledAt_ < 0.0 || now - titledAt_ >= 1.0) {
             char title[160];
-            std::snprintf(title, sizeof title, "sphdemo - %s - %.2fx real time", d_.scene.name.c_str(), ratio);
+            std::snprintf(title, sizeof title, "sphdemo - %s - %.2fx real time", d_.scene.name.c_str(), d_.runner->realTimeRatio());
             glfwSetWindowTitle(d_.window, title);
             titledAt_ = now;
-            titledRatio_ = ratio;
         }
         if (o_.quitAfter > 0 && drawn_ >= o_.quitAfter) glfwSetWindowShouldClose(d_.window, GLFW_TRUE);
     }
@@ -434,7 +432,7 @@ private:
     int rc_ = 0;
     bool stopped_ = false;  // --stop-at reached
     FrameRows rows_;  // the page's stats.csv (platform::keepsFrameRows)
-    double titledAt_ = 0.0, titledRatio_ = -1.0;  // when the title was last set, and the ratio it showed
+    double titledAt_ = -1.0;  // when the title was last set (< 0: at the next frame)
 };
 
 /// The window and everything that lives with it, on the heap: in the browser the frame loop outlives
