@@ -88,7 +88,7 @@ sphdemo_tests(app_tests SOURCES
 )
 
 # The app room's pieces in-process: the solver thread, the script's input, the panel's rules, the
-# teaching views, compare's labels, the soak's plan.
+# teaching views, compare's labels, the soak's plan and memory sample.
 sphdemo_tests(app_unit_tests LIBS sphapp SOURCES
   app/runtime/sim_runner_test.cpp
   app/runtime/play_input_test.cpp
@@ -98,6 +98,7 @@ sphdemo_tests(app_unit_tests LIBS sphapp SOURCES
   app/batch/compare_test.cpp
   app/batch/bench_test.cpp
   app/window/soak_plan_test.cpp
+  app/window/soak_memory_test.cpp
   app/record/frame_rows_test.cpp
 )
 

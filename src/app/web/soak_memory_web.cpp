@@ -15,6 +15,7 @@ MemorySample sampleMemory() {
     m.allocatorFree = static_cast<std::size_t>(mi.fordblks);
     m.heapInUse = static_cast<std::size_t>(mi.uordblks) + static_cast<std::size_t>(mi.hblkhd);
     m.mappedBlocks = static_cast<std::size_t>(mi.hblkhd);
+    m.imgui = imguiMemoryInUse();
     return m;
 }
 

@@ -1,8 +1,12 @@
 #include "app/window/soak.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 
+#include <imgui.h>
 
 namespace sph::app {
 
@@ -15,6 +19,26 @@ std::vector<EffectParam> soakParams() {
 
 namespace {
 
+std::atomic<std::size_t> imguiBytes{0};
+constexpr std::size_t kSizePrefix = alignof(std::max_align_t);  // each block's size, before it
+
+void* imguiAlloc(std::size_t n, void*) {
+    auto* p = static_cast<unsigned char*>(std::malloc(n + kSizePrefix));
+    if (p == nullptr) return nullptr;
+    std::memcpy(p, &n, sizeof n);
+    imguiBytes += n;
+    return p + kSizePrefix;
+}
+
+void imguiFree(void* block, void*) {
+    if (block == nullptr) return;
+    unsigned char* p = static_cast<unsigned char*>(block) - kSizePrefix;
+    std::size_t n = 0;
+    std::memcpy(&n, p, sizeof n);
+    imguiBytes -= n;
+    std::free(p);
+}
+
 /// " Pa s": the unit of a Param action's parameter, after a space ("" for a dimensionless one).
 std::string unitOf(const SoakAction& a) {
     const std::vector<EffectParam> ps = soakParams();
@@ -25,6 +49,10 @@ std::string unitOf(const SoakAction& a) {
 }
 
 }  // namespace
+
+void countImGuiMemory() { ImGui::SetAllocatorFunctions(imguiAlloc, imguiFree); }
+
+std::size_t imguiMemoryInUse() { return imguiBytes.load(); }
 
 std::string describe(const SoakAction& a) {
     char b[160];

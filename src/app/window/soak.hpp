@@ -81,7 +81,15 @@ struct MemorySample {
     std::size_t allocatorFree = 0;  ///< freed memory glibc keeps in its arenas (mallinfo2's fordblks; not all resident)
     std::size_t heapInUse = 0;      ///< what the program holds from the allocator (uordblks + hblkhd), the driver's included
     std::size_t mappedBlocks = 0;   ///< of it, the blocks of 1 MB and more that glibc maps on their own (hblkhd)
+    std::size_t imgui = 0;          ///< of it, Dear ImGui's (its windows' draw lists, the font atlas; see countImGuiMemory)
+    /// Of it, what each of glibc's arenas holds (the blocks under 1 MB), MB: "0: 30.8, 2: 0.7, 3: 3.6"
+    /// (arena 0 is the main thread's; the others are the solver's, OpenMP's and the driver's threads').
+    std::string arenas;
 };
 [[nodiscard]] MemorySample sampleMemory();
+/// Routes Dear ImGui's allocations through a counter that sampleMemory reads (MemorySample::imgui).
+/// Call before ImGui::CreateContext.
+void countImGuiMemory();
+[[nodiscard]] std::size_t imguiMemoryInUse();  ///< bytes, since countImGuiMemory
 
 }  // namespace sph::app

@@ -53,10 +53,10 @@ struct SoakRun::State {
             if (sampleAt_ < 0) {
                 d.runner->setPaused(false);  // the visit's state was sampled: the walk goes on from it
                 visits_.push_back(visit_);
-                std::printf("soak: frame %d home visit %zu: own %.1f MB, heap in use %.1f MB (%.1f in blocks of 1 MB and more; resident %.1f MB: "
-                            "libraries %.1f, allocator's free %.1f; least of %d samples)\n",
-                            drawn, visits_.size(), mb(visit_.own), mb(visit_.heapInUse), mb(visit_.mappedBlocks), mb(visit_.resident),
-                            mb(visit_.libraries), mb(visit_.allocatorFree), kSamples);
+                std::printf("soak: frame %d home visit %zu: own %.1f MB, heap in use %.1f MB (%.1f in blocks of 1 MB and more, %.2f Dear ImGui's; "
+                            "by arena: %s; resident %.1f MB: libraries %.1f, allocator's free %.1f; least of %d samples)\n",
+                            drawn, visits_.size(), mb(visit_.own), mb(visit_.heapInUse), mb(visit_.mappedBlocks), mb(visit_.imgui),
+                            visit_.arenas.c_str(), mb(visit_.resident), mb(visit_.libraries), mb(visit_.allocatorFree), kSamples);
             }
         }
         for (SoakAction& a : plan_.at(drawn)) deferred_.push_back(std::move(a));

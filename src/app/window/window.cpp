@@ -30,6 +30,7 @@
 #include "app/window/demo.hpp"
 #include "app/window/input.hpp"
 #include "app/window/platform.hpp"
+#include "app/window/soak.hpp"
 #include "app/window/soak_run.hpp"
 
 namespace sph::app {
@@ -78,6 +79,7 @@ class WindowImGui {
 public:
     explicit WindowImGui(GLFWwindow* window) {
         IMGUI_CHECKVERSION();
+        countImGuiMemory();  // the soak's memory sample tells ImGui's share apart
         ImGui::CreateContext();
         setupImGuiStyle(std::max(1.0f, platform::contentScale(window)));
         ImGui_ImplGlfw_InitForOpenGL(window, true);
