@@ -87,6 +87,14 @@ render::Colormap colormapFor(ColorQuantity q) {
 
 namespace {
 
+/// A snapshot array that held a larger scene's particles gives that memory back once the frame needs
+/// less than half of it: the three snapshot buffers rotate, and assign() alone kept every one at the
+/// walk's largest particle set (the soak's home visits, 0.3-1.5 MB a buffer after a refined scene).
+template <class T>
+void fitTo(std::vector<T>& v, std::size_t n) {
+    if (v.capacity() > 2 * n + 1024) std::vector<T>().swap(v);
+}
+
 /// The foam's diffuse particles, grouped by kind (spray, foam, bubbles), while the effect runs.
 void fillDiffuse(const Solver& solver, Snapshot& out) {
     out.diffuseCounts = {0, 0, 0};
@@ -117,6 +125,7 @@ void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, s
     out.generation = generation;
     out.frame = frame;
     out.time_s = solver.time();
+    fitTo(out.positions, n);
     out.positions.assign(s.position.begin(), s.position.end());
     fillDiffuse(solver, out);
     // A scene without density (gravity only) has nothing to show for density or pressure: speed instead.
@@ -124,6 +133,7 @@ void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, s
         q = ColorQuantity::Speed;
     }
     out.quantity = q;
+    fitTo(out.scalar, q == ColorQuantity::Water ? 0 : n);
     out.scalar.resize(q == ColorQuantity::Water ? 0 : n);
     switch (q) {
         case ColorQuantity::Water: break;
@@ -184,6 +194,7 @@ void fillSnapshot(const Solver& solver, ColorQuantity q, int frame, int steps, s
         const float along = std::max(0.0f, glm::dot(centre - out.pointer->origin, out.pointer->direction));
         out.pointerCentre = out.pointer->origin + along * out.pointer->direction;
     }
+    fitTo(out.ids, n);
     out.ids.assign(s.id.begin(), s.id.end());
     out.domain = solver.domain();
     out.inspection = solver.inspection();

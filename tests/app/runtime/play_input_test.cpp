@@ -132,3 +132,25 @@ TEST(PlayInput, SimRunnerAppliesPlayCommandsAndPublishesThem) {
     EXPECT_TRUE(s.solids[0].dragged);
     EXPECT_LT(s.solids[0].position.x, 0.8f) << "moved toward the target";
 }
+
+// The three snapshot buffers rotate between the solver and the drawing side and are refilled every
+// frame; a refined scene's particle set stayed in each of them after a return to a smaller scene.
+TEST(PlayInput, ASnapshotGivesBackWhatALargerSceneMadeItHold) {
+    Solver dam(obstacleDam().setup());
+    Scene small = obstacleDam();
+    small.params.spacing *= 2.0f;
+    Solver coarse(small.setup());
+    ASSERT_GT(dam.state().size(), 2 * coarse.state().size() + 1024);
+    Snapshot s;
+    fillSnapshot(dam, ColorQuantity::Speed, 0, 0, 1, s);
+    fillSnapshot(coarse, ColorQuantity::Speed, 0, 0, 2, s);
+    const std::size_t n = coarse.state().size();
+    EXPECT_LE(s.positions.capacity(), 2 * n + 1024);
+    EXPECT_LE(s.ids.capacity(), 2 * n + 1024);
+    EXPECT_LE(s.scalar.capacity(), 2 * n + 1024);
+    EXPECT_EQ(s.positions.size(), n);
+    // a frame that needs about as much as the last keeps its buffers
+    const glm::vec3* before = s.positions.data();
+    fillSnapshot(coarse, ColorQuantity::Speed, 1, 1, 2, s);
+    EXPECT_EQ(s.positions.data(), before);
+}
