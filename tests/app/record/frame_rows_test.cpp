@@ -74,7 +74,9 @@ TEST(FrameRows, HoldStatsCsvsColumnsAndCellsForTheSameFrame) {
     for (const std::string& name : cells(pageHeader)) {
         ASSERT_TRUE(want.count(name)) << name << " is not a column of stats.csv";
         // the solve's timing is the frame's own measurement: ms_step differs between two runs
-        if (name != "ms_step") EXPECT_EQ(got.at(name), want.at(name)) << name;
+        if (name != "ms_step") {
+            EXPECT_EQ(got.at(name), want.at(name)) << name;
+        }
     }
     // the --stop-at line names the same figures
     const std::string line = frameFigures(s);
