@@ -29,7 +29,9 @@ target_compile_definitions(web_headers INTERFACE TOML_HEADER_ONLY=1 TOML_EXCEPTI
 add_library(glm::glm ALIAS web_headers)
 add_library(tomlplusplus::tomlplusplus ALIAS web_headers)
 add_library(CLI11::CLI11 ALIAS web_headers)
-add_library(OpenMP::OpenMP_CXX INTERFACE IMPORTED)  # none: the solver's loops run serially
+# No OpenMP: the solver's loops (sim/parallel/parallel_for.hpp) run on a pool of std::threads in the
+# threaded page and serially in the single-thread one.
+add_library(OpenMP::OpenMP_CXX INTERFACE IMPORTED)
 # GL: OpenGL ES 3.0 (WebGL2) under the desktop loader's names (src/render/gles/glad/gl.h)
 add_library(glad INTERFACE)
 target_include_directories(glad BEFORE INTERFACE "${CMAKE_SOURCE_DIR}/src/render/gles")
@@ -42,6 +44,10 @@ target_include_directories(imgui_web SYSTEM PUBLIC "${IMGUI_DIR}" PRIVATE "${IMG
 target_compile_options(imgui_web PRIVATE -w -sUSE_GLFW=3)
 
 add_subdirectory(src/sim)
+if(SPHDEMO_WEB_THREADS)
+  target_sources(sphsim PRIVATE src/sim/parallel/parallel_pool.cpp)
+  target_compile_definitions(sphsim PUBLIC SPHDEMO_WORKER_POOL)
+endif()
 add_subdirectory(src/surface)
 add_subdirectory(src/render)
 add_subdirectory(src/app/web)

@@ -13,6 +13,7 @@
 
 #include "sim/pressure/pressure_solver.hpp"
 #include "sim/stages/context.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph {
 
@@ -25,8 +26,9 @@ template <class T>
 void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
     scratch.resize(v.size());
     const std::size_t n = v.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < n; ++k) scratch[k] = v[order[k]];
+    par::forEach(n, par::Split::Even, 0, [&](std::size_t k) {
+        scratch[k] = v[order[k]];
+    });
     v.swap(scratch);
 }
 

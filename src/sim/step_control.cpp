@@ -19,6 +19,7 @@
 #include "sim/solver.hpp"
 #include "sim/stages/context.hpp"
 #include "sim/pressure/pressure_solver.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph {
 
@@ -47,13 +48,19 @@ float Solver::speedBound() const {
 }
 
 float Solver::adaptiveDt(std::string_view& limit, float* ownDt) const {
-    float vmax2 = 0.0f, amax2 = 0.0f;
-    const std::size_t n = state_.size();
-#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2)
-    for (std::size_t i = 0; i < n; ++i) {
-        vmax2 = std::max(vmax2, glm::dot(state_.velocity[i], state_.velocity[i]));
-        amax2 = std::max(amax2, glm::dot(state_.acceleration[i], state_.acceleration[i]));
-    }
+    struct Largest {
+        float v2 = 0.0f, a2 = 0.0f;
+    };
+    const glm::vec3* vs = state_.velocity.data();
+    const glm::vec3* as = state_.acceleration.data();
+    const Largest top = par::reduce(
+        state_.size(), par::Split::Even, 0, Largest{},
+        [=](std::size_t i, Largest& m) {
+            m.v2 = std::max(m.v2, glm::dot(vs[i], vs[i]));
+            m.a2 = std::max(m.a2, glm::dot(as[i], as[i]));
+        },
+        [](Largest x, Largest y) { return Largest{std::max(x.v2, y.v2), std::max(x.a2, y.a2)}; });
+    const float vmax2 = top.v2, amax2 = top.a2;
     const float h = params_.h, c = soundSpeed(params_);
     const bool incompressible = params_.incompressible() && has(Effect::Pressure);
     float dt = !incompressible ? params_.dt : params_.method == PressureMethod::Dfsph ? params_.dfsph.maxDt : params_.pbf.maxDt;
@@ -91,15 +98,23 @@ float Solver::adaptiveDt(std::string_view& limit, float* ownDt) const {
 std::string Solver::checkHealth(float& vmax2) const {
     const float bound = speedBound(), bound2 = bound * bound;
     const std::size_t n = state_.size();
-    int bad = 0;
-    vmax2 = 0.0f;
-#pragma omp parallel for schedule(static) reduction(+ : bad) reduction(max : vmax2)
-    for (std::size_t i = 0; i < n; ++i) {
-        const glm::vec3 x = state_.position[i], v = state_.velocity[i];
-        const float v2 = glm::dot(v, v);
-        if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(v2))) ++bad;
-        else vmax2 = std::max(vmax2, v2);
-    }
+    struct Health {
+        int bad = 0;
+        float v2 = 0.0f;
+    };
+    const glm::vec3* xs = state_.position.data();
+    const glm::vec3* vs = state_.velocity.data();
+    const Health health = par::reduce(
+        n, par::Split::Even, 0, Health{},
+        [=](std::size_t i, Health& h) {
+            const glm::vec3 x = xs[i], v = vs[i];
+            const float v2 = glm::dot(v, v);
+            if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(v2))) ++h.bad;
+            else h.v2 = std::max(h.v2, v2);
+        },
+        [](Health x, Health y) { return Health{x.bad + y.bad, std::max(x.v2, y.v2)}; });
+    const int bad = health.bad;
+    vmax2 = health.v2;
     char b[160];
     if (bad) {
         std::snprintf(b, sizeof b, "%d particle(s) got a non-finite position or velocity", bad);

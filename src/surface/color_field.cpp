@@ -8,6 +8,7 @@
 
 #include "sim/kernels.hpp"
 #include "surface/marching_cubes.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::surface {
 
@@ -78,8 +79,8 @@ void sampleColorField(std::span<const glm::vec3> positions, const SurfaceParams&
         }
     }
     const float V = sp.particleVolume_m3, R2 = R * R;
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int c = 0; c < chunks; ++c) {
+    par::forEach(static_cast<std::size_t>(std::max(chunks, 0)), par::Split::Chunks, 1, [&](std::size_t cIndex) {
+        const int c = static_cast<int>(cIndex);
         const int cz0 = c * kPlanesPerChunk, cz1 = std::min(grid.dims.z - 1, cz0 + kPlanesPerChunk - 1);
         for (std::uint32_t m = chunkStart[c]; m < chunkStart[c + 1]; ++m) {
             const glm::vec3 p = positions[members[m]];
@@ -107,7 +108,7 @@ void sampleColorField(std::span<const glm::vec3> positions, const SurfaceParams&
                 }
             }
         }
-    }
+    });
 }
 
 void reconstructSurface(std::span<const glm::vec3> positions, const SurfaceParams& params, ScalarGrid& grid, Mesh& out,

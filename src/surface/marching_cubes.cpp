@@ -1,4 +1,5 @@
 #include "surface/marching_cubes.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -189,8 +190,8 @@ void marchingCubes(const ScalarGrid& g, float iso, Mesh& out) {
     // 1. Which grid edges carry a vertex: crossing, and used by an active cell. Bits per lower sample.
     std::vector<std::uint8_t> bits(points, 0);
     std::vector<std::uint32_t> planeCount(static_cast<std::size_t>(nz), 0);
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int k = 0; k < nz; ++k) {
+    par::forEach(static_cast<std::size_t>(std::max(nz, 0)), par::Split::Chunks, 1, [&](std::size_t kIndex) {
+        const int k = static_cast<int>(kIndex);
         std::uint32_t count = 0;
         for (int j = 0; j < ny; ++j) {
             if (!rowNearActive(j, k)) continue;
@@ -212,7 +213,7 @@ void marchingCubes(const ScalarGrid& g, float iso, Mesh& out) {
             }
         }
         planeCount[static_cast<std::size_t>(k)] = count;
-    }
+    });
     // 2. Vertex numbers in grid order (so the mesh does not depend on the thread count).
     std::vector<std::uint32_t> planeStart(static_cast<std::size_t>(nz) + 1, 0);
     for (int k = 0; k < nz; ++k) planeStart[k + 1] = planeStart[k] + planeCount[k];
@@ -220,10 +221,10 @@ void marchingCubes(const ScalarGrid& g, float iso, Mesh& out) {
     out.positions.resize(nv);
     out.normals.resize(nv);
     std::vector<std::uint32_t> base(points, 0);
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int k = 0; k < nz; ++k) {
+    par::forEach(static_cast<std::size_t>(std::max(nz, 0)), par::Split::Chunks, 1, [&](std::size_t kIndex) {
+        const int k = static_cast<int>(kIndex);
         std::uint32_t v = planeStart[k];
-        if (planeCount[k] == 0) continue;
+        if (planeCount[k] == 0) return;
         for (int j = 0; j < ny; ++j) {
             for (int i = 0; i < nx; ++i) {
                 const std::size_t p = g.index(i, j, k);
@@ -249,7 +250,7 @@ void marchingCubes(const ScalarGrid& g, float iso, Mesh& out) {
                 }
             }
         }
-    }
+    });
     // 3. Triangles, cell by cell in grid order: count, then write.
     const int cz = nz - 1;
     std::vector<std::uint32_t> triCount(static_cast<std::size_t>(cz), 0);
@@ -258,21 +259,21 @@ void marchingCubes(const ScalarGrid& g, float iso, Mesh& out) {
         while (n < 24 && tab.triangles[c][n] >= 0) n += 3;
         return n / 3;
     };
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int k = 0; k < cz; ++k) {
+    par::forEach(static_cast<std::size_t>(std::max(cz, 0)), par::Split::Chunks, 1, [&](std::size_t kIndex) {
+        const int k = static_cast<int>(kIndex);
         std::uint32_t n = 0;
         for (int j = 0; j + 1 < ny; ++j)
             for (int i = 0; i + 1 < nx; ++i)
                 if (g.cellActive(i, j, k)) n += static_cast<std::uint32_t>(triangles(cubeCase(g, i, j, k, iso)));
         triCount[k] = n;
-    }
+    });
     std::vector<std::uint32_t> triStart(static_cast<std::size_t>(cz) + 1, 0);
     for (int k = 0; k < cz; ++k) triStart[k + 1] = triStart[k] + triCount[k];
     out.indices.resize(3 * static_cast<std::size_t>(triStart[cz]));
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int k = 0; k < cz; ++k) {
+    par::forEach(static_cast<std::size_t>(std::max(cz, 0)), par::Split::Chunks, 1, [&](std::size_t kIndex) {
+        const int k = static_cast<int>(kIndex);
         std::size_t w = 3 * static_cast<std::size_t>(triStart[k]);
-        if (triCount[k] == 0) continue;
+        if (triCount[k] == 0) return;
         for (int j = 0; j + 1 < ny; ++j) {
             for (int i = 0; i + 1 < nx; ++i) {
                 if (!g.cellActive(i, j, k)) continue;
@@ -286,7 +287,7 @@ void marchingCubes(const ScalarGrid& g, float iso, Mesh& out) {
                 }
             }
         }
-    }
+    });
 }
 
 }  // namespace sph::surface

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/stages/context.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::stages {
 
@@ -68,8 +69,8 @@ void wallPressurePass(Context& c, const K& k) {
     float* wallP = c.work.wallP.data();
     float* wallQ = c.work.wallQ.data();
     const Neighborhood& fluid = *c.wallFluid;
-#pragma omp parallel for schedule(dynamic, 256)  // samples far from the fluid have no work
-    for (std::size_t b = 0; b < nb; ++b) {
+    // samples far from the fluid have no work
+    par::forEach(nb, par::Split::Chunks, 256, [=, &fluid, &p](std::size_t b) {
         float sw = 0.0f, sp = 0.0f, sh = 0.0f;
         const float xb = wx[b], yb = wy[b], zb = wz[b];
         fluid.visit(b, [&](auto exact, const std::uint32_t* idx, std::uint32_t jb, std::uint32_t je) {
@@ -82,7 +83,7 @@ void wallPressurePass(Context& c, const K& k) {
         const float rhob = p.rho0 * eosDensityRatio(p, pb);
         wallP[b] = pb;
         wallQ[b] = pb / (rhob * rhob);
-    }
+    });
 }
 
 }  // namespace
@@ -124,8 +125,7 @@ void keepOffWalls(ParticleState& s, const Box& domain, float margin) {
     glm::vec3* xs = s.position.data();
     glm::vec3* vs = s.velocity.data();
     const std::uint32_t* ids = s.id.data();
-#pragma omp parallel for schedule(static) if (n > kParallelBelow)
-    for (std::size_t i = 0; i < n; ++i) {
+    par::forEach(n, par::Split::Even, 0, [=](std::size_t i) {
         const glm::vec3 mi(particleMargin(margin, ids[i]));
         const glm::vec3 lo = domain.min + mi, hi = domain.max - mi;
         glm::vec3& x = xs[i];
@@ -139,7 +139,7 @@ void keepOffWalls(ParticleState& s, const Box& domain, float margin) {
                 v[a] = std::min(v[a], 0.0f);
             }
         }
-    }
+    }, n > kParallelBelow);
 }
 
 std::uint64_t clampToDomain(ParticleState& s, const SolverParams& p, const Box& domain) {
@@ -149,24 +149,24 @@ std::uint64_t clampToDomain(ParticleState& s, const SolverParams& p, const Box& 
     const glm::vec3 hi = domain.max;
     glm::vec3* xs = s.position.data();
     glm::vec3* vs = s.velocity.data();
-    std::uint64_t clamps = 0;
-#pragma omp parallel for schedule(static) reduction(+ : clamps) if (n > kParallelBelow)
-    for (std::size_t i = 0; i < n; ++i) {
-        glm::vec3& x = xs[i];
-        glm::vec3& v = vs[i];
-        for (int a = 0; a < 3; ++a) {
-            if (!(x[a] >= lo[a])) {  // also catches NaN, which is put on the wall at rest
-                x[a] = lo[a];
-                v[a] = v[a] < 0.0f ? -e * v[a] : (std::isfinite(v[a]) ? v[a] : 0.0f);
-                ++clamps;
-            } else if (x[a] > hi[a]) {
-                x[a] = hi[a];
-                if (v[a] > 0.0f) v[a] = -e * v[a];
-                ++clamps;
+    return par::reduce(
+        n, par::Split::Even, 0, std::uint64_t{0},
+        [=](std::size_t i, std::uint64_t& clamps) {
+            glm::vec3& x = xs[i];
+            glm::vec3& v = vs[i];
+            for (int a = 0; a < 3; ++a) {
+                if (!(x[a] >= lo[a])) {  // also catches NaN, which is put on the wall at rest
+                    x[a] = lo[a];
+                    v[a] = v[a] < 0.0f ? -e * v[a] : (std::isfinite(v[a]) ? v[a] : 0.0f);
+                    ++clamps;
+                } else if (x[a] > hi[a]) {
+                    x[a] = hi[a];
+                    if (v[a] > 0.0f) v[a] = -e * v[a];
+                    ++clamps;
+                }
             }
-        }
-    }
-    return clamps;
+        },
+        std::plus<>(), n > kParallelBelow);
 }
 
 }  // namespace sph::stages

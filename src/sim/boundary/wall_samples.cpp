@@ -1,4 +1,5 @@
 #include "sim/boundary/wall_samples.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,12 +38,11 @@ void computePsi(WallSamples& b, const std::vector<glm::vec3>& lattice, const Box
     const std::size_t n = b.position.size();
     b.psi.resize(n);
     const float support = kernel.support();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    par::forEach(n, par::Split::Even, 0, [=, &grid, &sorted, &b](std::size_t i) {
         float sum = 0.0f;
         grid.forEachNeighbor(sorted, b.position[i], support, [&](std::uint32_t, float r2) { sum += kernel.density(r2); });
         b.psi[i] = rho0 / sum;  // the sum includes the sample itself, so it is > 0
-    }
+    });
 }
 
 }  // namespace

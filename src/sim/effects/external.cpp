@@ -5,6 +5,7 @@
 #include "sim/effects/effect.hpp"
 
 #include "sim/stages/context.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::effects {
 
@@ -19,12 +20,11 @@ public:
         const std::size_t n = c.size();
         const PointerForce* pointer = c.pointer;
         const glm::vec3 frame = c.frameAcceleration;
-#pragma omp parallel for schedule(static) if (n > stages::kParallelBelow)
-        for (std::size_t i = 0; i < n; ++i) {
+        par::forEach(n, par::Split::Even, 0, [=](std::size_t i) {
             glm::vec3 f = frame;
             if (pointer) f += pointerAcceleration(*pointer, x[i], v[i]);
             a[i] += f;
-        }
+        }, n > stages::kParallelBelow);
     }
     [[nodiscard]] glm::vec3 termOf(const stages::Context& c, std::size_t i) const override {
         glm::vec3 f = c.frameAcceleration;

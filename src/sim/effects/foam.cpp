@@ -10,6 +10,7 @@
 #include "sim/neighbors/neighborhood.hpp"
 #include "sim/neighbors/spatial_hash.hpp"
 #include "sim/stages/context.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph {
 
@@ -119,9 +120,9 @@ void FoamSystem::emit(const FluidView& f, const FoamParams& p, float dt) {
     const std::size_t n = f.count;
     // nothing emits below the kinetic potential's lower clamp: a calm tank costs one pass over the speeds
     const float v2min = 2.0f * p.kineticMin;
-    bool any = false;
-#pragma omp parallel for schedule(static) reduction(|| : any)
-    for (std::size_t i = 0; i < n; ++i) any = any || glm::dot(f.velocity[i], f.velocity[i]) > v2min;
+    const bool any = par::reduce(
+        n, par::Split::Even, 0, false,
+        [=, &f](std::size_t i, bool& acc) { acc = acc || glm::dot(f.velocity[i], f.velocity[i]) > v2min; }, std::logical_or<>());
     if (!any) return;
     normal_.resize(n);
     rate_.assign(n, 0.0f);
@@ -131,20 +132,18 @@ void FoamSystem::emit(const FluidView& f, const FoamParams& p, float dt) {
     const float H = f.support;
     const auto weight = [H](float r) { return 1.0f - r / H; };
     // the surface normals: the weighted directions away from the neighbours
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    par::forEach(n, par::Split::Even, 0, [=, this](std::size_t i) {
         glm::vec3 s(0.0f);
         forFluidNeighbours(f, i, [&](std::uint32_t, glm::vec3 d, float r) { s += d * (weight(r) / r); });
         const float l = glm::length(s);
         normal_[i] = l > 1e-6f ? s / l : glm::vec3(0.0f);
-    }
+    });
     // the potentials and each particle's expected emissions
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    par::forEach(n, par::Split::Even, 0, [=, this](std::size_t i) {
         const glm::vec3 vi = f.velocity[i];
         const float energy = 0.5f * glm::dot(vi, vi);
         const float ik = potential(energy, p.kineticMin, p.kineticMax);
-        if (ik <= 0.0f) continue;
+        if (ik <= 0.0f) return;
         const glm::vec3 ni = normal_[i];
         float vdiff = 0.0f, kappa = 0.0f;
         forFluidNeighbours(f, i, [&](std::uint32_t j, glm::vec3 d, float r) {
@@ -159,7 +158,7 @@ void FoamSystem::emit(const FluidView& f, const FoamParams& p, float dt) {
         const float ita = potential(vdiff, p.trappedMin, p.trappedMax);
         const float iwc = crest ? potential(kappa, p.crestMin, p.crestMax) : 0.0f;
         rate_[i] = ik * (p.trappedAir * ita + p.waveCrest * iwc) * dt;
-    }
+    });
     // emission in the sorted order, so the budget cuts the same particles for any thread count
     const float rv = 0.5f * f.spacing;
     for (std::size_t i = 0; i < n && x_.size() < p.maxCount; ++i) {
@@ -188,8 +187,7 @@ void FoamSystem::emit(const FluidView& f, const FoamParams& p, float dt) {
 void FoamSystem::advect(const FluidView& f, const FoamParams& p, float dt) {
     const std::size_t m = x_.size();
     const bool fluid = f.grid && f.count > 0;
-#pragma omp parallel for schedule(static)
-    for (std::size_t d = 0; d < m; ++d) {
+    par::forEach(m, par::Split::Even, 0, [=, this](std::size_t d) {
         int nb = 0;
         glm::vec3 vsum(0.0f);
         float wsum = 0.0f;
@@ -224,7 +222,7 @@ void FoamSystem::advect(const FluidView& f, const FoamParams& p, float dt) {
             }
         }
         x_[d] = x;
-    }
+    });
     // the dead go, keeping the order of the living
     std::size_t k = 0;
     for (std::size_t d = 0; d < m; ++d) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "sim/stages/context.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::effects {
 
@@ -15,8 +16,9 @@ public:
         const glm::vec3 g = c.params.gravity;
         glm::vec3* a = c.state.acceleration.data();
         const std::size_t n = c.size();
-#pragma omp parallel for schedule(static) if (n > stages::kParallelBelow)
-        for (std::size_t i = 0; i < n; ++i) a[i] += g;
+        par::forEach(n, par::Split::Even, 0, [=](std::size_t i) {
+            a[i] += g;
+        }, n > stages::kParallelBelow);
     }
     [[nodiscard]] glm::vec3 termOf(const stages::Context& c, std::size_t) const override { return c.params.gravity; }
 };

@@ -22,6 +22,7 @@
 #include "sim/effects/akinci_splines.hpp"
 #include "sim/effects/pair_visit.hpp"
 #include "sim/stages/context.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::effects {
 
@@ -46,8 +47,9 @@ public:
         withKernelNormals(c);
         glm::vec3* acc = c.state.acceleration.data();
         const Coefficients k = coefficients(c);
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::size_t i = 0; i < n; ++i) acc[i] += sum(c, k, i);
+        par::forEach(n, par::Split::Chunks, 256, [=, this](std::size_t i) {
+            acc[i] += sum(c, k, i);
+        });
     }
 
     [[nodiscard]] glm::vec3 termOf(const Context& c, std::size_t i) const override {
@@ -68,14 +70,13 @@ private:
             const std::size_t n = c.size();
             const float* vol = c.work.vol.data();
             const float H = c.support;
-#pragma omp parallel for schedule(dynamic, 256)
-            for (std::size_t i = 0; i < n; ++i) {
+            par::forEach(n, par::Split::Chunks, 256, [=, this](std::size_t i) {
                 glm::vec3 s(0.0f);
                 stages::forFluidPairs(c, i, [&](std::size_t j, float dx, float dy, float dz, float r) {
                     s += (vol[j] * kernel.gradient(r) / r) * glm::vec3(dx, dy, dz);
                 });
                 normal_[i] = H * s;
-            }
+            });
         });
     }
 

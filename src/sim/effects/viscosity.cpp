@@ -23,6 +23,7 @@
 #include "sim/effects/pair_visit.hpp"
 #include "sim/effects/viscosity_terms.hpp"
 #include "sim/stages/context.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::stages {
 
@@ -36,12 +37,11 @@ void gatherVelocities(Context& c) {
     float* vx = w.vx.data();
     float* vy = w.vy.data();
     float* vz = w.vz.data();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    par::forEach(n, par::Split::Even, 0, [=](std::size_t i) {
         vx[i] = v[i].x;
         vy[i] = v[i].y;
         vz[i] = v[i].z;
-    }
+    });
 }
 
 }  // namespace sph::stages
@@ -105,8 +105,10 @@ void viscosityPass(Context& c, const K& k) {
     stages::gatherVelocities(c);
     const std::size_t n = c.size();
     glm::vec3* acc = c.state.acceleration.data();
-#pragma omp parallel for schedule(dynamic, 256)  // pair work varies; each sum still has one order
-    for (std::size_t i = 0; i < n; ++i) acc[i] += explicitTerm(c, k, i);
+    // pair work varies; each sum still has one order
+    par::forEach(n, par::Split::Chunks, 256, [=](std::size_t i) {
+        acc[i] += explicitTerm(c, k, i);
+    });
 }
 
 bool implicitMethod(const SolverParams& p) { return effectParamValue(p, Effect::Viscosity, "method") > 0.5f; }
@@ -124,19 +126,17 @@ public:
         const std::size_t n = c.size();
         const float* vol = c.work.vol.data();
         start_.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::size_t i = 0; i < n; ++i) {
+        par::forEach(n, par::Split::Chunks, 256, [=, this](std::size_t i) {
             std::uint32_t count = 0;
             stages::forFluidPairs(c, i, [&](std::size_t, float, float, float, float) { ++count; });
             start_[i + 1] = count;
-        }
+        });
         for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
         nbr_.resize(start_[n]);
         w_.resize(start_[n]);
         wall_.assign(n, 0.0f);
         diag_.resize(n);
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::size_t i = 0; i < n; ++i) {
+        par::forEach(n, par::Split::Chunks, 256, [=, this](std::size_t i) {
             const float f = dt * c.params.mu / c.state.density[i];
             std::uint32_t e = start_[i];
             float sum = 0.0f;
@@ -150,7 +150,7 @@ public:
                     wall_[i] += f * friction * psi / c.params.rho0 * k.viscLap(r);
                 });
             diag_[i] = 1.0f / (1.0f + sum + wall_[i]);
-        }
+        });
     }
     [[nodiscard]] glm::vec3 apply(const std::vector<glm::vec3>& x, std::size_t i) const {
         glm::vec3 s = (1.0f + wall_[i]) * x[i];
@@ -216,9 +216,8 @@ public:
             const float s2 = c.support2();
             const float coef = c.particleMass * c.params.mu * friction / c.params.rho0;
             const std::size_t nb = std::min(force.size(), c.boundary->owner.size());
-#pragma omp parallel for schedule(dynamic, 256)
-            for (std::size_t b = 0; b < nb; ++b) {
-                if (owner[b] < 0) continue;  // the domain's walls: nothing to move
+            par::forEach(nb, par::Split::Chunks, 256, [=, &c, &force](std::size_t b) {
+                if (owner[b] < 0) return;  // the domain's walls: nothing to move
                 const glm::vec3 vb = wv.x ? glm::vec3(wv.x[b], wv.y[b], wv.z[b]) : glm::vec3(0.0f);
                 glm::vec3 sum(0.0f);
                 c.wallFluid->visit(b, [&](auto exact, const std::uint32_t* idx, std::uint32_t jb, std::uint32_t je) {
@@ -231,7 +230,7 @@ public:
                     }
                 });
                 force[b] -= (coef * psi[b]) * sum;
-            }
+            });
         });
     }
 
@@ -259,14 +258,14 @@ private:
         p_.resize(n);
         ap_.resize(n);
         inv_.resize(n);
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) x_[i] = vStar[i] + dt * accel_[i];
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::size_t i = 0; i < n; ++i) {
+        par::forEach(n, par::Split::Even, 0, [=, this, &vStar](std::size_t i) {
+            x_[i] = vStar[i] + dt * accel_[i];
+        });
+        par::forEach(n, par::Split::Chunks, 256, [=, this, &sys, &b](std::size_t i) {
             inv_[i] = sys.diagonalInverse(i);
             r_[i] = b[i] - sys.apply(x_, i);
             z_[i] = inv_[i] * r_[i];
-        }
+        });
         p_ = z_;
         const double bb = std::max(dotAll(b, b), 1e-30);
         const float tol = effectParamValue(c.params, Effect::Viscosity, "tolerance");
@@ -275,23 +274,24 @@ private:
         double rr = dotAll(r_, r_);
         int it = 0;
         while (it < maxIt && std::sqrt(rr / bb) > tol) {
-#pragma omp parallel for schedule(dynamic, 256)
-            for (std::size_t i = 0; i < n; ++i) ap_[i] = sys.apply(p_, i);
+            par::forEach(n, par::Split::Chunks, 256, [=, this, &sys](std::size_t i) {
+                ap_[i] = sys.apply(p_, i);
+            });
             const double pap = dotAll(p_, ap_);
             if (!(pap > 0.0)) break;
             const float alpha = static_cast<float>(rz / pap);
-#pragma omp parallel for schedule(static)
-            for (std::size_t i = 0; i < n; ++i) {
+            par::forEach(n, par::Split::Even, 0, [=, this](std::size_t i) {
                 x_[i] += alpha * p_[i];
                 r_[i] -= alpha * ap_[i];
                 z_[i] = inv_[i] * r_[i];
-            }
+            });
             const double rzNew = dotAll(r_, z_);
             rr = dotAll(r_, r_);
             const float beta = static_cast<float>(rzNew / rz);
             rz = rzNew;
-#pragma omp parallel for schedule(static)
-            for (std::size_t i = 0; i < n; ++i) p_[i] = z_[i] + beta * p_[i];
+            par::forEach(n, par::Split::Even, 0, [=, this](std::size_t i) {
+                p_[i] = z_[i] + beta * p_[i];
+            });
             ++it;
         }
         report_ = {it, static_cast<float>(std::sqrt(rr / bb))};

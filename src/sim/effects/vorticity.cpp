@@ -19,6 +19,7 @@
 
 #include "sim/effects/pair_visit.hpp"
 #include "sim/stages/context.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::effects {
 
@@ -55,8 +56,7 @@ private:
         const float m = c.particleMass;
         const float mu = c.has(Effect::Viscosity) ? c.params.mu : 0.0f;  // no viscosity listed: nothing taken, nothing given back
         stages::withKernel(c.params.kernel, c.params.h, [&](const auto& k) {
-#pragma omp parallel for schedule(dynamic, 256)
-            for (std::size_t i = 0; i < n; ++i) {
+            par::forEach(n, par::Split::Chunks, 256, [=, this](std::size_t i) {
                 glm::vec3 w(0.0f), lap(0.0f);
                 stages::forFluidPairs(c, i, [&](std::size_t j, float dx, float dy, float dz, float r) {
                     const glm::vec3 grad = (k.gradient(r) / r) * glm::vec3(dx, dy, dz);
@@ -66,9 +66,8 @@ private:
                 omega_[i] = w;
                 omegaLen_[i] = glm::length(w);
                 dissipation_[i] = -m * (mu / rho[i]) * glm::dot(lap, v[i]);
-            }
-#pragma omp parallel for schedule(dynamic, 256)
-            for (std::size_t i = 0; i < n; ++i) {
+            });
+            par::forEach(n, par::Split::Chunks, 256, [=, this](std::size_t i) {
                 const float wi = omegaLen_[i];
                 glm::vec3 eta(0.0f);
                 stages::forFluidPairs(c, i, [&](std::size_t j, float dx, float dy, float dz, float r) {
@@ -77,7 +76,7 @@ private:
                 const float len = glm::length(eta);
                 accel_[i] = len > 1e-12f ? eps * glm::cross(eta / len, omega_[i]) : glm::vec3(0.0f);
                 power_[i] = m * glm::dot(accel_[i], v[i]);
-            }
+            });
         });
         // the bound: serial sums in double (one order for any thread count)
         double power = 0.0, dissipation = 0.0;

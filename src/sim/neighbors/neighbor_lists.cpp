@@ -1,4 +1,5 @@
 #include "sim/neighbors/neighbor_lists.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -85,45 +86,47 @@ void NeighborLists::build(const SpatialHash& grid, const float* x, const float* 
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     if (chunk_.size() < chunks) chunk_.resize(chunks);
     const float groupSpan = kGroupSpan * grid.cellSize();
-    std::size_t pairs = 0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : pairs)
-    for (std::size_t c = 0; c < chunks; ++c) {
-        std::vector<std::uint32_t>& buf = chunk_[c];
-        std::size_t used = 0;
-        const std::size_t ib = c * kChunk, ie = std::min(n, ib + kChunk);
-        // Consecutive points in one cell row of the grid, within kGroupSpan of each other along x,
-        // share one set of candidate ranges (the union of their chords): the range setup, most of a
-        // query's cost for a few dozen neighbours, is done once per group.
-        for (std::size_t i = ib; i < ie;) {
-            const glm::vec3 p(x[i], y[i], z[i]);
-            if (skipDeep && p.x > deepLo.x && p.y > deepLo.y && p.z > deepLo.z && p.x < deepHi.x && p.y < deepHi.y && p.z < deepHi.z) {
-                end_[i] = static_cast<std::uint32_t>(used);
-                ++i;
-                continue;
+    std::uint32_t* ends = end_.data();
+    std::vector<std::uint32_t>* bufs = chunk_.data();
+    pairs_ = par::reduce(
+        chunks, par::Split::Chunks, 1, std::size_t{0},
+        [=, &grid](std::size_t c, std::size_t& pairs) {
+            std::vector<std::uint32_t>& buf = bufs[c];
+            std::size_t used = 0;
+            const std::size_t ib = c * kChunk, ie = std::min(n, ib + kChunk);
+            // Consecutive points in one cell row of the grid, within kGroupSpan of each other along x,
+            // share one set of candidate ranges (the union of their chords): the range setup, most of a
+            // query's cost for a few dozen neighbours, is done once per group.
+            for (std::size_t i = ib; i < ie;) {
+                const glm::vec3 p(x[i], y[i], z[i]);
+                if (skipDeep && p.x > deepLo.x && p.y > deepLo.y && p.z > deepLo.z && p.x < deepHi.x && p.y < deepHi.y && p.z < deepHi.z) {
+                    ends[i] = static_cast<std::uint32_t>(used);
+                    ++i;
+                    continue;
+                }
+                const glm::ivec2 row = grid.rowOf(p);
+                std::size_t g = i + 1;
+                while (g < ie && g - i < kGroupMax && x[g] - p.x <= groupSpan && grid.rowOf({x[g], y[g], z[g]}) == row &&
+                       !(skipDeep && x[g] > deepLo.x && y[g] > deepLo.y && z[g] > deepLo.z && x[g] < deepHi.x && y[g] < deepHi.y &&
+                         z[g] < deepHi.z))
+                    ++g;
+                std::uint32_t rb[9], re[9];
+                const int nr = grid.groupRanges(x, y, z, i, g, radius, rb, re);
+                std::size_t candidates = 0;
+                for (int r = 0; r < nr; ++r) candidates += re[r] - rb[r];
+                for (; i < g; ++i) {
+                    if (buf.size() < used + candidates + kSlack) buf.resize(std::max(2 * buf.size(), used + candidates + kSlack + 256));
+                    std::uint32_t* out = buf.data() + used;
+                    const std::uint32_t self = skipSelf ? static_cast<std::uint32_t>(i) : ~0u;
+                    for (int r = 0; r < nr; ++r) out = appendRange(out, gx, gy, gz, rb[r], re[r], x[i], y[i], z[i], s2, self);
+                    used = static_cast<std::size_t>(out - buf.data());
+                    if (used > std::numeric_limits<std::uint32_t>::max()) throw std::length_error("neighbour lists: a chunk over 2^32 pairs");
+                    ends[i] = static_cast<std::uint32_t>(used);
+                }
             }
-            const glm::ivec2 row = grid.rowOf(p);
-            std::size_t g = i + 1;
-            while (g < ie && g - i < kGroupMax && x[g] - p.x <= groupSpan && grid.rowOf({x[g], y[g], z[g]}) == row &&
-                   !(skipDeep && x[g] > deepLo.x && y[g] > deepLo.y && z[g] > deepLo.z && x[g] < deepHi.x && y[g] < deepHi.y &&
-                     z[g] < deepHi.z))
-                ++g;
-            std::uint32_t rb[9], re[9];
-            const int nr = grid.groupRanges(x, y, z, i, g, radius, rb, re);
-            std::size_t candidates = 0;
-            for (int r = 0; r < nr; ++r) candidates += re[r] - rb[r];
-            for (; i < g; ++i) {
-                if (buf.size() < used + candidates + kSlack) buf.resize(std::max(2 * buf.size(), used + candidates + kSlack + 256));
-                std::uint32_t* out = buf.data() + used;
-                const std::uint32_t self = skipSelf ? static_cast<std::uint32_t>(i) : ~0u;
-                for (int r = 0; r < nr; ++r) out = appendRange(out, gx, gy, gz, rb[r], re[r], x[i], y[i], z[i], s2, self);
-                used = static_cast<std::size_t>(out - buf.data());
-                if (used > std::numeric_limits<std::uint32_t>::max()) throw std::length_error("neighbour lists: a chunk over 2^32 pairs");
-                end_[i] = static_cast<std::uint32_t>(used);
-            }
-        }
-        pairs += used;
-    }
-    pairs_ = pairs;
+            pairs += used;
+        },
+        std::plus<>());
 }
 
 void NeighborLists::buildTranspose(const NeighborLists& lists, std::size_t targets) {

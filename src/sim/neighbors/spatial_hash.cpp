@@ -1,4 +1,5 @@
 #include "sim/neighbors/spatial_hash.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -41,8 +42,9 @@ void SpatialHash::build(std::span<const glm::vec3> positions) {
     sortedCell_.resize(n);
     order_.resize(n);
 
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) unsortedCell_[i] = cellOf(positions[i]);
+    par::forEach(n, par::Split::Even, 0, [=, this](std::size_t i) {
+        unsortedCell_[i] = cellOf(positions[i]);
+    });
 
     // Counting sort: histogram, exclusive prefix sum, stable scatter. Serial and therefore
     // deterministic; it is a small share of a step (measured in sphbench).
@@ -62,23 +64,21 @@ void SpatialHash::build(std::span<const glm::vec3> positions) {
     sx_.resize(n);
     sy_.resize(n);
     sz_.resize(n);
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < n; ++k) {
+    par::forEach(n, par::Split::Even, 0, [=, this](std::size_t k) {
         const glm::vec3 p = positions[order_[k]];
         sx_[k] = p.x;
         sy_[k] = p.y;
         sz_[k] = p.z;
-    }
+    });
 }
 
 void SpatialHash::resync(std::span<const glm::vec3> sortedPositions) {
     const std::size_t n = sortedPositions.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < n; ++k) {
+    par::forEach(n, par::Split::Even, 0, [=, this](std::size_t k) {
         sx_[k] = sortedPositions[k].x;
         sy_[k] = sortedPositions[k].y;
         sz_[k] = sortedPositions[k].z;
-    }
+    });
 }
 
 void NeighborRanges::buildSelf(const SpatialHash& grid, float radius) {
@@ -91,8 +91,7 @@ void NeighborRanges::buildCross(const SpatialHash& grid, const float* x, const f
     begin_.resize(n * 9);
     end_.resize(n * 9);
     count_.resize(n);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    par::forEach(n, par::Split::Even, 0, [=, this, &grid](std::size_t i) {
         std::uint32_t b[9], e[9];
         const glm::vec3 p(x[i], y[i], z[i]);
         const int c = grid.candidateRanges(p, radius, b, e);
@@ -101,7 +100,7 @@ void NeighborRanges::buildCross(const SpatialHash& grid, const float* x, const f
             end_[i * 9 + static_cast<std::size_t>(k)] = e[k];
         }
         count_[i] = static_cast<std::uint8_t>(c);
-    }
+    });
 }
 
 }  // namespace sph

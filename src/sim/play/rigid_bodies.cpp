@@ -2,6 +2,7 @@
 // (rigid, two-way coupled: Akinci et al. 2012) with their contacts against the domain's walls, and the
 // fluid kept out of every solid.
 #include "sim/play/solids.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -191,7 +192,6 @@ void integrateBodies(std::vector<Solid>& solids, glm::vec3 gravity, const Box& d
 std::size_t collideWithSolids(const std::vector<Solid>& solids, std::vector<glm::vec3>& position, std::vector<glm::vec3>& velocity,
                               float margin, float dt, const Box& room) {
     const std::size_t n = position.size();
-    std::size_t moved = 0;
     glm::vec3* xs = position.data();
     glm::vec3* vs = velocity.data();
     // what every particle asks of each solid, once: its inverse orientation (toLocal's), bounding
@@ -204,84 +204,85 @@ std::size_t collideWithSolids(const std::vector<Solid>& solids, std::vector<glm:
     frames.reserve(solids.size());
     for (const Solid& s : solids)
         frames.push_back(Frame{glm::inverse(s.orientation), s.shape.boundingRadius(), s.shape.kind == ShapeKind::Mesh ? 1.7320508f : 1.0f});
-#pragma omp parallel for schedule(static) reduction(+ : moved)
-    for (std::size_t i = 0; i < n; ++i) {
-        glm::vec3 x = xs[i], v = vs[i];
-        bool hit = false;
-        for (std::size_t k = 0; k < solids.size(); ++k) {
-            const Solid& s = solids[k];
-            const Frame& f = frames[k];
-            const auto distance = [&](glm::vec3 p) { return s.shape.distance(f.inverse * (p - s.position)); };
-            const float travel = glm::length(v) * dt;
-            const float reach = f.bound + margin + travel;
-            const glm::vec3 off = x - s.position;
-            if (glm::dot(off, off) > reach * reach) continue;
-            // Nearer than the bounding sphere: the distance at the end of the step bounds every point
-            // of its path (a distance changes no faster than the point moves; a mesh's sampled field
-            // by up to sqrt 3 as fast), so a particle that ends further than margin + travel from the
-            // solid touched nothing. Most of the fluid in reach of a large solid (a beach slab's 1.1 m
-            // sphere) is skipped here instead of swept in quarter-margin pieces.
-            if (distance(x) - f.lipschitz * travel >= margin) continue;
-            // Sweep the step's path (x - v dt .. x) in pieces shorter than the margin: a particle that
-            // crossed into (or through) the solid stops at the last point outside it.
-            if (travel > 0.5f * margin) {
-                const glm::vec3 x0 = x - v * dt;
-                const int pieces = std::min(256, static_cast<int>(std::ceil(travel / (0.5f * margin))));
-                glm::vec3 prev = x0;
-                for (int q = 1; q <= pieces; ++q) {
-                    const glm::vec3 p = x0 + (static_cast<float>(q) / static_cast<float>(pieces)) * (x - x0);
-                    if (distance(p) < 0.0f) {
-                        x = prev;
-                        break;
+    return par::reduce(
+        n, par::Split::Even, 0, std::size_t{0},
+        [=, &solids, &frames](std::size_t i, std::size_t& moved) {
+            glm::vec3 x = xs[i], v = vs[i];
+            bool hit = false;
+            for (std::size_t k = 0; k < solids.size(); ++k) {
+                const Solid& s = solids[k];
+                const Frame& f = frames[k];
+                const auto distance = [&](glm::vec3 p) { return s.shape.distance(f.inverse * (p - s.position)); };
+                const float travel = glm::length(v) * dt;
+                const float reach = f.bound + margin + travel;
+                const glm::vec3 off = x - s.position;
+                if (glm::dot(off, off) > reach * reach) continue;
+                // Nearer than the bounding sphere: the distance at the end of the step bounds every point
+                // of its path (a distance changes no faster than the point moves; a mesh's sampled field
+                // by up to sqrt 3 as fast), so a particle that ends further than margin + travel from the
+                // solid touched nothing. Most of the fluid in reach of a large solid (a beach slab's 1.1 m
+                // sphere) is skipped here instead of swept in quarter-margin pieces.
+                if (distance(x) - f.lipschitz * travel >= margin) continue;
+                // Sweep the step's path (x - v dt .. x) in pieces shorter than the margin: a particle that
+                // crossed into (or through) the solid stops at the last point outside it.
+                if (travel > 0.5f * margin) {
+                    const glm::vec3 x0 = x - v * dt;
+                    const int pieces = std::min(256, static_cast<int>(std::ceil(travel / (0.5f * margin))));
+                    glm::vec3 prev = x0;
+                    for (int q = 1; q <= pieces; ++q) {
+                        const glm::vec3 p = x0 + (static_cast<float>(q) / static_cast<float>(pieces)) * (x - x0);
+                        if (distance(p) < 0.0f) {
+                            x = prev;
+                            break;
+                        }
+                        prev = p;
                     }
-                    prev = p;
                 }
-            }
-            glm::bvec3 blocked(false);  // axes along which a wall stops the push
-            bool squeezed = false;
-            for (int it = 0; it < 4; ++it) {
-                const glm::vec3 local = f.inverse * (x - s.position);
-                const float d = s.shape.distance(local);
-                if (d >= margin) break;
-                glm::vec3 nrm = s.orientation * s.shape.normal(local);
-                for (int a = 0; a < 3; ++a)
-                    if (blocked[a]) nrm[a] = 0.0f;
-                float push = margin - d;
-                if (glm::dot(nrm, nrm) < 1e-6f) {
-                    // squeezed between the solid and a wall (a box landing on the floor): out sideways,
-                    // away from the solid's centre, as far as it takes to be clear of it
-                    nrm = x - s.position;
+                glm::bvec3 blocked(false);  // axes along which a wall stops the push
+                bool squeezed = false;
+                for (int it = 0; it < 4; ++it) {
+                    const glm::vec3 local = f.inverse * (x - s.position);
+                    const float d = s.shape.distance(local);
+                    if (d >= margin) break;
+                    glm::vec3 nrm = s.orientation * s.shape.normal(local);
                     for (int a = 0; a < 3; ++a)
                         if (blocked[a]) nrm[a] = 0.0f;
-                    if (glm::dot(nrm, nrm) < 1e-12f) nrm = blocked.x ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-                    nrm = glm::normalize(nrm);
-                    float lo = 0.0f, hi = 2.0f * f.bound + margin;
-                    for (int b = 0; b < 20; ++b) {
-                        const float mid = 0.5f * (lo + hi);
-                        (distance(x + mid * nrm) >= margin ? hi : lo) = mid;
+                    float push = margin - d;
+                    if (glm::dot(nrm, nrm) < 1e-6f) {
+                        // squeezed between the solid and a wall (a box landing on the floor): out sideways,
+                        // away from the solid's centre, as far as it takes to be clear of it
+                        nrm = x - s.position;
+                        for (int a = 0; a < 3; ++a)
+                            if (blocked[a]) nrm[a] = 0.0f;
+                        if (glm::dot(nrm, nrm) < 1e-12f) nrm = blocked.x ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+                        nrm = glm::normalize(nrm);
+                        float lo = 0.0f, hi = 2.0f * f.bound + margin;
+                        for (int b = 0; b < 20; ++b) {
+                            const float mid = 0.5f * (lo + hi);
+                            (distance(x + mid * nrm) >= margin ? hi : lo) = mid;
+                        }
+                        push = hi;
+                        squeezed = true;
                     }
-                    push = hi;
-                    squeezed = true;
+                    nrm = glm::normalize(nrm);
+                    const glm::vec3 to = x + push * nrm;
+                    x = glm::clamp(to, room.min, room.max);
+                    for (int a = 0; a < 3; ++a)
+                        if (x[a] != to[a]) blocked[a] = true;
+                    const glm::vec3 rel = v - s.pointVelocity(x);
+                    const float vn = glm::dot(rel, nrm);
+                    if (vn < 0.0f) v -= vn * nrm;
+                    if (squeezed) v = s.pointVelocity(x);  // put beside the solid, at rest against it
+                    hit = true;
                 }
-                nrm = glm::normalize(nrm);
-                const glm::vec3 to = x + push * nrm;
-                x = glm::clamp(to, room.min, room.max);
-                for (int a = 0; a < 3; ++a)
-                    if (x[a] != to[a]) blocked[a] = true;
-                const glm::vec3 rel = v - s.pointVelocity(x);
-                const float vn = glm::dot(rel, nrm);
-                if (vn < 0.0f) v -= vn * nrm;
-                if (squeezed) v = s.pointVelocity(x);  // put beside the solid, at rest against it
-                hit = true;
             }
-        }
-        if (hit) {
-            xs[i] = x;
-            vs[i] = v;
-            ++moved;
-        }
-    }
-    return moved;
+            if (hit) {
+                xs[i] = x;
+                vs[i] = v;
+                ++moved;
+            }
+        },
+        std::plus<>());
 }
 
 }  // namespace sph

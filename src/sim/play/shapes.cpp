@@ -1,6 +1,7 @@
 // Shapes of the solids: OBJ meshes, their signed distance fields (generalized winding numbers), the
 // box, sphere and mesh shapes' distances, normals, volumes and inertia, and their wall-particle samples.
 #include "sim/play/solids.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -156,8 +157,7 @@ MeshField::MeshField(const TriangleMesh& mesh, float step) : step_(step) {
     n_ = glm::ivec3(nodes);
     d_.assign(static_cast<std::size_t>(n_.x) * n_.y * n_.z, 0.0f);
     const std::size_t count = d_.size();
-#pragma omp parallel for schedule(dynamic, 64)
-    for (std::size_t c = 0; c < count; ++c) {
+    par::forEach(count, par::Split::Chunks, 64, [=, this, &mesh](std::size_t c) {
         const int i = static_cast<int>(c % n_.x), j = static_cast<int>((c / n_.x) % n_.y), k = static_cast<int>(c / (static_cast<std::size_t>(n_.x) * n_.y));
         const glm::vec3 p = lo_ + step_ * glm::vec3(i, j, k);
         float best = std::numeric_limits<float>::max();
@@ -170,7 +170,7 @@ MeshField::MeshField(const TriangleMesh& mesh, float step) : step_(step) {
         }
         const bool inside = std::abs(winding) / (4.0 * std::numbers::pi) > 0.5;
         d_[c] = (inside ? -1.0f : 1.0f) * std::sqrt(best);
-    }
+    });
 }
 
 float MeshField::at(int i, int j, int k) const {

@@ -22,6 +22,7 @@
 
 #include "sim/pressure/pair_gradients.hpp"
 #include "sim/pressure/pressure_solver.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::stages {
 
@@ -200,8 +201,7 @@ private:
             }
         }
         const bool cached = cached_;
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::size_t i = 0; i < n; ++i) {
+        par::forEach(n, par::Split::Chunks, 256, [=, this, &fluid, &rest](std::size_t i) {
             const float xi = px[i], yi = py[i], zi = pz[i];
             GradientSums g{0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
             fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
@@ -244,7 +244,7 @@ private:
             gby_[i] = gb.gy;
             gbz_[i] = gb.gz;
             enough_[i] = nb[i] >= enough ? 1 : 0;
-        }
+        });
     }
 
     /// Pass A: the density change rates of the current velocities, each particle's coefficient of the
@@ -269,8 +269,7 @@ private:
         const Neighborhood& fluid = c.fluid;
         float* coef = coef_.data();
         float* err = err_.data();
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::size_t i = 0; i < n; ++i) {
+        par::forEach(n, par::Split::Chunks, 256, [=, this, &fluid](std::size_t i) {
             const float xi = px[i], yi = py[i], zi = pz[i], ui = vx[i], vi = vy[i], wi = vz[i];
             float d = 0.0f;
             fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
@@ -300,7 +299,7 @@ private:
                 coef[i] = std::clamp(omega * excess * beta_[i], -total[i], std::max(cap - total[i], 0.0f));
                 err[i] = std::max(excess, 0.0f) / rho0;
             }
-        }
+        });
         return n ? orderedSum(err_, n) / static_cast<double>(n) : 0.0;
     }
 
@@ -326,8 +325,7 @@ private:
         float* vx = vx_.data();
         float* vy = vy_.data();
         float* vz = vz_.data();
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::size_t i = 0; i < n; ++i) {
+        par::forEach(n, par::Split::Chunks, 256, [=, this, &c, &fluid](std::size_t i) {
             const float ci = cf[i];
             const float xi = px[i], yi = py[i], zi = pz[i];
             Vec3Sum g{0.0f, 0.0f, 0.0f};
@@ -358,15 +356,16 @@ private:
                 vy[i] = std::clamp(vy[i], (lo.y - yi) * invDt, (hi.y - yi) * invDt);
                 vz[i] = std::clamp(vz[i], (lo.z - zi) * invDt, (hi.z - zi) * invDt);
             }
-        }
+        });
     }
 
     void accumulate(std::vector<float>& total) const {
         const std::size_t n = total.size();
         const float* cf = coef_.data();
         float* t = total.data();
-#pragma omp parallel for schedule(static) if (n > kParallelBelow)
-        for (std::size_t i = 0; i < n; ++i) t[i] += cf[i];
+        par::forEach(n, par::Split::Even, 0, [=](std::size_t i) {
+            t[i] += cf[i];
+        }, n > kParallelBelow);
     }
 
     void gather(const Context& c) {
@@ -375,19 +374,19 @@ private:
         vy_.resize(n);
         vz_.resize(n);
         const glm::vec3* v = c.state.velocity.data();
-#pragma omp parallel for schedule(static) if (n > kParallelBelow)
-        for (std::size_t i = 0; i < n; ++i) {
+        par::forEach(n, par::Split::Even, 0, [=, this](std::size_t i) {
             vx_[i] = v[i].x;
             vy_[i] = v[i].y;
             vz_[i] = v[i].z;
-        }
+        }, n > kParallelBelow);
     }
 
     void scatter(Context& c) const {
         const std::size_t n = c.size();
         glm::vec3* v = c.state.velocity.data();
-#pragma omp parallel for schedule(static) if (n > kParallelBelow)
-        for (std::size_t i = 0; i < n; ++i) v[i] = {vx_[i], vy_[i], vz_[i]};
+        par::forEach(n, par::Split::Even, 0, [=, this](std::size_t i) {
+            v[i] = {vx_[i], vy_[i], vz_[i]};
+        }, n > kParallelBelow);
     }
 
     std::vector<float> vb_;  // sum_b Psi_b v_b . grad W_ib per particle (moving wall samples only)

@@ -27,6 +27,7 @@
 
 #include "sim/pressure/pbf_spans.hpp"
 #include "sim/pressure/pressure_solver.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::stages {
 
@@ -224,8 +225,7 @@ private:
         }
         const float *px = x0_.data(), *py = y0_.data(), *pz = z0_.data(), *L = lambdaSum_.data(), *o = old_.data();
         const Neighborhood& fluid = *v.fluid;
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::size_t i = 0; i < n; ++i) {
+        par::forEach(n, par::Split::Chunks, 256, [=, this, &fluid](std::size_t i) {
             const float xi = px[i], yi = py[i], zi = pz[i], li = std::abs(L[i]);
             const float wall = li * std::sqrt(nx_[i] * nx_[i] + ny_[i] * ny_[i] + nz_[i] * nz_[i]);
             float num = wall * o[i], den = wall;
@@ -242,7 +242,7 @@ private:
                 }
             });
             share_[i] = den > 0.0f ? num / den : o[i];
-        }
+        });
     }
 
     /// Pass 1: densities and lambda. The constraint gradients (the denominator and the wall sum) are
@@ -256,8 +256,7 @@ private:
         const Neighborhood* walls = v.walls;
         float* lambda = v.lambda;
         float* rhoOut = v.rho;
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::size_t i = 0; i < v.n; ++i) {
+        par::forEach(v.n, par::Split::Chunks, 256, [=, this, &fluid](std::size_t i) {
             const float xi = px[i], yi = py[i], zi = pz[i];
             float rho;
             if (first) {
@@ -302,7 +301,7 @@ private:
             }
             lambda[i] = -std::max(rho / rho0 - 1.0f, 0.0f) * scale_[i];
             rhoOut[i] = rho;
-        }
+        });
     }
 
     /// Permutes a kept per-particle array with the particles (new index k holds old order[k]); one of
@@ -349,8 +348,7 @@ private:
         const float s2 = v.s2, eps2 = v.eps2, mr = v.mr, scorrK = v.scorrK, invWq = v.invWq;
         const int scorrN = v.scorrN;
         const Neighborhood& fluid = *v.fluid;
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::size_t i = 0; i < v.n; ++i) {
+        par::forEach(v.n, par::Split::Chunks, 256, [=, this, &fluid](std::size_t i) {
             const float xi = px[i], yi = py[i], zi = pz[i], li = lambda[i];
             Vec3Sum g{0.0f, 0.0f, 0.0f};
             fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
@@ -366,7 +364,7 @@ private:
             dx_[i] = mr * g.x + li * nx_[i];
             dy_[i] = mr * g.y + li * ny_[i];
             dz_[i] = mr * g.z + li * nz_[i];
-        }
+        });
     }
 
     /// The shifts applied, each bounded, and the positions kept inside the domain's margin.
@@ -386,8 +384,7 @@ private:
         const float maxShift2 = maxShift * maxShift;
         float *px = v.px, *py = v.py, *pz = v.pz;
         const std::size_t n = v.n;
-#pragma omp parallel for schedule(static) if (n > kParallelBelow)
-        for (std::size_t i = 0; i < n; ++i) {
+        par::forEach(n, par::Split::Even, 0, [=, this](std::size_t i) {
             const glm::vec3 mi(particleMargin(v.margin, v.ids[i]));
             const glm::vec3 lo = c.domain.min + mi, hi = c.domain.max - mi;
             float ddx = dx_[i], ddy = dy_[i], ddz = dz_[i];
@@ -395,7 +392,7 @@ private:
             px[i] = std::clamp(px[i] + ddx, lo.x, hi.x);
             py[i] = std::clamp(py[i] + ddy, lo.y, hi.y);
             pz[i] = std::clamp(pz[i] + ddz, lo.z, hi.z);
-        }
+        }, n > kParallelBelow);
     }
 
     /// v = v* + (x_final - x*) / dt, the positions written back. The correction becomes velocity, but
@@ -425,8 +422,7 @@ private:
         const float *px = v.px, *py = v.py, *pz = v.pz, *rhoOut = v.rho;
         const float m = v.m, rho0 = v.rho0;
         const int iterations = v.iterations;
-#pragma omp parallel for schedule(static) if (n > kParallelBelow)
-        for (std::size_t i = 0; i < n; ++i) {
+        par::forEach(n, par::Split::Even, 0, [=, this](std::size_t i) {
             float s = invDt;
             if (split) s = (1.0f - share[i]) * invDt + share[i] * invSettle;
             float ux = (px[i] - x0_[i]) * s, uy = (py[i] - y0_[i]) * s, uz = (pz[i] - z0_[i]) * s;
@@ -436,7 +432,7 @@ private:
             vz_[i] = vel[i].z + uz;
             vol_[i] = iterations > 0 ? m / rhoOut[i] : m / rho0;
             x[i] = {px[i], py[i], pz[i]};
-        }
+        }, n > kParallelBelow);
     }
 
     /// XSPH on the new velocities (Jacobi: read old, write new).
@@ -451,8 +447,7 @@ private:
         const float s2 = v.s2;
         const Neighborhood& fluid = *v.fluid;
         glm::vec3* vel = c.state.velocity.data();
-#pragma omp parallel for schedule(dynamic, 256)
-        for (std::size_t i = 0; i < v.n; ++i) {
+        par::forEach(v.n, par::Split::Chunks, 256, [=, &fluid](std::size_t i) {
             const float xi = px[i], yi = py[i], zi = pz[i], ui = vx[i], vi = vy[i], wi = vz[i];
             Vec3Sum s{0.0f, 0.0f, 0.0f};
             if (cx > 0.0f) {
@@ -464,7 +459,7 @@ private:
                 });
             }
             vel[i] = {ui + cx * s.x, vi + cx * s.y, wi + cx * s.z};
-        }
+        });
     }
 
     RestLattice rest_;  // the relaxation and the lattice constants, per kernel, h and spacing

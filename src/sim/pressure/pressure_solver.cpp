@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "sim/pressure/pair_gradients.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::stages {
 
@@ -93,13 +94,12 @@ double orderedSum(const std::vector<float>& a, std::size_t n) {
     constexpr std::size_t kBlock = 4096;
     const std::size_t blocks = (n + kBlock - 1) / kBlock;
     std::vector<double> partial(blocks, 0.0);
-#pragma omp parallel for schedule(static)
-    for (std::size_t b = 0; b < blocks; ++b) {
+    par::forEach(blocks, par::Split::Even, 0, [=, &a, &partial](std::size_t b) {
         double s = 0.0;
         const std::size_t e = std::min(n, (b + 1) * kBlock);
         for (std::size_t i = b * kBlock; i < e; ++i) s += a[i];
         partial[b] = s;
-    }
+    });
     double s = 0.0;
     for (double p : partial) s += p;
     return s;

@@ -9,6 +9,7 @@
 
 #include "sim/pressure/pressure_solver.hpp"
 #include "sim/effects/viscosity_terms.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::stages {
 
@@ -183,14 +184,14 @@ void pressurePass(Context& c, const K& k) {
     const PassInputs in = PassInputs::from<Visc>(c);
     glm::vec3* acc = c.state.acceleration.data();
     const float mu = c.params.mu;
-#pragma omp parallel for schedule(dynamic, 256)  // pair work varies; each sum still has one order
-    for (std::size_t i = 0; i < in.n; ++i) {
+    // pair work varies; each sum still has one order
+    par::forEach(in.n, par::Split::Chunks, 256, [=](std::size_t i) {
         const ParticleTerms t = particleTerms<Visc>(in, k, i);
         glm::vec3 a = t.total;
         // a_i = mu / rho_i * lap v (viscosity.cpp)
         if constexpr (Visc) a += (mu / in.rho[i]) * t.lap;
         acc[i] += a;
-    }
+    });
 }
 
 class WcsphPressure final : public PressureSolver {
@@ -206,13 +207,12 @@ public:
         const float* rho = c.state.density.data();
         float* pr = c.state.pressure.data();
         float* q = c.work.q.data();
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
+        par::forEach(n, par::Split::Even, 0, [=, &p](std::size_t i) {
             float pi = eosPressure(p, std::min(rho[i] / p.rho0, cap));
             if (p.clampNegativePressure) pi = std::max(pi, 0.0f);
             pr[i] = pi;
             q[i] = pi / (rho[i] * rho[i]);
-        }
+        });
     }
 
     void addForces(Context& c, PairTerm fused) override {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "sim/stages/context.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::stages {
 
@@ -68,34 +69,38 @@ DensityRange densityPass(Context& c, const K& k) {
     float* rhoOut = c.state.density.data();
     std::uint16_t* nbOut = c.state.neighbors.data();
     float* vol = c.volumes ? c.work.vol.data() : nullptr;
-    float rmax = 0.0f, rmin = std::numeric_limits<float>::infinity();
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : rmax) reduction(min : rmin)
-    for (std::size_t i = 0; i < n; ++i) {
-        const float xi = px[i], yi = py[i], zi = pz[i];
-        // Exact lists leave the particle itself out: its own W(0) is added here.
-        float sumW = self ? 0.0f : w0;
-        int count = self ? -1 : 0;
-        fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-            const DensitySum d = densitySpan<decltype(exact)>(k, idx, b, e, px, py, pz, nullptr, xi, yi, zi, s2);
-            sumW += d.rho;
-            count += d.count;
-        });
-        float rho = m * sumW;
-        if (walls) {
-            walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
-                const DensitySum d = densitySpan<decltype(exact)>(k, idx, b, e, wx, wy, wz, psi, xi, yi, zi, s2);
-                rho += d.rho;
+    struct Range {
+        float max = 0.0f, min = std::numeric_limits<float>::infinity();
+    };
+    const Range r = par::reduce(
+        n, par::Split::Chunks, 256, Range{},
+        [=, &fluid, &k](std::size_t i, Range& r) {
+            const float xi = px[i], yi = py[i], zi = pz[i];
+            // Exact lists leave the particle itself out: its own W(0) is added here.
+            float sumW = self ? 0.0f : w0;
+            int count = self ? -1 : 0;
+            fluid.visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                const DensitySum d = densitySpan<decltype(exact)>(k, idx, b, e, px, py, pz, nullptr, xi, yi, zi, s2);
+                sumW += d.rho;
                 count += d.count;
             });
-        }
-        rhoOut[i] = rho;
-        // NaN fails both comparisons: make it show as a non-positive minimum
-        rmax = std::max(rmax, rho);
-        rmin = rho > 0.0f ? std::min(rmin, rho) : -1.0f;
-        nbOut[i] = static_cast<std::uint16_t>(std::clamp(count, 0, 65535));
-        if (vol) vol[i] = m / rho;
-    }
-    return {rmax, n ? rmin : 0.0f};
+            float rho = m * sumW;
+            if (walls) {
+                walls->visit(i, [&](auto exact, const std::uint32_t* idx, std::uint32_t b, std::uint32_t e) {
+                    const DensitySum d = densitySpan<decltype(exact)>(k, idx, b, e, wx, wy, wz, psi, xi, yi, zi, s2);
+                    rho += d.rho;
+                    count += d.count;
+                });
+            }
+            rhoOut[i] = rho;
+            // NaN fails both comparisons: make it show as a non-positive minimum
+            r.max = std::max(r.max, rho);
+            r.min = rho > 0.0f ? std::min(r.min, rho) : -1.0f;
+            nbOut[i] = static_cast<std::uint16_t>(std::clamp(count, 0, 65535));
+            if (vol) vol[i] = m / rho;
+        },
+        [](Range a, Range b) { return Range{std::max(a.max, b.max), std::min(a.min, b.min)}; });
+    return {r.max, n ? r.min : 0.0f};
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Time integration: symplectic (semi-implicit) Euler, v += a dt then x += v dt. First order, but it
 // keeps the energy of an oscillation bounded where forward Euler lets it grow.
 #include "sim/stages/context.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::stages {
 
@@ -9,27 +10,28 @@ void integrate(ParticleState& s, float dt) {
     glm::vec3* x = s.position.data();
     glm::vec3* v = s.velocity.data();
     const glm::vec3* a = s.acceleration.data();
-#pragma omp parallel for schedule(static) if (n > kParallelBelow)
-    for (std::size_t i = 0; i < n; ++i) {
+    par::forEach(n, par::Split::Even, 0, [=](std::size_t i) {
         v[i] += a[i] * dt;
         x[i] += v[i] * dt;
-    }
+    }, n > kParallelBelow);
 }
 
 void predictVelocities(ParticleState& s, float dt) {
     const std::size_t n = s.size();
     glm::vec3* v = s.velocity.data();
     const glm::vec3* a = s.acceleration.data();
-#pragma omp parallel for schedule(static) if (n > kParallelBelow)
-    for (std::size_t i = 0; i < n; ++i) v[i] += a[i] * dt;
+    par::forEach(n, par::Split::Even, 0, [=](std::size_t i) {
+        v[i] += a[i] * dt;
+    }, n > kParallelBelow);
 }
 
 void advectPositions(ParticleState& s, float dt) {
     const std::size_t n = s.size();
     glm::vec3* x = s.position.data();
     const glm::vec3* v = s.velocity.data();
-#pragma omp parallel for schedule(static) if (n > kParallelBelow)
-    for (std::size_t i = 0; i < n; ++i) x[i] += v[i] * dt;
+    par::forEach(n, par::Split::Even, 0, [=](std::size_t i) {
+        x[i] += v[i] * dt;
+    }, n > kParallelBelow);
 }
 
 }  // namespace sph::stages

@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "sim/stages/context.hpp"
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::stages {
 
@@ -33,10 +34,9 @@ void sampleForces(Context& c, const K& k, const std::vector<float>& coef, const 
     const float* cf = coef.data();
     const Neighborhood& fluid = *c.wallFluid;
     const std::int32_t* owner = wall.owner.data();
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t b = 0; b < nb; ++b) {
+    par::forEach(nb, par::Split::Chunks, 256, [=, &fluid, &solids, &force](std::size_t b) {
         const std::int32_t o = owner[b];
-        if (o < 0 || !solids[static_cast<std::size_t>(o)].body) continue;
+        if (o < 0 || !solids[static_cast<std::size_t>(o)].body) return;
         const float xb = wx[b], yb = wy[b], zb = wz[b], qb = sampleQ ? sampleQ[b] : 0.0f;
         glm::vec3 f(0.0f);
         fluid.visit(b, [&](auto exact, const std::uint32_t* idx, std::uint32_t jb, std::uint32_t je) {
@@ -51,7 +51,7 @@ void sampleForces(Context& c, const K& k, const std::vector<float>& coef, const 
             }
         });
         force[b] = m * psi[b] * f;
-    }
+    });
 }
 
 }  // namespace
