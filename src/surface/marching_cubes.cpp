@@ -1,5 +1,4 @@
 #include "surface/marching_cubes.hpp"
-#include "sim/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -8,6 +7,8 @@
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph::surface {
 

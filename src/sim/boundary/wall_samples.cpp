@@ -1,8 +1,9 @@
 #include "sim/boundary/wall_samples.hpp"
-#include "sim/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph {
 

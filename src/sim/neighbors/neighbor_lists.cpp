@@ -1,10 +1,11 @@
 #include "sim/neighbors/neighbor_lists.hpp"
-#include "sim/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "sim/parallel/parallel_for.hpp"
 
 #if defined(__AVX512F__)
 #include <immintrin.h>

@@ -1,8 +1,9 @@
 #include "sim/neighbors/spatial_hash.hpp"
-#include "sim/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#include "sim/parallel/parallel_for.hpp"
 
 namespace sph {
 
