@@ -1,7 +1,7 @@
 #pragma once
 // The solver's parallel loops, behind one small parallel-for of the project's own, so that they run
 // wherever the solver does:
-//   - with OpenMP (the desktop): the `omp parallel for` the loops always had;
+//   - with OpenMP (the desktop): an `omp parallel` loop with the schedules the loops' pragmas had;
 //   - in the threaded browser page (SPHDEMO_WORKER_POOL, cmake/web.cmake): a pool of std::threads
 //     (parallel_pool.cpp), since emscripten has no OpenMP;
 //   - else (the single-thread page): serially.
@@ -42,8 +42,6 @@ inline constexpr bool kCopiesNoContainer = std::is_trivially_copyable_v<std::rem
 void poolFor(std::size_t n, Split split, std::size_t grain, const std::function<void(std::size_t, std::size_t)>& block);
 #endif
 
-/// body(i) for each i in [0, n), across the threads; serially when `parallel` is false (small loops,
-/// where starting the threads costs more than the loop).
 #if defined(_OPENMP)
 /// The loop's schedule, for the `schedule(runtime)` of forEach and reduce: one loop in the source, so
 /// that the compiler inlines the body into it (two loops, one per schedule, left the larger bodies
