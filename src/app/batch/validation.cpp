@@ -200,12 +200,27 @@ struct Checks {
                  "15 %", r.failure.empty() && std::abs(err) <= 15.0, "SurfaceTension.ADropOscillatesAtRayleighsFrequencyAndDampsAtLambsRate"});
         }
     }
+
+    void youngLaplace() {
+        for (float sigma : {5.0f, 10.0f}) {
+            YoungLaplaceCase c;
+            c.sigma = sigma;
+            const YoungLaplaceRun r = youngLaplaceDrop(c);
+            const double err = 100.0 * (r.jump / r.laplace - 1.0);
+            add({"young_laplace",
+                 fmt("A drop at rest holds 2 sigma / R inside (sigma = %g N/m, R = 0.15 m = 15 spacings, DFSPH; the interior's mechanical pressure, the virial of its pair forces)",
+                     sigma),
+                 fmt("2 sigma / R = %.1f Pa", r.laplace), "Young-Laplace",
+                 fmt("%.1f Pa", r.jump) + " (" + signedPct(err) + fmt(": the pressure force's stress %.0f Pa", r.pressureStress) + fmt(" less the cohesion's tension %.0f Pa)", -r.cohesionStress),
+                 "15 %", r.failure.empty() && std::abs(err) <= 15.0, "SurfaceTension.ARestingDropsInteriorPressureIsYoungLaplacesJump"});
+        }
+    }
 };
 
 }  // namespace
 
 std::vector<std::string> validationIds() {
-    return {"hydrostatic", "dfsph_rest", "martin_moyce", "slosh", "archimedes", "thin_wall", "rayleigh"};
+    return {"hydrostatic", "dfsph_rest", "martin_moyce", "slosh", "archimedes", "thin_wall", "rayleigh", "young_laplace"};
 }
 
 ValidationResult runValidation(bool full, const std::string& only, const fs::path& assets, const std::function<void(const ValidationRow&)>& progress) {
@@ -220,6 +235,7 @@ ValidationResult runValidation(bool full, const std::string& only, const fs::pat
     if (wanted("archimedes_ball_drop")) c.ballDrop();
     if (wanted("thin_wall")) c.thinWall();
     if (wanted("rayleigh")) c.rayleigh();
+    if (wanted("young_laplace")) c.youngLaplace();
     return out;
 }
 

@@ -8,6 +8,15 @@
 
 namespace sph::effects {
 
+/// sigma (N/m) per unit of the paper's gamma rho0^2 H^2, measured from Rayleigh's mode-2 frequency of a
+/// free drop (docs/method.md; checked by the surface-tension tests and the validation page).
+inline constexpr float kSigmaPerGamma = 0.0118f;
+
+/// The paper's coefficient gamma for a surface tension sigma (N/m), rest density rho0 and support H.
+[[nodiscard]] inline float akinciGamma(float sigma, float rho0, float support) {
+    return sigma / (kSigmaPerGamma * rho0 * rho0 * support * support);
+}
+
 struct AkinciSplines {
     float H, c, h6, a;
     explicit AkinciSplines(float support)

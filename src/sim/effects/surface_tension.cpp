@@ -7,9 +7,9 @@
 // with H the kernel support. The paper's gamma is a model coefficient, not sigma: a scene states sigma in
 // N/m and gamma = sigma / (kSigmaPerGamma rho0^2 H^2). The pair forces' surface stress scales as
 // gamma rho0^2 H^2 (Kirkwood-Buff: sigma = pi/8 n^2 int f(r) r^4 dr for a pair force f, here
-// gamma m^2 C); kSigmaPerGamma was measured from the Young-Laplace jump of resting zero-g drops
-// (docs/effects.md: two radii, DFSPH, the interior pressure averaged over a second) and is checked by
-// tests/sim/effects/surface_tension_test.cpp. The cohesion and curvature terms are antisymmetric in
+// gamma m^2 C); kSigmaPerGamma (akinci_splines.hpp) was measured from Rayleigh's mode-2 frequency of a
+// free drop, and the Young-Laplace jump of a resting drop checks it from the statics
+// (tests/sim/effects/surface_tension_test.cpp, docs/method.md). The cohesion and curvature terms are antisymmetric in
 // i, j (K_ij and C are symmetric), so they conserve momentum; adhesion pulls the fluid toward the
 // solids (its reaction on bodies is left out: one-way, as the solids' other forces on the fluid).
 #include "sim/effects/effect.hpp"
@@ -29,9 +29,6 @@ namespace sph::effects {
 namespace {
 
 using stages::Context;
-
-/// sigma (N/m) per unit of the paper's gamma rho0^2 H^2 (measured: see the file's head).
-constexpr float kSigmaPerGamma = 0.0118f;
 
 struct Coefficients {
     float gamma = 0.0f, beta = 0.0f;
@@ -61,7 +58,7 @@ private:
     [[nodiscard]] Coefficients coefficients(const Context& c) const {
         const float H = c.support;
         const float sigma = effectParamValue(c.params, Effect::SurfaceTension, "sigma");
-        return {sigma / (kSigmaPerGamma * c.params.rho0 * c.params.rho0 * H * H), effectParamValue(c.params, Effect::SurfaceTension, "adhesion")};
+        return {akinciGamma(sigma, c.params.rho0, H), effectParamValue(c.params, Effect::SurfaceTension, "adhesion")};
     }
 
     /// n_i = H sum_j V_j grad W_ij for every particle.

@@ -4,12 +4,15 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <unordered_map>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
+#include "sim/effects/akinci_splines.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
+#include "sim/stages/context.hpp"
 
 namespace sph {
 
@@ -62,6 +65,59 @@ void fitOscillation(const std::vector<double>& t, const std::vector<double>& y, 
     o.crossings = static_cast<int>(zc.size());
     if (zc.size() >= 3) o.omega = std::numbers::pi * static_cast<double>(zc.size() - 1) / (zc.back() - zc.front());
     if (peaks.size() >= 3) o.decayRate = std::log(peaks.front() / peaks.back()) / (peakTimes.back() - peakTimes.front());
+}
+
+/// The lattice points of `su` within R of `centre`, at rest.
+void keepSphere(SolverSetup& su, glm::vec3 centre, float R) {
+    std::vector<glm::vec3> drop;
+    for (const glm::vec3& x : su.positions)
+        if (glm::length(x - centre) < R) drop.push_back(x);
+    su.positions = drop;
+    su.velocities.assign(drop.size(), glm::vec3(0.0f));
+}
+
+struct Virials {
+    double pressure = 0.0, cohesion = 0.0;  ///< Pa
+};
+
+/// The mean over `inside` of two pair forces' virials 1/(6 V_i) sum_j x_ij . F_ij (F_ij: j's force on
+/// i): the pressure force's, in the solvers' symmetric form F_ij = -m_i m_j (p_i/rho_i^2 + p_j/rho_j^2)
+/// grad W_ij, so x_ij . F_ij = -m_i m_j (p_i/rho_i^2 + p_j/rho_j^2) r W'(r); and Akinci's cohesion,
+/// F_ij = -gamma m_i m_j K_ij C(r) x_ij / r (surface_tension.cpp), so x_ij . F_ij = -gamma m_i m_j K_ij C(r) r.
+template <class K>
+Virials interiorVirials(const ParticleState& st, const std::vector<std::size_t>& inside, const K& kernel, float support,
+                        double gamma, double rho0) {
+    const effects::AkinciSplines spline(support);
+    const auto cell = [support](glm::vec3 p, int dx, int dy, int dz) {
+        const auto c = [support](float v, int d) { return static_cast<std::int64_t>(std::floor(v / support)) + d + (1 << 20); };
+        return (c(p.x, dx) << 42) | (c(p.y, dy) << 21) | c(p.z, dz);
+    };
+    std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+    for (std::size_t j = 0; j < st.size(); ++j) cells[cell(st.position[j], 0, 0, 0)].push_back(j);
+    const auto q = [&st](std::size_t i) { return static_cast<double>(st.pressure[i]) / (static_cast<double>(st.density[i]) * st.density[i]); };
+    Virials sum;
+    for (std::size_t i : inside) {
+        Virials v;
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const auto it = cells.find(cell(st.position[i], dx, dy, dz));
+                    if (it == cells.end()) continue;
+                    for (std::size_t j : it->second) {
+                        const float r = glm::length(st.position[i] - st.position[j]);
+                        if (j == i || r >= support) continue;
+                        const double mm = static_cast<double>(st.mass[i]) * st.mass[j];
+                        const double kij = 2.0 * rho0 / (static_cast<double>(st.density[i]) + st.density[j]);
+                        v.pressure -= mm * (q(i) + q(j)) * r * kernel.gradient(r);
+                        v.cohesion -= gamma * mm * kij * spline.cohesion(r) * r;
+                    }
+                }
+        const double perVolume = st.density[i] / (6.0 * st.mass[i]);
+        sum.pressure += v.pressure * perVolume;
+        sum.cohesion += v.cohesion * perVolume;
+    }
+    const double n = std::max<double>(1.0, static_cast<double>(inside.size()));
+    return {sum.pressure / n, sum.cohesion / n};
 }
 
 }  // namespace
@@ -140,6 +196,60 @@ RayleighRun rayleighDrop(const RayleighCase& c) {
     }
     o.steps = static_cast<long long>(s.stepCount());
     fitOscillation(t, y, o);
+    return o;
+}
+
+YoungLaplaceRun youngLaplaceDrop(const YoungLaplaceCase& c) {
+    const float R = c.radius;
+    const std::string text = zeroGravityBlockScene("dfsph", c.spacing, glm::vec3(R + c.spacing), c.sigma, c.mu) + "[dfsph]\ntolerance_pct = 0.01\n";
+    SolverSetup su = parseScene(text, "young-laplace drop").setup();
+    keepSphere(su, glm::vec3(0.0f, 0.0f, 0.5f), R);
+    Solver s(su);
+    s.prime();
+    YoungLaplaceRun o;
+    o.particles = s.state().size();
+    o.laplace = 2.0 * c.sigma / R;
+    const double rho0 = s.params().rho0;
+    const float support = s.support();
+    const double gamma = effects::akinciGamma(c.sigma, s.params().rho0, support);
+    const double inner = R - 1.5 * support;
+    const int fps = 60, every = 6;
+    const int frames = static_cast<int>(std::lround(c.seconds * fps));
+    double counted = 0.0;
+    for (int k = 1; k <= frames; ++k) {
+        s.advance(1.0 / fps);
+        if (s.failed()) {
+            o.failure = s.failure();
+            return o;
+        }
+        if (k < c.averageFrom * fps || k % every != 0) continue;
+        const ParticleState& st = s.state();
+        glm::dvec3 cm(0.0);
+        for (const glm::vec3& x : st.position) cm += glm::dvec3(x);
+        cm /= static_cast<double>(st.size());
+        std::vector<std::size_t> inside;
+        double p = 0.0;
+        for (std::size_t i = 0; i < st.size(); ++i)
+            if (glm::length(glm::dvec3(st.position[i]) - cm) < inner) {
+                inside.push_back(i);
+                p += st.pressure[i];
+            }
+        if (inside.empty()) continue;
+        o.solverPressure += p / static_cast<double>(inside.size());
+        Virials v;
+        stages::withKernel(s.params().kernel, s.params().h, [&](const auto& kernel) { v = interiorVirials(st, inside, kernel, support, gamma, rho0); });
+        o.pressureStress += v.pressure;
+        o.cohesionStress += v.cohesion;
+        counted += static_cast<double>(inside.size());
+        ++o.samples;
+    }
+    if (o.samples > 0) {
+        o.solverPressure /= o.samples;
+        o.pressureStress /= o.samples;
+        o.cohesionStress /= o.samples;
+        o.interior = static_cast<std::size_t>(counted / o.samples);
+    }
+    o.jump = o.pressureStress + o.cohesionStress;
     return o;
 }
 

@@ -39,6 +39,35 @@ struct RayleighRun {
 /// deformation (<x^2> - <y^2 + z^2>/2) / (<x^2> + <y^2 + z^2>/2) is sampled at 240 Hz.
 [[nodiscard]] RayleighRun rayleighDrop(const RayleighCase& c);
 
+struct YoungLaplaceCase {
+    float sigma = 5.0f;     ///< N/m
+    float mu = 5.0f;        ///< Pa s: damps the start's wobble; a drop at rest feels none of it
+    float radius = 0.15f;   ///< m
+    float spacing = 0.01f;  ///< m
+    double seconds = 3.5;
+    double averageFrom = 2.5;  ///< s: the drop has settled by then (its interior pressure stops rising)
+};
+
+struct YoungLaplaceRun {
+    double solverPressure = 0.0;  ///< Pa: the pressure solver's p, mean over the interior and the samples
+    double pressureStress = 0.0;  ///< Pa: the pressure force's virial over the same particles (~ p)
+    double cohesionStress = 0.0;  ///< Pa: the cohesion's virial over them (< 0: a tension)
+    double jump = 0.0;            ///< Pa: the two virials' sum, the interior's mechanical pressure (outside: 0)
+    double laplace = 0.0;         ///< Pa: 2 sigma / R
+    std::size_t particles = 0, interior = 0;  ///< the drop's, and the mean count sampled inside
+    int samples = 0;
+    std::string failure;
+};
+
+/// A sphere of radius R released at rest at zero gravity (DFSPH at 0.01 %), its interior (the particles
+/// more than 1.5 supports inside R, about the centre of mass) sampled at 10 Hz from `averageFrom`.
+/// The interior's mechanical pressure is the virial 1/(6 V_i) sum_j x_ij . F_ij of the pair forces
+/// (Irving & Kirkwood), F_ij j's force on i: the pressure force's, which is p up to the kernel sum's
+/// consistency (0.99 p in a relaxed drop), and the cohesion's, a tension: the pair attraction that holds
+/// the drop pulls on the interior as a stress of its own (-87 Pa per N/m of sigma at h = 1.2 spacings),
+/// which the solver's p balances on top of the Laplace jump.
+[[nodiscard]] YoungLaplaceRun youngLaplaceDrop(const YoungLaplaceCase& c);
+
 struct ShearWaveRun {
     double rate = 0.0;      ///< measured decay rate of the wave's amplitude, 1/s
     double analytic = 0.0;  ///< nu k^2
