@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "sim/effects/akinci_splines.hpp"
+#include "sim/effects/effect.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
 #include "sim/stages/context.hpp"
@@ -65,6 +66,34 @@ void fitOscillation(const std::vector<double>& t, const std::vector<double>& y, 
     o.crossings = static_cast<int>(zc.size());
     if (zc.size() >= 3) o.omega = std::numbers::pi * static_cast<double>(zc.size() - 1) / (zc.back() - zc.front());
     if (peaks.size() >= 3) o.decayRate = std::log(peaks.front() / peaks.back()) / (peakTimes.back() - peakTimes.front());
+}
+
+/// Runs `s` to `seconds`, sampling the deformation (<x^2> - <y^2 + z^2>/2) / (<x^2> + <y^2 + z^2>/2)
+/// about the centre of mass at 240 Hz from `from`, and fits its oscillation into `o` (or its failure).
+void runDeformation(Solver& s, double from, double seconds, RayleighRun& o) {
+    std::vector<double> t, y;
+    const double fps = 240.0;
+    for (int k = 0; k < static_cast<int>(seconds * fps); ++k) {
+        s.advance(1.0 / fps);
+        if (s.failed()) {
+            o.failure = s.failure();
+            return;
+        }
+        if (s.time() < from) continue;
+        glm::dvec3 cm(0.0);
+        for (const glm::vec3& x : s.state().position) cm += glm::dvec3(x);
+        cm /= static_cast<double>(s.state().size());
+        double xx = 0.0, yy = 0.0;
+        for (const glm::vec3& x : s.state().position) {
+            const glm::dvec3 d = glm::dvec3(x) - cm;
+            xx += d.x * d.x;
+            yy += 0.5 * (d.y * d.y + d.z * d.z);
+        }
+        t.push_back(s.time());
+        y.push_back((xx - yy) / (xx + yy));
+    }
+    o.steps = static_cast<long long>(s.stepCount());
+    fitOscillation(t, y, o);
 }
 
 /// The lattice points of `su` within R of `centre`, at rest.
@@ -174,28 +203,23 @@ RayleighRun rayleighDrop(const RayleighCase& c) {
     o.theoryOmega = std::sqrt(8.0 * c.sigma / (rho * R * R * R));
     o.lambRate = 5.0 * c.mu / rho / (R * R);
     o.particles = drop.size();
-    std::vector<double> t, y;
-    const double fps = 240.0;
-    for (int k = 0; k < static_cast<int>(c.seconds * fps); ++k) {
-        s.advance(1.0 / fps);
-        if (s.failed()) {
-            o.failure = s.failure();
-            return o;
-        }
-        glm::dvec3 cm(0.0);
-        for (const glm::vec3& x : s.state().position) cm += glm::dvec3(x);
-        cm /= static_cast<double>(s.state().size());
-        double xx = 0.0, yy = 0.0;
-        for (const glm::vec3& x : s.state().position) {
-            const glm::dvec3 d = glm::dvec3(x) - cm;
-            xx += d.x * d.x;
-            yy += 0.5 * (d.y * d.y + d.z * d.z);
-        }
-        t.push_back(s.time());
-        y.push_back((xx - yy) / (xx + yy));
-    }
-    o.steps = static_cast<long long>(s.stepCount());
-    fitOscillation(t, y, o);
+    runDeformation(s, 0.0, c.seconds, o);
+    return o;
+}
+
+RayleighRun sceneWobble(const Scene& scene, double from, double seconds) {
+    Solver s(scene.setup());
+    s.prime();
+    RayleighRun o;
+    o.particles = s.state().size();
+    // Rayleigh's omega for the scene's sigma and the radius of a ball of all its fluid at rho0
+    const double rho = s.params().rho0;
+    double mass = 0.0;
+    for (float m : s.state().mass) mass += m;
+    const double R = std::cbrt(3.0 * mass / (4.0 * std::numbers::pi * rho));
+    o.theoryOmega = std::sqrt(8.0 * effectParamValue(s.params(), Effect::SurfaceTension, "sigma") / (rho * R * R * R));
+    o.lambRate = 5.0 * s.params().mu / rho / (R * R);
+    runDeformation(s, from, seconds, o);
     return o;
 }
 

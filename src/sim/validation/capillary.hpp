@@ -11,6 +11,8 @@
 
 namespace sph {
 
+struct Scene;
+
 /// A scene text: zero gravity, clamp walls far off (the 1 m box), one block of fluid of half-extents
 /// `half` centred at (0, 0, 0.5), h = 1.2 spacings, B = 5000 Pa, pressure + viscosity + surface_tension.
 [[nodiscard]] std::string zeroGravityBlockScene(const std::string& method, float spacing, glm::vec3 half, float sigma, float mu);
@@ -38,6 +40,10 @@ struct RayleighRun {
 /// A sphere of radius R stretched 8 % along x (volume kept), released at rest at zero gravity; the
 /// deformation (<x^2> - <y^2 + z^2>/2) / (<x^2> + <y^2 + z^2>/2) is sampled at 240 Hz.
 [[nodiscard]] RayleighRun rayleighDrop(const RayleighCase& c);
+
+/// The wobble of a scene's free drop: the same deformation as rayleighDrop's, sampled at 240 Hz from
+/// `from` to `seconds` (the scene as it is: its blobs, sigma, solver), its crossings giving omega.
+[[nodiscard]] RayleighRun sceneWobble(const Scene& scene, double from, double seconds);
 
 struct YoungLaplaceCase {
     float sigma = 5.0f;     ///< N/m

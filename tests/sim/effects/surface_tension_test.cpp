@@ -120,6 +120,24 @@ TEST(SurfaceTension, ARestingDropsInteriorPressureIsYoungLaplacesJump) {
     }
 }
 
+// The droplet scene's note states its wobble: a period of 2.3 s within 10 %, where Rayleigh's mode 2 gives
+// 1.94 s for a drop of its volume (measured 2.28 s: 8 spacings in radius and a large wobble, the scene
+// file's head). Measured from the merged drop's deformation over 1.5-10 s.
+TEST(SurfaceTension, TheDropletSceneWobblesWithThePeriodItsNoteStates) {
+    const Scene scene = loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/droplet.toml");
+    const RayleighRun o = sceneWobble(scene, 1.5, 10.0);
+    ASSERT_EQ(o.failure, "");
+    ASSERT_GE(o.crossings, 5);
+    const double period = 2.0 * std::numbers::pi / o.omega, rayleigh = 2.0 * std::numbers::pi / o.theoryOmega;
+    std::printf("droplet: a period of %.2f s over %d crossings (Rayleigh's for its volume: %.2f s, %+.1f %%)\n", period, o.crossings, rayleigh,
+                100.0 * (period / rayleigh - 1.0));
+    EXPECT_NEAR(rayleigh, 1.94, 0.01) << "the note's Rayleigh period";
+    EXPECT_NEAR(period / 2.3, 1.0, 0.10) << "the note's period";
+    bool stated = false;
+    for (const std::string& n : scene.notes) stated = stated || n.find("a period of 2.3 s (within 10 %)") != std::string::npos;
+    EXPECT_TRUE(stated) << "the note states the period this test checks";
+}
+
 // A 2:1:1 block at zero gravity pulls itself into a sphere (inertia eigenvalue ratio from 0.40 to at
 // least 0.95 after 3 s) and keeps its volume: its interior density stays within 2 % of rho0 (the
 // surface force compresses the interior by the Laplace pressure over the stiffness only). With every
