@@ -1,10 +1,12 @@
 // Scene files: every shipped scene loads, overrides and aliases work, and each kind of bad input gives
 // one message naming the place (file:line or the --set option), the key and the allowed values.
 #include <filesystem>
+#include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "sim/neighbors/neighborhood.hpp"
 #include "sim/scene/scene.hpp"
 #include "support/sim_support.hpp"
 
@@ -70,6 +72,20 @@ TEST(Scenes, LecturePresetIsTheSlideExactly) {
     const SolverSetup su = s.setup();
     EXPECT_NEAR(su.positions.front().x, -0.5f + 0.009f, 1e-6f);
     EXPECT_NEAR(su.positions.back().z, 0.72f - 0.009f, 1e-5f);
+}
+
+// The lecture's note: Mueller's support is h, not the spline's 2h, so 7.8x fewer neighbours, 122 against
+// 948 at rest (the lattice's count).
+TEST(Scenes, TheLecturesNoteCountsTheNeighboursOfEachKernel) {
+    const Scene s = test::shippedScene("lecture");
+    const int spline = latticeNeighborCount(2.0f * s.params.h, s.params.spacing);
+    const int muller = latticeNeighborCount(s.params.h, s.params.spacing);
+    EXPECT_EQ(spline, 948);
+    EXPECT_EQ(muller, 122);
+    EXPECT_NEAR(static_cast<double>(spline) / muller, 7.8, 0.05);
+    bool stated = false;
+    for (const std::string& n : s.notes) stated = stated || n.find("7.8x fewer neighbours (122 against 948 in the lattice)") != std::string::npos;
+    EXPECT_TRUE(stated);
 }
 
 TEST(Scenes, DottedOverridesAndLectureAliasesBothWork) {
