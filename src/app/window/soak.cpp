@@ -1,5 +1,6 @@
 #include "app/window/soak.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -169,6 +170,32 @@ std::vector<SoakAction> SoakPlan::at(int frame) {
         default: a = act(K::Pin, 0.0, pick(100000)); break;
     }
     return {a};
+}
+
+SoakMemoryVerdict judgeSoakMemory(const std::vector<MemorySample>& visits) {
+    SoakMemoryVerdict v;
+    for (const MemorySample& m : visits) v.imgui = std::max(v.imgui, m.imgui);
+    if (visits.size() >= 3) {
+        const auto growth = [&](auto of) {
+            double g = 0.0;
+            for (std::size_t k = 2; k < visits.size(); ++k) g = std::max(g, of(visits[k]) / of(visits[1]) - 1.0);
+            return g;
+        };
+        const auto own = [](const MemorySample& m) { return static_cast<double>(m.own); };
+        v.ownLargestVisit = growth(own);
+        v.heap = growth([](const MemorySample& m) { return static_cast<double>(m.heapInUse) - static_cast<double>(m.imgui); });
+        v.heapWithImGui = growth([](const MemorySample& m) { return static_cast<double>(m.heapInUse); });
+        // the own memory by its trend: at one state it moves by up to 3 MB from visit to visit and back
+        const std::size_t first = 1, half = (visits.size() - first) / 2;
+        const auto mean = [&](std::size_t from, std::size_t to) {
+            double m = 0.0;
+            for (std::size_t k = from; k < to; ++k) m += own(visits[k]);
+            return m / static_cast<double>(to - from);
+        };
+        v.own = mean(first + half, visits.size()) / mean(first, first + half) - 1.0;
+    }
+    v.ok = v.own <= kSoakMaxGrowth && v.heap <= kSoakMaxGrowth && v.imgui <= kImGuiCeiling;
+    return v;
 }
 
 }  // namespace sph::app

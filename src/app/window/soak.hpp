@@ -87,6 +87,24 @@ struct MemorySample {
     std::string arenas;
 };
 [[nodiscard]] MemorySample sampleMemory();
+
+/// The soak's judgement of its home visits' memory (docs/testing.md). After warm-up (the first visit
+/// still fills the allocator's pools; the second is the reference):
+///   own       the own memory's trend, the mean of the later half of the visits against the earlier half's;
+///   heap      the largest growth of the heap in use less Dear ImGui's share, visit by visit (exact);
+///   imgui     Dear ImGui's share at its largest: its draw lists keep the size of the busiest panel frame
+///             (a cache with a ceiling, not a leak: judged against kImGuiCeiling, not as growth).
+struct SoakMemoryVerdict {
+    double own = 0.0, ownLargestVisit = 0.0, heap = 0.0, heapWithImGui = 0.0;  ///< growth, 0.05 = 5 %
+    std::size_t imgui = 0;                                                      ///< bytes
+    bool ok = true;
+};
+/// Growth the soak allows its own memory and its heap in use (less ImGui's) at home.
+inline constexpr double kSoakMaxGrowth = 0.05;
+/// Dear ImGui's share the soak allows at any visit: 1.2 MB at the start, 2.67 MB at the largest in 30
+/// minutes (seed 3), so 4 MB.
+inline constexpr std::size_t kImGuiCeiling = 4u << 20;
+[[nodiscard]] SoakMemoryVerdict judgeSoakMemory(const std::vector<MemorySample>& visits);
 /// Routes Dear ImGui's allocations through a counter that sampleMemory reads (MemorySample::imgui).
 /// Call before ImGui::CreateContext.
 void countImGuiMemory();

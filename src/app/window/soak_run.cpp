@@ -1,6 +1,7 @@
 // The soak test's window side (soak_run.hpp); the plan itself is soak.cpp's.
 #include "app/window/soak_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -73,41 +74,20 @@ struct SoakRun::State {
     /// Prints the summary; returns the exit code (0, or 1 if an invariant broke).
     int finish(Demo& d) {
         check(d);
-        // after warm-up: the second visit home is the reference (the first still fills allocator pools)
-        const auto growth = [&](auto of) {
-            double g = 0.0;
-            for (std::size_t k = 2; k < visits_.size(); ++k) g = std::max(g, static_cast<double>(of(visits_[k])) / of(visits_[1]) - 1.0);
-            return g;
-        };
-        const double ownMax = growth([](const MemorySample& m) { return m.own; });
-        const double heap = growth([](const MemorySample& m) { return m.heapInUse; });
-        const double resident = growth([](const MemorySample& m) { return m.resident; });
-        const double own = ownTrend();
+        const SoakMemoryVerdict v = judgeSoakMemory(visits_);
+        double resident = 0.0;  // printed, not judged: the libraries' and the driver's pages are in it
+        for (std::size_t k = 2; k < visits_.size(); ++k)
+            resident = std::max(resident, static_cast<double>(visits_[k].resident) / static_cast<double>(visits_[1].resident) - 1.0);
         std::printf("soak: %d frames checked, %d actions, %zu home visits, own memory at home %.1f -> %.1f MB (later half of the visits "
-                    "%+.1f %% on the earlier half after warm-up, single visits up to %+.1f %%), heap in use %+.1f %% (max growth after "
-                    "warm-up), resident %+.1f %% (not judged), %d non-finite, %d outside the domain, %d solver stops, %d restores\n",
+                    "%+.1f %% on the earlier half after warm-up, single visits up to %+.1f %%), heap in use less Dear ImGui's %+.1f %% "
+                    "(max growth after warm-up; %+.1f %% with it), Dear ImGui's at most %.2f MB (ceiling %.0f MB), resident %+.1f %% "
+                    "(not judged), %d non-finite, %d outside the domain, %d solver stops, %d restores\n",
                     checked_, actions_, visits_.size(), visits_.empty() ? 0.0 : mb(visits_.front().own), visits_.empty() ? 0.0 : mb(visits_.back().own),
-                    100.0 * own, 100.0 * ownMax, 100.0 * heap, 100.0 * resident, nonFinite_, outside_, stops_, restores_);
-        const bool ok = nonFinite_ == 0 && outside_ == 0 && stops_ == 0 && restores_ == 0 && own <= kMaxGrowth && heap <= kMaxGrowth;
+                    100.0 * v.own, 100.0 * v.ownLargestVisit, 100.0 * v.heap, 100.0 * v.heapWithImGui, mb(v.imgui), mb(kImGuiCeiling),
+                    100.0 * resident, nonFinite_, outside_, stops_, restores_);
+        const bool ok = nonFinite_ == 0 && outside_ == 0 && stops_ == 0 && restores_ == 0 && v.ok;
         if (!ok) std::printf("soak: FAILED\n");
         return ok ? 0 : 1;
-    }
-
-    /// The program's own memory judged by its trend: the mean of the later half of the visits after
-    /// warm-up (the first) against the earlier half's. At one state (home, paused, the heap in use the
-    /// same to 0.1 MB) it still moves by up to 3 MB from visit to visit (seed 11: 29.7-32.4 MB, back to
-    /// 30.3 two visits later): pages of free chunks too small for malloc_trim to give back and the
-    /// threads' stacks. A leak raises the later half; that noise does not. The heap in use, exact, is
-    /// judged visit by visit.
-    [[nodiscard]] double ownTrend() const {
-        if (visits_.size() < 3) return 0.0;
-        const std::size_t first = 1, half = (visits_.size() - first) / 2;
-        const auto mean = [&](std::size_t from, std::size_t to) {
-            double m = 0.0;
-            for (std::size_t k = from; k < to; ++k) m += static_cast<double>(visits_[k].own);
-            return m / static_cast<double>(to - from);
-        };
-        return mean(first + half, visits_.size()) / mean(first, first + half) - 1.0;
     }
 
     static double mb(std::size_t bytes) { return static_cast<double>(bytes) / 1048576.0; }
@@ -226,8 +206,6 @@ struct SoakRun::State {
     int samples_ = 0;
     MemorySample visit_;
     std::vector<MemorySample> visits_;
-    /// The growth of the program's own memory (and of its heap in use) at home that the soak allows.
-    static constexpr double kMaxGrowth = 0.05;
     int actions_ = 0, checked_ = 0, nonFinite_ = 0, outside_ = 0, stops_ = 0, restores_ = 0;
     std::uint64_t lastGeneration_ = ~std::uint64_t{0};
     int lastFrame_ = -1;

@@ -262,8 +262,9 @@ TEST(Window, CompareShowsTheTwoRunsSideBySide) {
 // The soak test, short: 1,500 drawn frames of a seeded random walk of inputs (sliders to their ends,
 // kernel, method, walls, effects, resets, spacing and scene changes, recording, screenshots, the mouse
 // force, pinning): no non-finite value, no particle outside the domain, the solver never stops (nor
-// does the window's safety net have to go back), the heap in use at the home visits within 5 % of the
-// second visit's and the program's own memory's trend within 5 %, and every file written is whole. Seeds 11 and 12 are the two
+// does the window's safety net have to go back), the heap in use less Dear ImGui's share at the home
+// visits within 5 % of the second visit's, ImGui's share under its 4 MB ceiling, the program's own
+// memory's trend within 5 %, and every file written is whole. Seeds 11 and 12 are the two
 // that failed in 3 minutes (issue 27): the solver stopped after a live jump of h, memory grew.
 class SoakSeed : public ::testing::TestWithParam<int> {};
 
