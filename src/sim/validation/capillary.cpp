@@ -4,13 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <unordered_map>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
 #include "sim/effects/akinci_splines.hpp"
 #include "sim/effects/effect.hpp"
+#include "sim/neighbors/spatial_hash.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
 #include "sim/stages/context.hpp"
@@ -114,33 +114,27 @@ struct Virials {
 /// grad W_ij, so x_ij . F_ij = -m_i m_j (p_i/rho_i^2 + p_j/rho_j^2) r W'(r); and Akinci's cohesion,
 /// F_ij = -gamma m_i m_j K_ij C(r) x_ij / r (surface_tension.cpp), so x_ij . F_ij = -gamma m_i m_j K_ij C(r) r.
 template <class K>
-Virials interiorVirials(const ParticleState& st, const std::vector<std::size_t>& inside, const K& kernel, float support,
-                        double gamma, double rho0) {
+Virials interiorVirials(const ParticleState& st, const Box& domain, const std::vector<std::size_t>& inside, const K& kernel,
+                        float support, double gamma, double rho0) {
     const effects::AkinciSplines spline(support);
-    const auto cell = [support](glm::vec3 p, int dx, int dy, int dz) {
-        const auto c = [support](float v, int d) { return static_cast<std::int64_t>(std::floor(v / support)) + d + (1 << 20); };
-        return (c(p.x, dx) << 42) | (c(p.y, dy) << 21) | c(p.z, dz);
-    };
-    std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
-    for (std::size_t j = 0; j < st.size(); ++j) cells[cell(st.position[j], 0, 0, 0)].push_back(j);
+    SpatialHash grid(domain.min, domain.max, support);
+    grid.build(st.position);
+    const std::vector<std::uint32_t>& order = grid.order();
+    std::vector<glm::vec3> sorted(st.size());
+    for (std::size_t k = 0; k < sorted.size(); ++k) sorted[k] = st.position[order[k]];
     const auto q = [&st](std::size_t i) { return static_cast<double>(st.pressure[i]) / (static_cast<double>(st.density[i]) * st.density[i]); };
     Virials sum;
     for (std::size_t i : inside) {
         Virials v;
-        for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    const auto it = cells.find(cell(st.position[i], dx, dy, dz));
-                    if (it == cells.end()) continue;
-                    for (std::size_t j : it->second) {
-                        const float r = glm::length(st.position[i] - st.position[j]);
-                        if (j == i || r >= support) continue;
-                        const double mm = static_cast<double>(st.mass[i]) * st.mass[j];
-                        const double kij = 2.0 * rho0 / (static_cast<double>(st.density[i]) + st.density[j]);
-                        v.pressure -= mm * (q(i) + q(j)) * r * kernel.gradient(r);
-                        v.cohesion -= gamma * mm * kij * spline.cohesion(r) * r;
-                    }
-                }
+        grid.forEachNeighbor(sorted, st.position[i], support, [&](std::uint32_t k, float r2) {
+            const std::size_t j = order[k];
+            if (j == i) return;
+            const float r = std::sqrt(r2);
+            const double mm = static_cast<double>(st.mass[i]) * st.mass[j];
+            const double kij = 2.0 * rho0 / (static_cast<double>(st.density[i]) + st.density[j]);
+            v.pressure -= mm * (q(i) + q(j)) * r * kernel.gradient(r);
+            v.cohesion -= gamma * mm * kij * spline.cohesion(r) * r;
+        });
         const double perVolume = st.density[i] / (6.0 * st.mass[i]);
         sum.pressure += v.pressure * perVolume;
         sum.cohesion += v.cohesion * perVolume;
@@ -188,21 +182,19 @@ RayleighRun rayleighDrop(const RayleighCase& c) {
     Scene scene = parseScene(zeroGravityBlockScene(c.method, c.spacing, glm::vec3(R + c.spacing), c.sigma, c.mu), "rayleigh drop");
     SolverSetup su = scene.setup();
     const glm::vec3 centre(0.0f, 0.0f, 0.5f);
-    const float a = 0.08f;
-    std::vector<glm::vec3> drop;
-    for (const glm::vec3& x : su.positions) {
+    keepSphere(su, centre, R);
+    const float a = 0.08f;  // stretched along x, its volume kept
+    for (glm::vec3& x : su.positions) {
         const glm::vec3 d = x - centre;
-        if (glm::length(d) < R) drop.push_back(centre + glm::vec3(d.x * (1.0f + a), d.y / std::sqrt(1.0f + a), d.z / std::sqrt(1.0f + a)));
+        x = centre + glm::vec3(d.x * (1.0f + a), d.y / std::sqrt(1.0f + a), d.z / std::sqrt(1.0f + a));
     }
-    su.positions = drop;
-    su.velocities.assign(drop.size(), glm::vec3(0.0f));
     Solver s(su);
     s.prime();
     RayleighRun o;
     const double rho = s.params().rho0;
     o.theoryOmega = std::sqrt(8.0 * c.sigma / (rho * R * R * R));
     o.lambRate = 5.0 * c.mu / rho / (R * R);
-    o.particles = drop.size();
+    o.particles = su.positions.size();
     runDeformation(s, 0.0, c.seconds, o);
     return o;
 }
@@ -261,7 +253,7 @@ YoungLaplaceRun youngLaplaceDrop(const YoungLaplaceCase& c) {
         if (inside.empty()) continue;
         o.solverPressure += p / static_cast<double>(inside.size());
         Virials v;
-        stages::withKernel(s.params().kernel, s.params().h, [&](const auto& kernel) { v = interiorVirials(st, inside, kernel, support, gamma, rho0); });
+        stages::withKernel(s.params().kernel, s.params().h, [&](const auto& kernel) { v = interiorVirials(st, s.domain(), inside, kernel, support, gamma, rho0); });
         o.pressureStress += v.pressure;
         o.cohesionStress += v.cohesion;
         counted += static_cast<double>(inside.size());
