@@ -1,13 +1,16 @@
 // Scene files: every shipped scene loads, overrides and aliases work, and each kind of bad input gives
 // one message naming the place (file:line or the --set option), the key and the allowed values.
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "sim/frame_stats.hpp"
 #include "sim/neighbors/neighborhood.hpp"
 #include "sim/scene/scene.hpp"
+#include "sim/solver.hpp"
 #include "support/sim_support.hpp"
 
 using namespace sph;
@@ -86,6 +89,27 @@ TEST(Scenes, TheLecturesNoteCountsTheNeighboursOfEachKernel) {
     bool stated = false;
     for (const std::string& n : s.notes) stated = stated || n.find("7.8x fewer neighbours (122 against 948 in the lattice)") != std::string::npos;
     EXPECT_TRUE(stated);
+}
+
+// The lecture's note: at B = 3 Pa the fluid barely resists, and its average compression passes 10 %
+// within 0.15 s and 100 % by 0.3 s (measured: 9.8 % at 0.133 s, 40 % at 0.183 s, 92 % at 0.233 s,
+// 130 % at 0.283 s, 156 % at 0.333 s).
+TEST(Scenes, TheLecturesSoftFluidCompressesAsItsNoteSays) {
+    const Scene s = test::shippedScene("lecture");
+    bool stated = false;
+    for (const std::string& n : s.notes) stated = stated || n.find("passes 10 % within 0.15 s and 100 % by 0.3 s") != std::string::npos;
+    EXPECT_TRUE(stated);
+    Solver solver(s.setup());
+    solver.prime();
+    solver.advance(0.15);
+    ASSERT_FALSE(solver.failed()) << solver.failure();
+    const double at015 = *measure(solver).compressionAvgPct;
+    solver.advance(0.15);
+    ASSERT_FALSE(solver.failed()) << solver.failure();
+    const double at03 = *measure(solver).compressionAvgPct;
+    std::printf("lecture: average compression %.1f %% at 0.15 s, %.1f %% at 0.3 s\n", at015, at03);
+    EXPECT_GT(at015, 10.0);
+    EXPECT_GT(at03, 100.0);
 }
 
 TEST(Scenes, DottedOverridesAndLectureAliasesBothWork) {
