@@ -143,7 +143,7 @@ struct Checks {
         const double expected = sc.bodies.at(0).density / sc.params.rho0;
         add({"archimedes_ball_drop", "The ball_drop scene's light ball (400 kg/m^3, R = 0.08 m, 2.5 cm spacing, PBF) floats with 40 % of its volume under water",
              fmt("%.2f", expected), "Archimedes", fmt("%.3f", f.fraction), "2 points (0.02)", !f.failed && std::abs(f.fraction - expected) <= 0.02,
-             "(none yet: issue 26; the scene's note states the error)"});
+             "Bodies.BallDropsLightBallFloatsAsItsNoteSays (the note's 42 %, within a point)"});
     }
 
     void archimedes() {

@@ -97,9 +97,12 @@ struct Shape {
 /// distance field's grid step. Throws std::runtime_error (file, line, or why the mesh is unusable).
 [[nodiscard]] Shape meshShape(const std::filesystem::path& file, float scale, float step_m);
 
-/// Wall-particle samples of a shape in its frame: the points of a cubic lattice at `spacing` inside it,
-/// no deeper than `layers` spacings (a box is sampled with its own per-axis step that fits its extent
-/// exactly, at least one sheet even when thinner than a spacing).
+/// Wall-particle samples of a shape in its frame: the points of a cubic lattice at `spacing` inside it
+/// that a fluid particle resting half a spacing off the surface can see. A box is sampled in `layers`
+/// sheets with its own per-axis step that fits its extent exactly (at least one sheet even when thinner
+/// than a spacing): sheet k lies (k + 1/2) spacings deep. Any other shape cuts the lattice, so its
+/// points lie at every depth: those less than `layers` + 1/2 spacings deep are kept, the depth that a
+/// fluid particle at half a spacing sees through its support when `layers` sheets cover a flat wall.
 [[nodiscard]] std::vector<glm::vec3> sampleShape(const Shape& shape, float spacing, int layers);
 
 /// A waypoint of a kinematic obstacle's path.

@@ -52,6 +52,20 @@ TEST(Bodies, LightBoxFloatsWithHalfItsVolumeUnder) {
     }
 }
 
+// ball_drop's note: its light ball floats with 42 % of its volume under water, within a point
+// (measured 0.421, PBF at the scene's 8 iterations; Archimedes says 0.40, the rest of issue 26's error:
+// 0.461 before its curved samples reached half a spacing deeper).
+TEST(Bodies, BallDropsLightBallFloatsAsItsNoteSays) {
+    const Scene s = test::shippedScene("ball_drop");
+    bool stated = false;
+    for (const std::string& n : s.notes) stated = stated || n.find("floats with 42 % of its volume under water, within a point") != std::string::npos;
+    EXPECT_TRUE(stated);
+    const Floating f = validation::floatFirstBody(s, 4.0, 0.08);
+    ASSERT_FALSE(f.failed) << f.failure;
+    std::printf("ball_drop's light ball: %.3f of its volume under water\n", f.fraction);
+    EXPECT_NEAR(f.fraction, 0.42, 0.01);
+}
+
 TEST(Bodies, HeavyBoxSinksToTheFloor) {
     const Floating f = dropBox("pbf", 2000.0f);
     ASSERT_FALSE(f.failed) << f.failure;
