@@ -277,8 +277,13 @@ TEST(SurfaceTension, WcsphAtTheStiffnessFloorHoldsAFallingDropInBoundedSteps) {
 // passes through the band 8-36 cm above the floor between two empty frames (its peak count; a stray
 // particle, fewer than 10, is not a drop). Real drops leave lighter than Tate's ideal (Harkins & Brown
 // 1919: 0.6-0.9 of it, what stays on the nozzle): the mean mass must be 0.6-1.0 of Tate's (measured
-// 0.83 and 0.85), and doubling sigma must double it within 20 % (measured 1.96). 16 s each.
+// 0.81 and 0.93), and doubling sigma must double it within 20 % (measured 1.74; 0.83, 0.85 and 1.96
+// before the curved solids' samples reached half a spacing deeper). 16 s each.
 TEST(SurfaceTension, TheTapDripsDropsOfTheSizeTatesLawSets) {
+    bool stated = false;  // the scene's note says what this test measures
+    for (const std::string& n : loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/tap.toml").notes)
+        stated = stated || n.find("0.19 kg for this nozzle at sigma = 20 N/m: the drops leave at 0.6-1.0 of it, as real ones do, and halve (within 20 %) at 10 N/m") != std::string::npos;
+    EXPECT_TRUE(stated);
     const auto drops = [](float sigma) {
         Solver s(loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/tap.toml", {"surface_tension.sigma=" + std::to_string(sigma)}).setup());
         s.prime();
@@ -304,6 +309,7 @@ TEST(SurfaceTension, TheTapDripsDropsOfTheSizeTatesLawSets) {
     };
     const double particle = 1000.0 * 0.01 * 0.01 * 0.01;  // kg
     const double tate20 = 2.0 * std::numbers::pi * 0.015 * 20.0 / 9.81 / particle;
+    EXPECT_NEAR(tate20 * particle, 0.19, 0.005) << "kg: the note's Tate mass";
     const std::vector<int> d20 = drops(20.0f), d10 = drops(10.0f);
     const double m20 = mean(d20), m10 = mean(d10);
     std::printf("tap: %zu drops of %.0f particles on average at sigma = 20 N/m (Tate: %.0f, %.2f of it), %zu of %.0f at 10 (%.2f), ratio %.2f\n",

@@ -91,6 +91,27 @@ TEST(Scenes, TheLecturesNoteCountsTheNeighboursOfEachKernel) {
     EXPECT_TRUE(stated);
 }
 
+// The honey's note: explicit, its viscosity limits the step to 0.125 h^2 rho0 / mu = 0.405 ms, 42 steps
+// a 1/60 s frame; implicit, the CFL's limit at the stream's 1 m/s (5.56 ms) takes 3.
+TEST(Scenes, TheHoneysNoteCountsTheStepsEachViscosityTakes) {
+    const Scene implicitHoney = test::shippedScene("honey");
+    bool stated = false;
+    for (const std::string& n : implicitHoney.notes) stated = stated || n.find("0.41 ms, takes 42 steps a frame where the implicit one takes 3") != std::string::npos;
+    EXPECT_TRUE(stated);
+    EXPECT_NEAR(0.125 * implicitHoney.params.h * implicitHoney.params.h * implicitHoney.params.rho0 / implicitHoney.params.mu, 0.405e-3, 1e-6);
+    // implicit over its first second (184 steps: the first frames, before the stream is up to speed,
+    // take 2), explicit over 10 frames (its limit holds from the first step)
+    for (const std::string method : {"implicit", "explicit"}) {
+        Solver solver(test::shippedScene("honey", {"viscosity.method=" + method}).setup());
+        const int frames = method == "implicit" ? 60 : 10;
+        int steps = 0;
+        for (int f = 0; f < frames; ++f) steps += solver.advance(1.0 / 60.0);
+        ASSERT_FALSE(solver.failed()) << method << ": " << solver.failure();
+        if (method == "implicit") EXPECT_NEAR(steps / 60.0, 3.0, 0.1) << "steps a frame";
+        else EXPECT_EQ(steps, 420) << "42 steps a frame";
+    }
+}
+
 // The lecture's note: at B = 3 Pa the fluid barely resists, and its average compression passes 10 %
 // within 0.15 s and 100 % by 0.3 s (measured: 9.8 % at 0.133 s, 40 % at 0.183 s, 92 % at 0.233 s,
 // 130 % at 0.283 s, 156 % at 0.333 s).
