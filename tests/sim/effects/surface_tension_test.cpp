@@ -278,7 +278,7 @@ TEST(SurfaceTension, WcsphAtTheStiffnessFloorHoldsAFallingDropInBoundedSteps) {
 // particle, fewer than 10, is not a drop). Real drops leave lighter than Tate's ideal (Harkins & Brown
 // 1919: 0.6-0.9 of it, what stays on the nozzle): the mean mass must be 0.6-1.0 of Tate's (measured
 // 0.81 and 0.93), and doubling sigma must double it within 20 % (measured 1.74; 0.83, 0.85 and 1.96
-// before the curved solids' samples reached half a spacing deeper). 16 s each.
+// when the test was written, at 1d8b449: the solvers' later changes moved them). 16 s each.
 TEST(SurfaceTension, TheTapDripsDropsOfTheSizeTatesLawSets) {
     bool stated = false;  // the scene's note says what this test measures
     for (const std::string& n : loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/tap.toml").notes)
