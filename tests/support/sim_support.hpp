@@ -13,6 +13,13 @@ inline Scene shippedScene(const std::string& name, const std::vector<std::string
     return loadScene(scenePath(name), overrides);
 }
 
+/// Whether one of the scene's notes says `text` (a note that states a number its test checks).
+inline bool notesSay(const Scene& scene, const std::string& text) {
+    for (const std::string& n : scene.notes)
+        if (n.find(text) != std::string::npos) return true;
+    return false;
+}
+
 // Two blobs that collide head-on (with a net drift, so the total is not trivially zero) in a box far
 // larger than their motion: pressure (with negative pressure kept: both signs of force) and viscosity.
 inline const char* kCollision = R"(

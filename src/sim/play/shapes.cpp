@@ -354,11 +354,11 @@ std::vector<glm::vec3> sampleShape(const Shape& shape, float spacing, int layers
                     if (std::min({in.x, in.y, in.z}) < depth) pts.push_back(p);
                 }
     } else {
-        // Kept to `layers` spacings, as the box's sheets are, a sphere lost the points between one and
-        // one and a half spacings deep that a fluid particle at rest still sees on a slanted face: held
-        // under water (4 spacings in radius, DFSPH) it felt 0.89 of rho0 g V, 0.975 with them.
-        // (a hair less: on a face along the lattice the next sheet lies exactly there, at the support's
-        // edge, where it weighs nothing, so a cube mesh still samples like a box)
+        // Half a spacing deeper than a box's sheets: kept to `layers` spacings, a sphere lost the points
+        // between one and 1.5 spacings deep that a fluid particle at rest still sees on a slanted face
+        // (held under water, 4 spacings in radius, DFSPH: 0.89 of rho0 g V; 0.975 with them). A hair
+        // less than half: on a face along the lattice the next sheet lies exactly there, at the support's
+        // edge where it weighs nothing, so a cube mesh still samples like a box.
         const float cut = depth + 0.49f * spacing;
         const int N = static_cast<int>(std::ceil(shape.boundingRadius() / spacing)) + 1;
         for (int k = -N; k <= N; ++k)

@@ -15,6 +15,7 @@
 #include "sim/scene/scene.hpp"
 #include "sim/solver.hpp"
 #include "sim/validation/capillary.hpp"
+#include "support/sim_support.hpp"
 
 using namespace sph;
 
@@ -133,9 +134,7 @@ TEST(SurfaceTension, TheDropletSceneWobblesWithThePeriodItsNoteStates) {
                 100.0 * (period / rayleigh - 1.0));
     EXPECT_NEAR(rayleigh, 1.94, 0.01) << "the note's Rayleigh period";
     EXPECT_NEAR(period / 2.3, 1.0, 0.10) << "the note's period";
-    bool stated = false;
-    for (const std::string& n : scene.notes) stated = stated || n.find("a period of 2.3 s (within 10 %)") != std::string::npos;
-    EXPECT_TRUE(stated) << "the note states the period this test checks";
+    EXPECT_TRUE(test::notesSay(scene, "a period of 2.3 s (within 10 %)")) << "the note states the period this test checks";
 }
 
 // A 2:1:1 block at zero gravity pulls itself into a sphere (inertia eigenvalue ratio from 0.40 to at
@@ -280,10 +279,9 @@ TEST(SurfaceTension, WcsphAtTheStiffnessFloorHoldsAFallingDropInBoundedSteps) {
 // 0.81 and 0.93), and doubling sigma must double it within 20 % (measured 1.74; 0.83, 0.85 and 1.96
 // when the test was written, at 1d8b449: the solvers' later changes moved them). 16 s each.
 TEST(SurfaceTension, TheTapDripsDropsOfTheSizeTatesLawSets) {
-    bool stated = false;  // the scene's note says what this test measures
-    for (const std::string& n : loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/tap.toml").notes)
-        stated = stated || n.find("0.19 kg for this nozzle at sigma = 20 N/m: the drops leave at 0.6-1.0 of it, as real ones do, and halve (within 20 %) at 10 N/m") != std::string::npos;
-    EXPECT_TRUE(stated);
+    EXPECT_TRUE(test::notesSay(test::shippedScene("tap"), "0.19 kg for this nozzle at sigma = 20 N/m: the drops leave at 0.6-1.0 of it, "
+                                                          "as real ones do, and halve (within 20 %) at 10 N/m"))
+        << "the scene's note says what this test measures";
     const auto drops = [](float sigma) {
         Solver s(loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/tap.toml", {"surface_tension.sigma=" + std::to_string(sigma)}).setup());
         s.prime();

@@ -57,9 +57,7 @@ TEST(Bodies, LightBoxFloatsWithHalfItsVolumeUnder) {
 // 0.461 before its curved samples reached half a spacing deeper).
 TEST(Bodies, BallDropsLightBallFloatsAsItsNoteSays) {
     const Scene s = test::shippedScene("ball_drop");
-    bool stated = false;
-    for (const std::string& n : s.notes) stated = stated || n.find("floats with 42 % of its volume under water, within a point") != std::string::npos;
-    EXPECT_TRUE(stated);
+    EXPECT_TRUE(test::notesSay(s, "floats with 42 % of its volume under water, within a point"));
     const Floating f = validation::floatFirstBody(s, 4.0, 0.08);
     ASSERT_FALSE(f.failed) << f.failure;
     std::printf("ball_drop's light ball: %.3f of its volume under water\n", f.fraction);

@@ -86,18 +86,14 @@ TEST(Scenes, TheLecturesNoteCountsTheNeighboursOfEachKernel) {
     EXPECT_EQ(spline, 948);
     EXPECT_EQ(muller, 122);
     EXPECT_NEAR(static_cast<double>(spline) / muller, 7.8, 0.05);
-    bool stated = false;
-    for (const std::string& n : s.notes) stated = stated || n.find("7.8x fewer neighbours (122 against 948 in the lattice)") != std::string::npos;
-    EXPECT_TRUE(stated);
+    EXPECT_TRUE(test::notesSay(s, "7.8x fewer neighbours (122 against 948 in the lattice)"));
 }
 
 // The honey's note: explicit, its viscosity limits the step to 0.125 h^2 rho0 / mu = 0.405 ms, 42 steps
 // a 1/60 s frame; implicit, the CFL's limit at the stream's 1 m/s (5.56 ms) takes 3.
 TEST(Scenes, TheHoneysNoteCountsTheStepsEachViscosityTakes) {
     const Scene implicitHoney = test::shippedScene("honey");
-    bool stated = false;
-    for (const std::string& n : implicitHoney.notes) stated = stated || n.find("0.41 ms, takes 42 steps a frame where the implicit one takes 3") != std::string::npos;
-    EXPECT_TRUE(stated);
+    EXPECT_TRUE(test::notesSay(implicitHoney, "0.41 ms, takes 42 steps a frame where the implicit one takes 3"));
     EXPECT_NEAR(0.125 * implicitHoney.params.h * implicitHoney.params.h * implicitHoney.params.rho0 / implicitHoney.params.mu, 0.405e-3, 1e-6);
     // implicit over its first second (184 steps: the first frames, before the stream is up to speed,
     // take 2), explicit over 10 frames (its limit holds from the first step)
@@ -117,9 +113,7 @@ TEST(Scenes, TheHoneysNoteCountsTheStepsEachViscosityTakes) {
 // 130 % at 0.283 s, 156 % at 0.333 s).
 TEST(Scenes, TheLecturesSoftFluidCompressesAsItsNoteSays) {
     const Scene s = test::shippedScene("lecture");
-    bool stated = false;
-    for (const std::string& n : s.notes) stated = stated || n.find("passes 10 % within 0.15 s and 100 % by 0.3 s") != std::string::npos;
-    EXPECT_TRUE(stated);
+    EXPECT_TRUE(test::notesSay(s, "passes 10 % within 0.15 s and 100 % by 0.3 s"));
     Solver solver(s.setup());
     solver.prime();
     solver.advance(0.15);
