@@ -31,6 +31,8 @@ TEST(DamBreak, SurgeFrontFollowsMartinAndMoyce1952WithinTenPercent) {
     EXPECT_GE(c.measured.size(), 12u);
     EXPECT_FALSE(s.failed()) << s.failure();
     for (const glm::vec3& x : s.state().position) ASSERT_TRUE(scene.domain.contains(x));
+    EXPECT_TRUE(test::notesSay(scene, "within 10 % at each of their points up to T = 3 (within 15 % with PBF"))
+        << "the note states the tolerances these tests check";
 }
 
 namespace {

@@ -73,6 +73,8 @@ TEST(Hydrostatic, SettledPressureMatchesRhoGDepthAndNothingLeaks) {
     // Motion dies out: the late kinetic energy is a small fraction of the start-up sloshing.
     EXPECT_LT(r.keLate, 0.1 * r.keEarly) << "early " << r.keEarly << " J, late " << r.keLate << " J";
     expectHydrostatic(scene, r, 0.05);
+    EXPECT_NEAR(scene.params.rho0 * 9.81 * 0.2, 1962.0, 0.5) << "Pa: the note's pressure at the floor";
+    EXPECT_TRUE(test::notesSay(scene, "1962 Pa at the floor; it holds within 5 % below the top two layers"));
 }
 
 // DFSPH (solver.method = "dfsph", its default tolerance 0.1 %) at its own CFL step (40x WCSPH's):

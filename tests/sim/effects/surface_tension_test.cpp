@@ -321,9 +321,11 @@ TEST(SurfaceTension, TheTapDripsDropsOfTheSizeTatesLawSets) {
     EXPECT_NEAR(m20 / m10, 2.0, 0.4) << "the drop's mass goes as sigma";
 }
 
-// The beads scene: five 64-particle drops on a plate tilted by 20 degrees cling (none falls below
-// z = 0.1 m in 8 s) and creep down the slope (their centre moves more than 10 cm along x: measured
-// 0.23 m); without adhesion every particle has slid off the plate within 2 s.
+// The beads scene, as its notes say: five 64-particle drops on a plate tilted by 20 degrees cling (none
+// falls below z = 0.1 m in 8 s) and creep down the slope to the plate's lower edge (their centre moves
+// 0.23 m along x, within 10 %: measured 0.232 m, 0.044 m of it in the first 2 s); without adhesion
+// every particle has slid off the plate within 2 s; at a wall friction of 0.2 they reach the edge
+// within a second (0.228 m), at 1 they stick (0.019 m in 4 s, none of it after the landing).
 TEST(SurfaceTension, BeadsClingToATiltedPlateAndCreepDownIt) {
     const auto run = [](const std::vector<std::string>& overrides, double seconds) {
         Solver s(loadScene(std::string(SPHDEMO_ASSET_DIR) + "/scenes/beads.toml", overrides).setup());
@@ -342,10 +344,22 @@ TEST(SurfaceTension, BeadsClingToATiltedPlateAndCreepDownIt) {
     };
     const auto [fallen, moved] = run({}, 8.0);
     const auto [slid, slidMoved] = run({"surface_tension.adhesion=0"}, 2.0);
-    std::printf("beads: %d of 320 fell in 8 s, the centre moved %.3f m down the slope; without adhesion %d fell in 2 s\n", fallen, moved, slid);
+    const auto [slipFallen, slipMoved] = run({"viscosity.wall_friction=0.2"}, 1.0);
+    const auto [gripFallen, gripMoved] = run({"viscosity.wall_friction=1"}, 4.0);
+    std::printf("beads: %d of 320 fell in 8 s, the centre moved %.3f m down the slope; without adhesion %d fell in 2 s; "
+                "at a wall friction of 0.2 it moved %.3f m in 1 s, at 1 %.3f m in 4 s\n",
+                fallen, moved, slid, slipMoved, gripMoved);
     EXPECT_EQ(fallen, 0);
-    EXPECT_GT(moved, 0.1);
+    EXPECT_NEAR(moved, 0.23, 0.023) << "m: the creep to the lower edge";
     EXPECT_EQ(slid, 320);
+    EXPECT_EQ(slipFallen, 0);
+    EXPECT_NEAR(slipMoved, 0.23, 0.023) << "m: at the edge within a second";
+    EXPECT_EQ(gripFallen, 0);
+    EXPECT_LT(gripMoved, 0.03) << "m: they stick where they land";
+    const Scene scene = test::shippedScene("beads");
+    EXPECT_TRUE(test::notesSay(scene, "their centre moves 0.23 m (within 10 %) in 8 s, and none falls"));
+    EXPECT_TRUE(test::notesSay(scene, "every particle slides off the plate within 2 s"));
+    EXPECT_TRUE(test::notesSay(scene, "reach the edge within a second; at 1 they stick where they land (their centre moves under 3 cm in 4 s)"));
 }
 
 // Not listed, not run: a scene without surface_tension has no such stage.

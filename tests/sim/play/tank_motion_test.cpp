@@ -44,6 +44,21 @@ TEST(TankMotion, ShakenAtTheFirstModeSloshesThreeTimesHigherThanAtHalfIt) {
     EXPECT_GT(resonant, 3.0 * half);
 }
 
+// The slosh scene's note states its tank's first mode and the factor the test above checks.
+TEST(TankMotion, TheSloshScenesNoteStatesItsFirstMode) {
+    const Scene scene = test::shippedScene("slosh");
+    const glm::vec3 size = scene.domain.max - scene.domain.min;
+    ASSERT_EQ(scene.blocks.size(), 1u);
+    const double depth = scene.blocks[0].max.z - scene.blocks[0].min.z;
+    EXPECT_NEAR(size.x, 0.8f, 1e-6f);
+    EXPECT_NEAR(depth, 0.2, 1e-6);
+    const double f1 = validation::firstSloshModeHz(size.x, depth);
+    EXPECT_NEAR(f1, 0.80, 0.005);
+    EXPECT_NEAR(scene.motion.frequency_hz, f1, 0.01 * f1) << "the scene shakes at its first mode";
+    EXPECT_TRUE(test::notesSay(scene, "sqrt(g k tanh(k H)) / 2 pi = 0.80 Hz for L = 0.8 m and H = 0.2 m"));
+    EXPECT_TRUE(test::notesSay(scene, "halve the frequency ([motion] frequency) and a tank sloshes at least 3 times lower"));
+}
+
 TEST(TankMotion, ShakeIsOnePeriodAndEndsAtRest) {
     Shake k;
     k.start_s = 1.0;
