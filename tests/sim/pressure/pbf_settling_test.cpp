@@ -107,10 +107,15 @@ TEST(PbfSettling, TheWarmStartSavesIterationsAndKeepsTheTankAtRest) {
     EXPECT_LT(warm.maxSpeed, 0.1);
 }
 
-// splash after its collision has settled (its last second of eight): at 1 % with the warm start the
-// water holds its volume (measured 0.97 %), where its shipped 8 fixed iterations leave 4.25 %.
+// splash as shipped after its collision has settled (its last second of eight): at its 1 % with the warm
+// start the water holds its volume (measured 0.97 %), where the 8 fixed iterations it once had left
+// 4.25 %; its note says so.
 TEST(PbfSettling, SplashAtRestHoldsTheTolerance) {
-    Solver s(test::shippedScene("splash", {"pbf.tolerance_pct=1", "pbf.iterations=100", "pbf.warm_start=true"}).setup());
+    const Scene scene = test::shippedScene("splash");
+    EXPECT_EQ(scene.params.pbf.tolerancePct, 1.0f);
+    EXPECT_TRUE(scene.params.pbf.warmStart);
+    EXPECT_TRUE(test::notesSay(scene, "Settled, the water holds its volume within 1 % (its PBF tolerance)"));
+    Solver s(scene.setup());
     double sum = 0.0;
     for (int f = 0; f < 480; ++f) {
         s.advance(1.0 / 60.0);
