@@ -154,6 +154,8 @@ struct Checks {
         const std::vector<Body> bodies = {
             {"box", "shape = \"box\"\nsize = [0.24, 0.24, 0.12]\ncenter = [0.3, 0.3, 0.38]\n", 0.06},
             {"sphere", "shape = \"sphere\"\nradius = 0.08\ncenter = [0.3, 0.3, 0.42]\n", 0.08},
+            // the boat mesh: a flat-bottomed hull, 0.3 x 0.14 m, 0.07 m high (its centroid 3 cm up)
+            {"boat", "shape = \"mesh\"\nfile = \"" + (assets / "models" / "boat.obj").generic_string() + "\"\ncenter = [0.3, 0.3, 0.36]\n", 0.0},
         };
         const std::vector<double> densities = full ? std::vector<double>{250.0, 500.0, 750.0} : std::vector<double>{500.0};
         const std::vector<std::string> methods = full ? std::vector<std::string>{"pbf", "dfsph"} : std::vector<std::string>{"pbf"};
@@ -201,18 +203,28 @@ struct Checks {
         }
     }
 
+    // Young-Laplace: a drop at rest holds an interior pressure 2 sigma / R above the outside's. The
+    // pressure is the interior's mechanical one, the virial of its pair forces (validation/capillary.hpp):
+    // the solver's p alone also carries the cohesion's own tension, -87 Pa per N/m of sigma, seven times
+    // the jump at R = 0.15 m. DFSPH at 0.01 %, mu = 5 Pa s to still the start's wobble (a drop at rest
+    // feels none of it), averaged over 2.5-3.5 s, when the drop has settled. Within 15 % at sigma = 5
+    // and 10 N/m for a drop 15 spacings in radius; the surface layer is two supports thick, and at 10
+    // spacings it is +10 % and +24 % (docs/method.md). The row holds only if the run sampled the settled
+    // interior (10 samples or more, over 5,000 particles) and the pressure force's stress is the solver's
+    // p within 2 % (its kernel sums' consistency); the suite asserts the row through the page.
     void youngLaplace() {
         for (float sigma : {5.0f, 10.0f}) {
             YoungLaplaceCase c;
             c.sigma = sigma;
             const YoungLaplaceRun r = youngLaplaceDrop(c);
             const double err = 100.0 * (r.jump / r.laplace - 1.0);
+            const bool sampled = r.samples >= 10 && r.interior > 5000 && std::abs(r.pressureStress / r.solverPressure - 1.0) <= 0.02;
             add({"young_laplace",
                  fmt("A drop at rest holds 2 sigma / R inside (sigma = %g N/m, R = 0.15 m = 15 spacings, DFSPH; the interior's mechanical pressure, the virial of its pair forces)",
                      sigma),
                  fmt("2 sigma / R = %.1f Pa", r.laplace), "Young-Laplace",
                  fmt("%.1f Pa", r.jump) + " (" + signedPct(err) + fmt(": the pressure force's stress %.0f Pa", r.pressureStress) + fmt(" less the cohesion's tension %.0f Pa)", -r.cohesionStress),
-                 "15 %", r.failure.empty() && std::abs(err) <= 15.0, "SurfaceTension.ARestingDropsInteriorPressureIsYoungLaplacesJump"});
+                 "15 %", r.failure.empty() && sampled && std::abs(err) <= 15.0, "Validation.TheCommittedPageMatchesAFreshQuickRun (this row)"});
         }
     }
 };

@@ -99,27 +99,9 @@ TEST(SurfaceTension, ADropOscillatesAtRayleighsFrequencyAndDampsAtLambsRate) {
     EXPECT_LT(added, 2.0 * lamb);
 }
 
-// Young-Laplace: a drop at rest holds an interior pressure 2 sigma / R above the outside's. The pressure
-// here is the interior's mechanical one, the virial of its pair forces (validation/capillary.hpp): the
-// solver's p alone also carries the cohesion's own tension, -87 Pa per N/m of sigma, seven times the
-// jump at R = 0.15 m. DFSPH at 0.01 %, mu = 5 Pa s to still the start's wobble (a drop at rest feels
-// none of it), averaged over 2.5-3.5 s, when the drop has settled. Within 15 % at sigma = 5 and 10 N/m
-// (measured +1.3 % and +12.6 %) for a drop 15 spacings in radius; the surface layer is two supports
-// thick, and at 10 spacings it is +10 % and +24 % (docs/method.md).
-TEST(SurfaceTension, ARestingDropsInteriorPressureIsYoungLaplacesJump) {
-    for (const float sigma : {5.0f, 10.0f}) {
-        const YoungLaplaceRun o = youngLaplaceDrop({.sigma = sigma});
-        ASSERT_EQ(o.failure, "");
-        std::printf("sigma %g N/m, R 0.15 m (%zu particles, %zu inside): p %.1f Pa, pressure force's virial %.1f, cohesion's %.1f: "
-                    "jump %.1f Pa against 2 sigma / R = %.1f (%+.1f %%), %d samples\n",
-                    static_cast<double>(sigma), o.particles, o.interior, o.solverPressure, o.pressureStress, o.cohesionStress, o.jump,
-                    o.laplace, 100.0 * (o.jump / o.laplace - 1.0), o.samples);
-        ASSERT_GE(o.samples, 10);
-        ASSERT_GT(o.interior, 5000u);
-        EXPECT_NEAR(o.jump / o.laplace, 1.0, 0.15) << "sigma " << sigma;
-        EXPECT_NEAR(o.pressureStress / o.solverPressure, 1.0, 0.02) << "the pressure force's stress is p up to its kernel sums";
-    }
-}
+// Young-Laplace's jump in a drop at rest is the validation page's check (src/app/batch/validation.cpp,
+// asserted by Validation.TheCommittedPageMatchesAFreshQuickRun, which runs the same two drops): run
+// here too it doubled the suite's longest computation.
 
 // The droplet scene's note states its wobble: a period of 2.3 s within 10 %, where Rayleigh's mode 2 gives
 // 1.94 s for a drop of its volume (measured 2.28 s: 8 spacings in radius and a large wobble, the scene
