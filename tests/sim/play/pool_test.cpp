@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -20,7 +21,7 @@ namespace {
 /// Linear waves' phase speed sqrt(g tanh(k H) / k) for a period in water `depth` deep: the k of
 /// omega^2 = g k tanh(k H), by bisection (the left side grows with k).
 double linearWaveSpeed(double periodS, double depthM) {
-    const double omega = 2.0 * 3.14159265358979 / periodS, g = 9.81;
+    const double omega = 2.0 * std::numbers::pi / periodS, g = 9.81;
     double lo = 1e-3, hi = 100.0;
     for (int i = 0; i < 100; ++i) {
         const double k = 0.5 * (lo + hi);
